@@ -1,0 +1,6 @@
+add_subdirectory(core)
+add_subdirectory(cli)
+if(LOOKOUT_BUILD_GUI)
+  add_subdirectory(gui)
+  add_subdirectory(app)
+endif()

@@ -1,0 +1,105 @@
+#pragma once
+
+#include <cstdint>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include <opencv2/videoio.hpp>
+
+#include "core/io/stereo_frame.h"
+
+namespace lookout {
+
+// What recording.yaml says about a recording.
+struct RecordingInfo {
+  std::string source = "unknown";  // e.g. "sim:resources/scenarios/demo.yaml", "rtsp://..."
+  std::string created_utc;         // ISO 8601, filled in by the writer when empty
+  double fps = 10.0;               // nominal frame rate
+  int width_px = 0;
+  int height_px = 0;
+};
+
+// A stereo recording is a directory (see docs/ARCHITECTURE.md, "Recording format"):
+//   left.mkv, right.mkv   FFV1 in Matroska, lossless, playable by ffmpeg and VLC
+//   frames.csv            index,left_time_s,right_time_s (one line per pair, flushed per frame)
+//   recording.yaml        format_version, source, created_utc, fps, width_px, height_px
+//   calibration.yaml      the rig calibration (core/geometry/rig_io.h)
+//   truth.jsonl           optional, one JSON object per frame (simulator ground truth)
+//   scenario.yaml         optional, the scenario that produced it
+namespace recording_files {
+inline constexpr const char* kLeftVideo = "left.mkv";
+inline constexpr const char* kRightVideo = "right.mkv";
+inline constexpr const char* kFrames = "frames.csv";
+inline constexpr const char* kInfo = "recording.yaml";
+inline constexpr const char* kCalibration = "calibration.yaml";
+inline constexpr const char* kTruth = "truth.jsonl";
+inline constexpr const char* kScenario = "scenario.yaml";
+}  // namespace recording_files
+
+// Streams a recording to disk frame by frame. Everything written before a kill or power loss
+// stays readable: videos are streamable Matroska and frames.csv is flushed per frame.
+class RecordingWriter {
+ public:
+  // Creates `dir` (and parents) and writes recording.yaml and calibration.yaml at once.
+  // Throws lookout::Error naming the path when the directory or a file cannot be created.
+  RecordingWriter(const std::string& dir, const RecordingInfo& info,
+                  const std::string& calibration_yaml);
+  ~RecordingWriter();  // closes the videos properly
+  RecordingWriter(const RecordingWriter&) = delete;
+  RecordingWriter& operator=(const RecordingWriter&) = delete;
+
+  // Appends one pair; its images must match info's size. frame.index is ignored: the writer
+  // numbers frames 0, 1, 2, ... Throws lookout::Error on a size mismatch or a write failure.
+  void Write(const StereoFrame& frame);
+  // Appends one line (no newline inside) to truth.jsonl, flushed.
+  void AppendTruth(const std::string& json_line);
+  // Writes scenario.yaml.
+  void WriteScenario(const std::string& scenario_yaml);
+  // Closes the videos; further writes throw. Called by the destructor.
+  void Close();
+
+  int64_t frames_written() const { return frames_written_; }
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+  RecordingInfo info_;
+  cv::VideoWriter left_, right_;
+  std::ofstream frames_csv_, truth_;
+  int64_t frames_written_ = 0;
+  bool closed_ = false;
+};
+
+// Reads a recording with sequential and frame-exact random access. Missing or cut frames.csv
+// (a killed writer) is rebuilt from the videos, with times from index / fps.
+class RecordingReader {
+ public:
+  // Throws lookout::Error naming the file: missing directory or video, unreadable video,
+  // malformed recording.yaml, left and right frame counts that differ.
+  explicit RecordingReader(const std::string& dir);
+  ~RecordingReader();
+  RecordingReader(const RecordingReader&) = delete;
+  RecordingReader& operator=(const RecordingReader&) = delete;
+
+  const RecordingInfo& info() const;
+  int64_t frame_count() const;
+  const std::string& dir() const;
+  // Paths inside the recording; HasTruth() tells whether truth.jsonl exists.
+  std::string CalibrationPath() const;
+  std::string TruthPath() const;
+  bool HasTruth() const;
+  // True when frames.csv was missing or cut and had to be rebuilt.
+  bool IndexWasRebuilt() const;
+
+  // Next frame in sequence; false at the end. Throws lookout::Error when a frame fails to decode.
+  bool ReadNext(StereoFrame* frame);
+  // Frame `index` exactly (0 <= index < frame_count()); the next ReadNext() continues after it.
+  StereoFrame Read(int64_t index);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lookout

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/sim/scenario.h"
+
+namespace lookout {
+
+struct SimulateOptions {
+  int64_t max_frames = -1;  // render at most this many frames; -1 = the scenario's duration
+  int threads = 0;          // render threads; 0 = all hardware threads
+};
+
+// Called after each frame with (frames done, frames total); return false to cancel.
+using SimulateProgress = std::function<bool(int64_t, int64_t)>;
+
+// Renders `scenario` into a stereo recording at `out_dir` (core/io/recording.h) with
+// calibration.yaml, scenario.yaml and truth.jsonl. Returns the number of frames written.
+// Throws lookout::Error when the directory cannot be written.
+int64_t SimulateRecording(const Scenario& scenario, const std::string& out_dir,
+                          const SimulateOptions& options = {},
+                          const SimulateProgress& progress = {});
+
+}  // namespace lookout
