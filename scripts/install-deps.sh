@@ -11,8 +11,8 @@ packages=(
   libcli11-dev libspdlog-dev libfmt-dev
   # GUI: Qt 5.15 and the VTK 9.1 built against it
   qtbase5-dev qtbase5-dev-tools libqt5opengl5-dev libvtk9-dev libvtk9-qt-dev
-  # video codecs for recordings (FFV1 in Matroska) and tools to inspect them
-  ffmpeg
+  # video codecs for recordings (FFV1 in Matroska), the libav the writer uses, tools to inspect them
+  ffmpeg libavformat-dev libavcodec-dev libavutil-dev
   # GStreamer back-end for live cameras
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-libav
   # tests and benchmarks

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+namespace lookout::cli {
+
+// Options every subcommand shares.
+struct GlobalOptions {
+  bool json = false;  // print one JSON object instead of text
+};
+
+// Prints a command's result: the JSON object with --json, else the text.
+void Emit(const GlobalOptions& global, const nlohmann::json& result, const std::string& text);
+
+// A one-line progress bar on stderr ("label [#####     ] 50/100"); silent with --json.
+class ProgressBar {
+ public:
+  ProgressBar(const GlobalOptions& global, std::string label);
+  ~ProgressBar();
+  void Update(int64_t done, int64_t total);
+
+ private:
+  bool enabled_;
+  std::string label_;
+  int last_permille_ = -1;
+};
+
+// Each subcommand adds itself to the app; its callback throws lookout::Error on failure.
+void AddSimCommand(CLI::App& app, const GlobalOptions& global);
+void AddInfoCommand(CLI::App& app, const GlobalOptions& global);
+
+}  // namespace lookout::cli

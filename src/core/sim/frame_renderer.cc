@@ -1,0 +1,146 @@
+#include "core/sim/frame_renderer.h"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+
+#include "core/geometry/earth.h"
+#include "core/geometry/horizon_geometry.h"
+
+namespace lookout {
+namespace {
+
+using nlohmann::json;
+
+json Vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+json PoseJson(const Camera& camera) {
+  const Eigen::Matrix3d r = camera.camera_from_world().transpose();
+  json rows = json::array();
+  for (int i = 0; i < 3; ++i) rows.push_back(json::array({r(i, 0), r(i, 1), r(i, 2)}));
+  return {{"rotation", rows}, {"translation_m", Vec(camera.center_world())}};
+}
+
+json HorizonJson(const Camera& camera) {
+  const HorizonLine line = ExpectedHorizon(camera);
+  json points = json::array();
+  const int w = camera.intrinsics().width_px;
+  for (int k = 0; k <= 8; ++k) {
+    const double u = (w - 1) * k / 8.0;
+    if (const std::optional<double> v = HorizonRowAt(camera, u)) points.push_back({u, *v});
+  }
+  return {{"in_view", line.in_view}, {"theta_deg", line.theta_deg}, {"v_px", line.v_px},
+          {"slope", line.slope}, {"points_px", points}};
+}
+
+json PixelJson(const Camera& camera, const Eigen::Vector3d& world) {
+  const std::optional<Eigen::Vector2d> px = camera.Project(world);
+  if (!px) return nullptr;
+  return json::array({px->x(), px->y()});
+}
+
+const char* ViewState(const VesselView& v, double hidden_m, double height_m) {
+  if (!v.in_front) return "out_of_view";
+  if (v.covered_pixels > 0) return hidden_m > 0.0 ? "partly_hull_down" : "visible";
+  return hidden_m >= height_m ? "hull_down" : "hidden";
+}
+
+}  // namespace
+
+StereoSimulator::StereoSimulator(const Scenario& scenario)
+    : scene_(scenario),
+      left_(scene_.rig().left, scenario.supersampling),
+      right_(scene_.rig().right, scenario.supersampling) {
+  for (int c = 0; c < 2; ++c) {
+    for (int k = 0; k < 3; ++k) {
+      gain_[c][k] = static_cast<float>(
+          1.0 + scenario.rig.gain_spread * HashNormal(scenario.seed, 31u + c, k, 9u));
+    }
+  }
+}
+
+SimulatedFrame StereoSimulator::Render(int frame) const {
+  const Scenario& sc = scene_.scenario();
+  const double time_s = frame / sc.fps;
+  SimulatedFrame out;
+  out.frame.index = frame;
+  json cameras = json::object();
+  std::vector<VesselPose> poses_at[2];
+  std::vector<VesselView> views[2];
+  Camera cams[2];
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const int c = static_cast<int>(side);
+    const double t = scene_.CaptureTime(side, frame);
+    for (size_t i = 0; i < scene_.vessels().size(); ++i) poses_at[c].push_back(scene_.VesselAt(i, t));
+    cams[c] = scene_.CameraAt(side, frame, t);
+    const SeaSkyShader shader(sc.environment, sc.seed, frame, c, t);
+    const ViewRenderer& renderer = side == Side::kLeft ? left_ : right_;
+    RenderedView view = renderer.Render(scene_, poses_at[c], cams[c], shader, gain_[c],
+                                        sc.environment.noise_sigma,
+                                        (uint64_t(sc.seed) << 32) ^ (uint64_t(frame) << 1) ^ c,
+                                        &scratch_[c]);
+    (side == Side::kLeft ? out.frame.left : out.frame.right) = view.image;
+    (side == Side::kLeft ? out.frame.left_time_s : out.frame.right_time_s) = t;
+    views[c] = std::move(view.vessels);
+    const Attitude att = scene_.AttitudeAt(t);
+    cameras[SideName(side)] = {{"time_s", t},
+                               {"roll_deg", att.roll_deg},
+                               {"pitch_deg", att.pitch_deg},
+                               {"world_from_camera", PoseJson(cams[c])},
+                               {"horizon", HorizonJson(cams[c])}};
+  }
+
+  const Attitude att = scene_.AttitudeAt(time_s);
+  json targets = json::array();
+  const double cam_height = scene_.rig().HeightM();
+  for (size_t i = 0; i < scene_.vessels().size(); ++i) {
+    const TargetSpec& spec = sc.targets[i];
+    const VesselModel& model = scene_.vessels()[i];
+    const VesselPose pose = scene_.VesselAt(i, time_s);
+    const double range = std::hypot(pose.position_world.x(), pose.position_world.z());
+    const double hidden = HiddenHeightM(cam_height, range);
+    json points = json::object();
+    for (const NamedPoint& p : model.reference_points) {
+      json entry = {{"world_m", Vec(pose.position_world + pose.world_from_local * p.local_m)}};
+      for (int c = 0; c < 2; ++c) {
+        // Each camera saw the vessel at its own capture time.
+        const Eigen::Vector3d world = poses_at[c][i].position_world + poses_at[c][i].world_from_local * p.local_m;
+        entry[std::string(SideName(static_cast<Side>(c))) + "_px"] = PixelJson(cams[c], world);
+      }
+      points[p.name] = entry;
+    }
+    json boxes = json::object();
+    for (int c = 0; c < 2; ++c) {
+      const VesselView& v = views[c][i];
+      json box = {{"state", ViewState(v, hidden, model.box_max.y())}};
+      if (v.covered_pixels > 0) {
+        box["box_px"] = {v.u_min, v.v_min, v.u_max, v.v_max};
+        box["pixels"] = v.covered_pixels;
+      }
+      boxes[SideName(static_cast<Side>(c))] = box;
+    }
+    targets.push_back({{"name", spec.name},
+                       {"type", VesselTypeName(spec.type)},
+                       {"length_m", spec.length_m},
+                       {"position_m", Vec(pose.position_world)},
+                       {"range_m", range},
+                       {"bearing_deg", std::fmod(RadToDeg(std::atan2(pose.position_world.x(), pose.position_world.z())) + 360.0, 360.0)},
+                       {"course_deg", pose.course_deg},
+                       {"speed_kn", pose.speed_kn},
+                       {"hidden_height_m", hidden},
+                       {"points", points},
+                       {"views", boxes}});
+  }
+  const json truth = {{"frame", frame},
+                      {"time_s", time_s},
+                      {"own_ship", {{"roll_deg", att.roll_deg},
+                                    {"pitch_deg", att.pitch_deg},
+                                    {"speed_kn", sc.own_ship.speed_kn}}},
+                      {"cameras", cameras},
+                      {"targets", targets}};
+  out.truth_json = truth.dump();
+  return out;
+}
+
+}  // namespace lookout

@@ -1,0 +1,238 @@
+#include "core/sim/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+#include <opencv2/core/utility.hpp>
+
+#include "core/geometry/earth.h"
+
+namespace lookout {
+
+ViewRenderer::ViewRenderer(const RigCamera& rig_camera, int supersampling)
+    : intrinsics_(rig_camera.intrinsics), n_(std::max(1, supersampling)) {
+  for (int i = 0; i < n_; ++i) {
+    for (int j = 0; j < n_; ++j) {
+      const float nn = static_cast<float>(n_ * n_);
+      offsets_.emplace_back((i * n_ + j + 0.5f) / nn - 0.5f, (j * n_ + i + 0.5f) / nn - 0.5f);
+    }
+  }
+  const Camera camera = rig_camera.InShip();
+  const int w = intrinsics_.width_px, h = intrinsics_.height_px;
+  table_.resize(static_cast<size_t>(w) * h * 6);
+  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
+    for (int v = rows.start; v < rows.end; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const Eigen::Vector2d c = camera.PixelToNormalized(Eigen::Vector2d(u, v));
+        const Eigen::Vector2d du =
+            camera.PixelToNormalized(Eigen::Vector2d(u + 0.5, v)) -
+            camera.PixelToNormalized(Eigen::Vector2d(u - 0.5, v));
+        const Eigen::Vector2d dv =
+            camera.PixelToNormalized(Eigen::Vector2d(u, v + 0.5)) -
+            camera.PixelToNormalized(Eigen::Vector2d(u, v - 0.5));
+        float* t = &table_[(static_cast<size_t>(v) * w + u) * 6];
+        t[0] = static_cast<float>(c.x());
+        t[1] = static_cast<float>(c.y());
+        t[2] = static_cast<float>(du.x());
+        t[3] = static_cast<float>(du.y());
+        t[4] = static_cast<float>(dv.x());
+        t[5] = static_cast<float>(dv.y());
+      }
+    }
+  });
+}
+
+Eigen::Vector3d ViewRenderer::CameraRay(int u, int v, float du, float dv) const {
+  const float* t = &table_[(static_cast<size_t>(v) * intrinsics_.width_px + u) * 6];
+  // Doubles from here: the table's floats are exact to 1e-7 of a pixel's angle, but rays
+  // that reach 20 km need double arithmetic for sub-pixel positions on the sea.
+  return Eigen::Vector3d(double(t[0]) + double(t[2]) * du + double(t[4]) * dv,
+                         double(t[1]) + double(t[3]) * du + double(t[5]) * dv, 1.0);
+}
+
+namespace {
+
+struct Placed {
+  size_t index;
+  Eigen::Matrix3d local_from_world;
+  Eigen::Vector3d eye_local;
+  cv::Rect rect;
+};
+
+// Pixel rectangle that can hold the vessel, from its box corners; empty when out of view.
+cv::Rect ScreenRect(const VesselModel& model, const VesselPose& pose, const Camera& camera) {
+  double u0 = 1e18, v0 = 1e18, u1 = -1e18, v1 = -1e18;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d local((c & 1) ? model.box_max.x() : model.box_min.x(),
+                                (c & 2) ? model.box_max.y() : model.box_min.y(),
+                                (c & 4) ? model.box_max.z() : model.box_min.z());
+    const Eigen::Vector3d world = pose.position_world + pose.world_from_local * local;
+    const std::optional<Eigen::Vector2d> px = camera.Project(world);
+    if (!px) return {};  // straddles the camera plane: never so close in these scenes
+    u0 = std::min(u0, px->x());
+    v0 = std::min(v0, px->y());
+    u1 = std::max(u1, px->x());
+    v1 = std::max(v1, px->y());
+  }
+  const Intrinsics& in = camera.intrinsics();
+  const cv::Rect image(0, 0, in.width_px, in.height_px);
+  if (u1 < -2 || v1 < -2 || u0 > in.width_px + 2 || v0 > in.height_px + 2) return {};
+  const int x0 = static_cast<int>(std::floor(u0)) - 2, y0 = static_cast<int>(std::floor(v0)) - 2;
+  const int x1 = static_cast<int>(std::ceil(u1)) + 2, y1 = static_cast<int>(std::ceil(v1)) + 2;
+  return cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1) & image;
+}
+
+struct RowStat {
+  int min_u = 1 << 30, max_u = -1, covered = 0;
+};
+
+}  // namespace
+
+RenderedView ViewRenderer::Render(const SceneModel& scene, const std::vector<VesselPose>& poses,
+                                  const Camera& camera, const SeaSkyShader& shader,
+                                  const Eigen::Vector3f& gain, double noise_sigma,
+                                  uint64_t noise_seed, RenderScratch* scratch) const {
+  const int w = intrinsics_.width_px, h = intrinsics_.height_px;
+  const Eigen::Matrix3d world_from_camera = camera.camera_from_world().transpose();
+  const Eigen::Vector3d eye = camera.center_world();
+  const double pixel_angle = 1.0 / intrinsics_.alpha_u;
+  // A ray grazes the sea where its angle to the Earth's centre equals asin(R / |eye - centre|).
+  const Eigen::Vector3d to_center = EarthCenterWorld() - eye;
+  const Eigen::Vector3d center_dir = to_center.normalized();
+  const double ratio = kEarthRadiusM / to_center.norm();
+  const double cos_tangent = std::sqrt(1.0 - ratio * ratio);
+  const double nn = static_cast<double>(offsets_.size());
+
+  scratch->radiance.create(h, w, CV_32FC3);
+  cv::Mat& radiance = scratch->radiance;
+  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
+    for (int v = rows.start; v < rows.end; ++v) {
+      auto* out = radiance.ptr<cv::Vec3f>(v);
+      for (int u = 0; u < w; ++u) {
+        const Eigen::Vector3d dir = (world_from_camera * CameraRay(u, v, 0, 0)).normalized();
+        Eigen::Vector3f rgb;
+        if (std::abs(dir.dot(center_dir) - cos_tangent) < 2.5 * pixel_angle) {
+          rgb.setZero();
+          for (const Eigen::Vector2f& o : offsets_) {
+            const Eigen::Vector3d d = (world_from_camera * CameraRay(u, v, o.x(), o.y())).normalized();
+            rgb += shader.Shade(eye, d, pixel_angle);
+          }
+          rgb /= static_cast<float>(nn);
+        } else {
+          rgb = shader.Shade(eye, dir, pixel_angle);
+        }
+        out[u] = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
+      }
+    }
+  });
+
+  RenderedView view;
+  view.vessels.resize(poses.size());
+  std::vector<Placed> placed;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const cv::Rect rect = ScreenRect(scene.vessels()[i], poses[i], camera);
+    if (rect.empty()) continue;
+    view.vessels[i].in_front = true;
+    const Eigen::Matrix3d local_from_world = poses[i].world_from_local.transpose();
+    placed.push_back({i, local_from_world, local_from_world * (eye - poses[i].position_world), rect});
+  }
+  std::vector<RowStat> stats(static_cast<size_t>(h) * poses.size());
+  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
+    std::vector<const Placed*> here;
+    std::vector<int> samples_on(poses.size());
+    for (int v = rows.start; v < rows.end; ++v) {
+      auto* out = radiance.ptr<cv::Vec3f>(v);
+      for (int u = 0; u < w; ++u) {
+        here.clear();
+        for (const Placed& p : placed) {
+          if (p.rect.contains(cv::Point(u, v))) here.push_back(&p);
+        }
+        if (here.empty()) continue;
+        Eigen::Vector3f on_vessels = Eigen::Vector3f::Zero();
+        int covered = 0;
+        std::fill(samples_on.begin(), samples_on.end(), 0);
+        for (const Eigen::Vector2f& o : offsets_) {
+          const Eigen::Vector3d d = (world_from_camera * CameraRay(u, v, o.x(), o.y())).normalized();
+          double nearest = IntersectSea(eye, d).value_or(1e12);
+          const Placed* hit_by = nullptr;
+          RayHit hit;
+          for (const Placed* p : here) {
+            const std::optional<RayHit> h_local =
+                IntersectVessel(scene.vessels()[p->index], p->eye_local, p->local_from_world * d);
+            if (h_local && h_local->t < nearest) {
+              nearest = h_local->t;
+              hit = *h_local;
+              hit_by = p;
+            }
+          }
+          if (!hit_by) continue;
+          const VesselModel& model = scene.vessels()[hit_by->index];
+          const Eigen::Vector3d normal_world = hit_by->local_from_world.transpose() * hit.normal_local;
+          on_vessels += shader.Haze(shader.ShadeSurface(model.parts[hit.part].albedo, normal_world), nearest);
+          ++covered;
+          ++samples_on[hit_by->index];
+        }
+        if (covered == 0) continue;
+        const float bg_share = static_cast<float>((nn - covered) / nn);
+        const cv::Vec3f bg = out[u];
+        const Eigen::Vector3f mixed = on_vessels / static_cast<float>(nn) +
+                                      Eigen::Vector3f(bg[0], bg[1], bg[2]) * bg_share;
+        out[u] = cv::Vec3f(mixed.x(), mixed.y(), mixed.z());
+        for (const Placed* p : here) {
+          if (samples_on[p->index] == 0) continue;
+          RowStat& s = stats[static_cast<size_t>(v) * poses.size() + p->index];
+          s.min_u = std::min(s.min_u, u);
+          s.max_u = std::max(s.max_u, u);
+          ++s.covered;
+        }
+      }
+    }
+  });
+  for (size_t i = 0; i < poses.size(); ++i) {
+    VesselView& vv = view.vessels[i];
+    int min_v = -1, max_v = -1, min_u = 1 << 30, max_u = -1;
+    for (int v = 0; v < h; ++v) {
+      const RowStat& s = stats[static_cast<size_t>(v) * poses.size() + i];
+      if (s.covered == 0) continue;
+      vv.covered_pixels += s.covered;
+      if (min_v < 0) min_v = v;
+      max_v = v;
+      min_u = std::min(min_u, s.min_u);
+      max_u = std::max(max_u, s.max_u);
+    }
+    if (vv.covered_pixels > 0) {
+      vv.u_min = min_u - 0.5;
+      vv.u_max = max_u + 0.5;
+      vv.v_min = min_v - 0.5;
+      vv.v_max = max_v + 0.5;
+    }
+  }
+
+  // Sensor: per-channel gain, noise, 8-bit BGR.
+  cv::Mat& noise = scratch->noise;
+  noise.create(h, w, CV_32FC3);
+  noise.setTo(cv::Scalar::all(0));
+  if (noise_sigma > 0.0) {
+    cv::RNG rng(noise_seed);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, noise_sigma);
+  }
+  view.image.create(h, w, CV_8UC3);
+  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
+    for (int v = rows.start; v < rows.end; ++v) {
+      const auto* in = radiance.ptr<cv::Vec3f>(v);
+      const auto* nz = noise.ptr<cv::Vec3f>(v);
+      auto* out = view.image.ptr<cv::Vec3b>(v);
+      for (int u = 0; u < w; ++u) {
+        for (int c = 0; c < 3; ++c) {
+          // Radiance is RGB; the image is BGR.
+          const float value = 255.0f * gain[2 - c] * in[u][2 - c] + nz[u][c];
+          out[u][c] = cv::saturate_cast<uchar>(value);
+        }
+      }
+    }
+  });
+  return view;
+}
+
+}  // namespace lookout

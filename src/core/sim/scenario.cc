@@ -1,0 +1,202 @@
+#include "core/sim/scenario.h"
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "core/util/check.h"
+#include "core/util/yaml_fields.h"
+
+namespace lookout {
+namespace {
+
+struct TypeInfo {
+  VesselType type;
+  const char* name;
+};
+constexpr TypeInfo kTypes[] = {
+    {VesselType::kCargo, "cargo"},       {VesselType::kTanker, "tanker"},
+    {VesselType::kFerry, "ferry"},       {VesselType::kFishing, "fishing"},
+    {VesselType::kSpeedboat, "speedboat"}, {VesselType::kBuoy, "buoy"},
+    {VesselType::kPier, "pier"},
+};
+
+VesselType ParseType(const YamlFields& f) {
+  const std::string name = f.String("type", "cargo");
+  std::string known;
+  for (const TypeInfo& t : kTypes) {
+    if (name == t.name) return t.type;
+    known += std::string(known.empty() ? "" : ", ") + t.name;
+  }
+  f.Fail("type", "unknown vessel type '" + name + "' (known: " + known + ")");
+}
+
+void ReadColor(const YamlFields& f, const char* key, double* rgb) {
+  if (!f.Has(key)) return;
+  const std::vector<double> c = f.Doubles(key, 3);
+  for (int i = 0; i < 3; ++i) {
+    if (c[i] < 0.0 || c[i] > 1.0) f.Fail(key, "colour components must be in [0, 1]");
+    rgb[i] = c[i];
+  }
+}
+
+SinusoidSpec ReadSinusoid(const YamlFields& f, SinusoidSpec s) {
+  f.RejectUnknown({"amplitude_deg", "period_s", "phase_deg"});
+  s.amplitude_deg = f.DoubleIn("amplitude_deg", s.amplitude_deg, 0.0, 45.0);
+  s.period_s = f.DoubleIn("period_s", s.period_s, 0.5, 120.0);
+  s.phase_deg = f.DoubleIn("phase_deg", s.phase_deg, -360.0, 360.0);
+  return s;
+}
+
+void DefaultColors(TargetSpec* t, size_t index) {
+  static const double kHulls[][3] = {{0.35, 0.08, 0.07}, {0.08, 0.1, 0.12}, {0.1, 0.16, 0.32},
+                                     {0.85, 0.85, 0.82}, {0.2, 0.3, 0.2}};
+  const double* hull = kHulls[index % 5];
+  if (t->type == VesselType::kFerry || t->type == VesselType::kSpeedboat) hull = kHulls[3];
+  if (t->type == VesselType::kBuoy) {
+    static const double kRed[3] = {0.8, 0.1, 0.08};
+    hull = kRed;
+  }
+  if (t->type == VesselType::kPier) {
+    static const double kConcrete[3] = {0.55, 0.53, 0.5};
+    hull = kConcrete;
+  }
+  for (int i = 0; i < 3; ++i) t->hull_color[i] = hull[i];
+}
+
+TargetSpec ReadTarget(const YamlFields& f, size_t index) {
+  f.RejectUnknown({"name", "type", "length_m", "beam_m", "height_m", "start", "course_deg",
+                   "speed_kn", "turn_rate_deg_s", "hull_color", "superstructure_color"});
+  TargetSpec t;
+  t.name = f.String("name", "target" + std::to_string(index + 1));
+  t.type = ParseType(f);
+  const bool small = t.type == VesselType::kBuoy || t.type == VesselType::kSpeedboat;
+  t.length_m = f.DoubleIn("length_m", small ? 3.0 : 100.0, 1.0, 400.0);
+  t.beam_m = f.DoubleIn("beam_m", 0.0, 0.0, 80.0);
+  t.height_m = f.DoubleIn("height_m", 0.0, 0.0, 80.0);
+  const YamlFields start = f.Map("start");
+  start.RejectUnknown({"x_m", "z_m"});
+  t.start_x_m = start.Double("x_m");
+  t.start_z_m = start.Double("z_m");
+  if (std::hypot(t.start_x_m, t.start_z_m) > 60000.0) start.Fail("", "must lie within 60 km");
+  t.course_deg = f.DoubleIn("course_deg", 0.0, -360.0, 360.0);
+  t.speed_kn = f.DoubleIn("speed_kn", 0.0, 0.0, 60.0);
+  t.turn_rate_deg_s = f.DoubleIn("turn_rate_deg_s", 0.0, -10.0, 10.0);
+  if (t.fixed() && (t.speed_kn != 0.0 || t.turn_rate_deg_s != 0.0)) {
+    f.Fail("speed_kn", std::string("a ") + VesselTypeName(t.type) + " is fixed: leave speed 0");
+  }
+  DefaultColors(&t, index);
+  ReadColor(f, "hull_color", t.hull_color);
+  ReadColor(f, "superstructure_color", t.super_color);
+  return t;
+}
+
+}  // namespace
+
+const char* VesselTypeName(VesselType type) {
+  for (const TypeInfo& t : kTypes) {
+    if (t.type == type) return t.name;
+  }
+  return "cargo";
+}
+
+int Scenario::FrameCount() const { return std::max(1, static_cast<int>(std::lround(duration_s * fps))); }
+
+Scenario ParseScenario(const std::string& yaml_text, const std::string& file_label) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(file_label + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
+                ": " + e.msg);
+  }
+  if (!root.IsMap()) throw Error(file_label + ": a scenario must be a map of key: value");
+  const YamlFields top(root, file_label, "");
+  top.RejectUnknown({"duration_s", "fps", "seed", "supersampling", "rig", "own_ship",
+                     "environment", "targets"});
+  Scenario s;
+  s.source_file = file_label;
+  s.yaml_text = yaml_text;
+  s.duration_s = top.DoubleIn("duration_s", s.duration_s, 0.1, 3600.0);
+  s.fps = top.DoubleIn("fps", s.fps, 0.5, 120.0);
+  s.seed = static_cast<unsigned>(top.Int("seed", 1, 0, 1 << 30));
+  s.supersampling = top.Int("supersampling", s.supersampling, 4, 16);
+
+  const YamlFields rig = top.MapOrEmpty("rig");
+  rig.RejectUnknown({"baseline_m", "height_m", "tilt_deg", "camera", "misalignment_deg",
+                     "vibration_deg", "timestamp_jitter_ms", "gain_spread"});
+  SimRigSpec& r = s.rig;
+  r.baseline_m = rig.DoubleIn("baseline_m", r.baseline_m, 0.1, 200.0);
+  r.height_m = rig.DoubleIn("height_m", r.height_m, 0.5, 200.0);
+  r.tilt_deg = rig.DoubleIn("tilt_deg", r.tilt_deg, -30.0, 30.0);
+  r.misalignment_deg = rig.DoubleIn("misalignment_deg", r.misalignment_deg, 0.0, 5.0);
+  r.vibration_deg = rig.DoubleIn("vibration_deg", r.vibration_deg, 0.0, 2.0);
+  r.timestamp_jitter_ms = rig.DoubleIn("timestamp_jitter_ms", r.timestamp_jitter_ms, 0.0, 500.0);
+  r.gain_spread = rig.DoubleIn("gain_spread", r.gain_spread, 0.0, 0.3);
+  const YamlFields cam = rig.MapOrEmpty("camera");
+  cam.RejectUnknown({"width_px", "height_px", "hfov_deg", "k1", "k2", "p1", "p2", "k3"});
+  r.camera.width_px = cam.Int("width_px", r.camera.width_px, 16, 8192);
+  r.camera.height_px = cam.Int("height_px", r.camera.height_px, 16, 8192);
+  r.camera.hfov_deg = cam.DoubleIn("hfov_deg", r.camera.hfov_deg, 1.0, 120.0);
+  Distortion& d = r.camera.distortion;
+  d.k1 = cam.DoubleIn("k1", 0.0, -1.0, 1.0);
+  d.k2 = cam.DoubleIn("k2", 0.0, -1.0, 1.0);
+  d.p1 = cam.DoubleIn("p1", 0.0, -0.1, 0.1);
+  d.p2 = cam.DoubleIn("p2", 0.0, -0.1, 0.1);
+  d.k3 = cam.DoubleIn("k3", 0.0, -1.0, 1.0);
+  d.model = d.IsNone() ? DistortionModel::kNone : DistortionModel::kOpenCV;
+
+  const YamlFields own = top.MapOrEmpty("own_ship");
+  own.RejectUnknown({"speed_kn", "roll", "pitch"});
+  s.own_ship.speed_kn = own.DoubleIn("speed_kn", s.own_ship.speed_kn, 0.0, 50.0);
+  s.own_ship.roll = ReadSinusoid(own.MapOrEmpty("roll"), s.own_ship.roll);
+  s.own_ship.pitch = ReadSinusoid(own.MapOrEmpty("pitch"), s.own_ship.pitch);
+
+  const YamlFields env = top.MapOrEmpty("environment");
+  env.RejectUnknown({"sun", "sea_state", "glitter", "haze_visibility_km", "clouds", "noise_sigma"});
+  EnvironmentSpec& e = s.environment;
+  const YamlFields sun = env.MapOrEmpty("sun");
+  sun.RejectUnknown({"elevation_deg", "azimuth_deg"});
+  e.sun_elevation_deg = sun.DoubleIn("elevation_deg", e.sun_elevation_deg, -10.0, 90.0);
+  e.sun_azimuth_deg = sun.DoubleIn("azimuth_deg", e.sun_azimuth_deg, -360.0, 360.0);
+  e.sea_state = env.Int("sea_state", e.sea_state, 0, 9);
+  e.glitter = env.DoubleIn("glitter", e.glitter, 0.0, 1.0);
+  e.haze_visibility_km = env.DoubleIn("haze_visibility_km", e.haze_visibility_km, 0.2, 1000.0);
+  e.clouds = env.DoubleIn("clouds", e.clouds, 0.0, 1.0);
+  e.noise_sigma = env.DoubleIn("noise_sigma", e.noise_sigma, 0.0, 50.0);
+
+  const std::vector<YamlFields> targets = top.List("targets");
+  for (size_t i = 0; i < targets.size(); ++i) s.targets.push_back(ReadTarget(targets[i], i));
+  return s;
+}
+
+Scenario LoadScenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": scenario file not found or not readable");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseScenario(text.str(), path);
+}
+
+StereoRig ScenarioRig(const Scenario& s) {
+  const SimRigSpec& r = s.rig;
+  StereoRig rig = MakeStandardRig(
+      r.baseline_m, r.height_m,
+      Intrinsics::FromHfov(r.camera.width_px, r.camera.height_px, r.camera.hfov_deg));
+  rig.name = "simulated " + std::to_string(r.baseline_m) + " m rig";
+  std::mt19937 rng(s.seed * 7919u + 17u);
+  std::normal_distribution<double> misalign(0.0, r.misalignment_deg);
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    RigCamera& cam = rig.camera(side);
+    cam.distortion = r.camera.distortion;
+    // A camera pitched down by tilt_deg has φx = -tilt_deg (Eq. 7-2 in the Y-down frame).
+    cam.phi_deg = Eigen::Vector3d(-r.tilt_deg, 0.0, 0.0);
+    if (r.misalignment_deg > 0.0) {
+      cam.phi_deg += Eigen::Vector3d(misalign(rng), misalign(rng), misalign(rng));
+    }
+  }
+  return rig;
+}
+
+}  // namespace lookout

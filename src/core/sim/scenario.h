@@ -1,0 +1,97 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/geometry/camera.h"
+#include "core/geometry/rig.h"
+
+namespace lookout {
+
+// A simulated encounter, as read from a scenario YAML file (resources/scenarios/*.yaml).
+// World frame of ch. 7: Z ahead along own heading, X to starboard, Y up; courses and bearings
+// clockwise from own heading. Every field has a default; unknown keys are rejected.
+
+struct SimCameraSpec {
+  int width_px = 720;
+  int height_px = 480;
+  double hfov_deg = 43.0;
+  Distortion distortion;  // the lens, both cameras (OpenCV model by default when k1/k2 given)
+};
+
+struct SimRigSpec {
+  double baseline_m = 8.14;   // the dissertation's rig
+  double height_m = 20.0;     // cameras above the sea
+  double tilt_deg = 0.0;      // both cameras pitched down by this much (bow-up positive: -)
+  SimCameraSpec camera;
+  double misalignment_deg = 0.0;  // s.d. of each camera's fixed φx, φy, φz (drawn from seed)
+  double vibration_deg = 0.0;     // s.d. of each camera's per-frame rotation jitter
+  double timestamp_jitter_ms = 0.0;  // s.d. of each camera's capture time jitter
+  double gain_spread = 0.03;      // s.d. of each camera's per-channel gain (colour mismatch)
+};
+
+struct SinusoidSpec {
+  double amplitude_deg = 0.0;
+  double period_s = 8.0;
+  double phase_deg = 0.0;
+};
+
+struct OwnShipSpec {
+  double speed_kn = 12.0;
+  SinusoidSpec roll{0.0, 8.0, 0.0};
+  SinusoidSpec pitch{0.0, 12.0, 0.0};
+};
+
+struct EnvironmentSpec {
+  double sun_elevation_deg = 30.0;
+  double sun_azimuth_deg = 20.0;  // relative to own heading, clockwise
+  int sea_state = 3;              // Douglas sea state 0-9: wave slope spread and swell
+  double glitter = 0.5;           // 0 none .. 1 strong sun glitter
+  double haze_visibility_km = 15.0;  // meteorological visibility (Koschmieder)
+  double clouds = 0.3;            // cloud cover 0..1
+  double noise_sigma = 1.5;       // sensor noise, grey levels (s.d.)
+};
+
+enum class VesselType { kCargo, kTanker, kFerry, kFishing, kSpeedboat, kBuoy, kPier };
+const char* VesselTypeName(VesselType type);
+
+struct TargetSpec {
+  std::string name;
+  VesselType type = VesselType::kCargo;
+  double length_m = 100.0;
+  double beam_m = 0.0;      // 0: from the type's proportions
+  double height_m = 0.0;    // 0: from the type's proportions (top of the superstructure)
+  double start_x_m = 0.0;   // position at t = 0, world frame
+  double start_z_m = 1000.0;
+  double course_deg = 0.0;  // over ground, relative to own heading, clockwise
+  double speed_kn = 0.0;    // over ground; buoys and piers are fixed (speed 0)
+  double turn_rate_deg_s = 0.0;  // positive turns to starboard
+  double hull_color[3] = {0.25, 0.22, 0.2};  // RGB 0..1; defaults depend on the type
+  double super_color[3] = {0.9, 0.9, 0.88};
+  bool fixed() const { return type == VesselType::kBuoy || type == VesselType::kPier; }
+};
+
+struct Scenario {
+  std::string source_file;  // the YAML it came from, for messages
+  std::string yaml_text;    // the file's text, copied into recordings
+  double duration_s = 20.0;
+  double fps = 10.0;
+  unsigned seed = 1;
+  int supersampling = 4;    // samples per pixel side on edges (4 -> 16 samples)
+  SimRigSpec rig;
+  OwnShipSpec own_ship;
+  EnvironmentSpec environment;
+  std::vector<TargetSpec> targets;
+
+  int FrameCount() const;
+};
+
+// Throws lookout::Error naming the file and the key ("demo.yaml: targets[1].speed_kn: ...").
+Scenario LoadScenario(const std::string& path);
+Scenario ParseScenario(const std::string& yaml_text, const std::string& file_label);
+
+// The rig the scenario describes, with each camera's fixed misalignment drawn from the seed.
+// This is the exact calibration written into the recording.
+StereoRig ScenarioRig(const Scenario& scenario);
+
+}  // namespace lookout
