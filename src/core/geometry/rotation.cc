@@ -46,10 +46,10 @@ Eigen::Matrix3d CameraFromShip(const Eigen::Vector3d& phi_deg) {
 Eigen::Vector3d PhiFromCameraFromShip(const Eigen::Matrix3d& camera_from_ship) {
   // R = Rx Ry Rz with the printed (transposed) elementary matrices: R(0,2) = -sin(y)... solve.
   const Eigen::Matrix3d r = camera_from_ship * kYFlip;
-  // Rx(x) Ry(y) Rz(z): r(0,2) = sin y, r(1,2) = -sin x cos y, r(2,2) = cos x cos y,
+  // Rx(x) Ry(y) Rz(z): r(0,2) = sin y, r(1,2) = sin x cos y, r(2,2) = cos x cos y,
   // r(0,0) = cos y cos z, r(0,1) = cos y sin z.
   const double y = std::asin(std::clamp(r(0, 2), -1.0, 1.0));
-  const double x = std::atan2(-r(1, 2), r(2, 2));
+  const double x = std::atan2(r(1, 2), r(2, 2));
   const double z = std::atan2(r(0, 1), r(0, 0));
   return Eigen::Vector3d(RadToDeg(x), RadToDeg(y), RadToDeg(z));
 }

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <opencv2/videoio.hpp>
 
@@ -63,10 +64,10 @@ class RecordingWriter {
   const std::string& dir() const { return dir_; }
 
  private:
+  struct Impl;  // the two video encoders and the open text files
   std::string dir_;
   RecordingInfo info_;
-  cv::VideoWriter left_, right_;
-  std::ofstream frames_csv_, truth_;
+  std::unique_ptr<Impl> impl_;
   int64_t frames_written_ = 0;
   bool closed_ = false;
 };
@@ -91,11 +92,17 @@ class RecordingReader {
   bool HasTruth() const;
   // True when frames.csv was missing or cut and had to be rebuilt.
   bool IndexWasRebuilt() const;
+  // What was repaired or worked around when opening (rebuilt index, a dropped unpaired last
+  // frame, a video that was not closed properly); empty for a cleanly closed recording.
+  const std::vector<std::string>& warnings() const;
 
   // Next frame in sequence; false at the end. Throws lookout::Error when a frame fails to decode.
   bool ReadNext(StereoFrame* frame);
   // Frame `index` exactly (0 <= index < frame_count()); the next ReadNext() continues after it.
   StereoFrame Read(int64_t index);
+  // Makes the next ReadNext() return frame `index` (0 <= index <= frame_count(); frame_count()
+  // means the end). Cheap: the videos are positioned on the next read.
+  void Seek(int64_t index);
 
  private:
   struct Impl;

@@ -154,7 +154,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file_lab
   s.own_ship.pitch = ReadSinusoid(own.MapOrEmpty("pitch"), s.own_ship.pitch);
 
   const YamlFields env = top.MapOrEmpty("environment");
-  env.RejectUnknown({"sun", "sea_state", "glitter", "haze_visibility_km", "clouds", "noise_sigma"});
+  env.RejectUnknown({"sun", "sea_state", "glitter", "haze_visibility_km", "clouds", "noise_sigma",
+                     "sea_reflection"});
   EnvironmentSpec& e = s.environment;
   const YamlFields sun = env.MapOrEmpty("sun");
   sun.RejectUnknown({"elevation_deg", "azimuth_deg"});
@@ -165,6 +166,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file_lab
   e.haze_visibility_km = env.DoubleIn("haze_visibility_km", e.haze_visibility_km, 0.2, 1000.0);
   e.clouds = env.DoubleIn("clouds", e.clouds, 0.0, 1.0);
   e.noise_sigma = env.DoubleIn("noise_sigma", e.noise_sigma, 0.0, 50.0);
+  e.sea_reflection = env.DoubleIn("sea_reflection", e.sea_reflection, 0.0, 1.0);
 
   const std::vector<YamlFields> targets = top.List("targets");
   for (size_t i = 0; i < targets.size(); ++i) s.targets.push_back(ReadTarget(targets[i], i));

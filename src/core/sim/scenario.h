@@ -50,6 +50,7 @@ struct EnvironmentSpec {
   double haze_visibility_km = 15.0;  // meteorological visibility (Koschmieder)
   double clouds = 0.3;            // cloud cover 0..1
   double noise_sigma = 1.5;       // sensor noise, grey levels (s.d.)
+  double sea_reflection = 1.0;    // share of the Fresnel sky reflection (0: a matte sea)
 };
 
 enum class VesselType { kCargo, kTanker, kFerry, kFishing, kSpeedboat, kBuoy, kPier };

@@ -76,7 +76,8 @@ SeaSkyShader::SeaSkyShader(const EnvironmentSpec& env, unsigned seed, int frame,
 
 Eigen::Vector3f SeaSkyShader::Sky(const Eigen::Vector3d& dir, bool direct) const {
   const double elevation = std::asin(std::clamp(dir.y(), -1.0, 1.0));
-  const float k = static_cast<float>(std::sqrt(std::clamp(elevation / 1.2, 0.0, 1.0)));
+  // Smooth at the horizon (no kink for the horizon detector to lock onto).
+  const float k = static_cast<float>(1.0 - std::exp(-std::max(0.0, elevation) / 0.3));
   Eigen::Vector3f sky = horizon_color_ * (1.0f - k) + zenith_color_ * k;
   // Glow around the sun, negligible beyond 1.5 rad.
   const double cos_sun = dir.dot(sun_dir_);
@@ -141,7 +142,7 @@ Eigen::Vector3f SeaSkyShader::Sea(const Eigen::Vector3d& eye, const Eigen::Vecto
   Eigen::Vector3d normal = (up - Eigen::Vector3d(sx, 0.0, sz)).normalized();
   const double cos_view = std::clamp(-dir.dot(normal), 1e-4, 1.0);
   const double m = 1.0 - cos_view, m2 = m * m;
-  const double fresnel = 0.02 + 0.98 * m2 * m2 * m;  // Schlick
+  const double fresnel = env_.sea_reflection * (0.02 + 0.98 * m2 * m2 * m);  // Schlick
   Eigen::Vector3d reflected = dir + 2.0 * cos_view * normal;
   if (reflected.y() < 0.0) reflected.y() = 0.0;
   Eigen::Vector3f sea = water_color_ * static_cast<float>(1.0 - fresnel) +
