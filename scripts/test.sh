@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Builds Lookout and runs every test. Used by README's test command and by .ci/run.
+#   1. lookout_core and its tests alone, with the GUI off so Qt is never even searched for:
+#      the proof that the core layer is Qt-free (GUIDE §1);
+#   2. the whole tree (CLI, GUI, benchmarks) and all tests, GUI tests in a real X window.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+jobs="${LOOKOUT_JOBS:-2}"
+# Share compiled objects between the two build trees (ccache, when installed).
+export CCACHE_NOHASHDIR=1 CCACHE_BASEDIR="$PWD"
+generator=()
+command -v ninja >/dev/null && generator=(-G Ninja)
+
+cmake -S . -B build-core "${generator[@]}" -DLOOKOUT_BUILD_GUI=OFF -DLOOKOUT_BUILD_BENCH=OFF
+cmake --build build-core -j"$jobs"
+ctest --test-dir build-core --output-on-failure -j"$jobs"
+
+cmake -S . -B build "${generator[@]}" -DLOOKOUT_BUILD_GUI=ON -DLOOKOUT_BUILD_BENCH=ON
+cmake --build build -j"$jobs"
+if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
+  xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir build --output-on-failure -j"$jobs"
+else
+  ctest --test-dir build --output-on-failure -j"$jobs"
+fi
