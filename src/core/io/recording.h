@@ -38,8 +38,9 @@ inline constexpr const char* kTruth = "truth.jsonl";
 inline constexpr const char* kScenario = "scenario.yaml";
 }  // namespace recording_files
 
-// Streams a recording to disk frame by frame. Everything written before a kill or power loss
-// stays readable: videos are streamable Matroska and frames.csv is flushed per frame.
+// Streams a recording to disk frame by frame. Everything written before a kill stays readable:
+// each Write() flushes the frame to both videos (one Matroska cluster per frame), then its line
+// to frames.csv. Nothing is fsync'ed, so a power loss can lose what the OS had not yet written.
 class RecordingWriter {
  public:
   // Creates `dir` (and parents) and writes recording.yaml and calibration.yaml at once.
@@ -77,7 +78,8 @@ class RecordingWriter {
 class RecordingReader {
  public:
   // Throws lookout::Error naming the file: missing directory or video, unreadable video,
-  // malformed recording.yaml, left and right frame counts that differ.
+  // malformed recording.yaml, left and right frame counts that differ by more than one (one
+  // unpaired last frame is a killed writer's: dropped, with a warning).
   explicit RecordingReader(const std::string& dir);
   ~RecordingReader();
   RecordingReader(const RecordingReader&) = delete;
@@ -96,7 +98,8 @@ class RecordingReader {
   // frame, a video that was not closed properly); empty for a cleanly closed recording.
   const std::vector<std::string>& warnings() const;
 
-  // Next frame in sequence; false at the end. Throws lookout::Error when a frame fails to decode.
+  // Next frame in sequence; false at the end. Throws lookout::Error naming the video and the
+  // frame when a frame fails to decode or is missing from the video.
   bool ReadNext(StereoFrame* frame);
   // Frame `index` exactly (0 <= index < frame_count()); the next ReadNext() continues after it.
   StereoFrame Read(int64_t index);

@@ -58,6 +58,14 @@ SeaSkyShader::SeaSkyShader(const EnvironmentSpec& env, unsigned seed, int frame,
   const double wind = kWindForSeaState[std::clamp(env.sea_state, 0, 9)];
   slope_variance_ = 0.003 + 0.00512 * wind;
   swell_slope_ = 0.012 * env.sea_state;
+  constexpr double kWavelength[3] = {70.0, 43.0, 23.0};
+  constexpr double kDirection[3] = {0.3, 1.1, -0.6};
+  for (int i = 0; i < 3; ++i) {
+    const double k = 2.0 * M_PI / kWavelength[i];
+    const double omega = std::sqrt(9.81 * k);  // deep-water dispersion
+    swell_[i] = {kWavelength[i], k, std::sin(kDirection[i]), std::cos(kDirection[i]),
+                 -omega * time_s + i * 1.7};
+  }
   extinction_per_m_ = 3.912 / (env.haze_visibility_km * 1000.0);
   // Haze whitens the horizon; a low sun warms it.
   const float haze = static_cast<float>(std::clamp(8.0 / env.haze_visibility_km, 0.0, 1.0));
@@ -75,14 +83,16 @@ SeaSkyShader::SeaSkyShader(const EnvironmentSpec& env, unsigned seed, int frame,
 }
 
 Eigen::Vector3f SeaSkyShader::Sky(const Eigen::Vector3d& dir, bool direct) const {
-  const double elevation = std::asin(std::clamp(dir.y(), -1.0, 1.0));
-  // Smooth at the horizon (no kink for the horizon detector to lock onto).
+  // sin(elevation) stands for the elevation: close enough for a gradient, and smooth at the
+  // horizon (no kink for the horizon detector to lock onto).
+  const double elevation = dir.y();
   const float k = static_cast<float>(1.0 - std::exp(-std::max(0.0, elevation) / 0.3));
   Eigen::Vector3f sky = horizon_color_ * (1.0f - k) + zenith_color_ * k;
   // Glow around the sun, negligible beyond 1.5 rad.
   const double cos_sun = dir.dot(sun_dir_);
   if (cos_sun > 0.07) {
-    const double angle = std::acos(std::min(cos_sun, 1.0));
+    // acos by its small-angle form: exact at the sun, 10 % long at 90 deg, where the glow is faint.
+    const double angle = std::sqrt(2.0 * (1.0 - std::min(cos_sun, 1.0)));
     sky += sun_color_ * static_cast<float>(0.25 * std::exp(-angle / 0.25) + 0.6 * std::exp(-angle / 0.03));
     if (direct && angle < kSunRadiusRad) sky += sun_color_ * 20.0f;
   }
@@ -124,17 +134,14 @@ Eigen::Vector3f SeaSkyShader::Sea(const Eigen::Vector3d& eye, const Eigen::Vecto
   // Swell: three long-crested trains; their slope tilts the normal (no height change).
   double sx = 0.0, sz = 0.0;
   if (swell_slope_ > 0.0) {
-    constexpr double kWavelength[3] = {70.0, 43.0, 23.0};
-    constexpr double kDirection[3] = {0.3, 1.1, -0.6};
     for (int i = 0; i < 3; ++i) {
-      const double k = 2.0 * M_PI / kWavelength[i];
-      const double c = std::sqrt(9.81 / k);  // deep-water phase speed
-      const double dx = std::sin(kDirection[i]), dz = std::cos(kDirection[i]);
-      const double phase = k * (dx * point.x() + dz * point.z()) - k * c * time_s_ + i * 1.7;
+      const SwellTrain& w = swell_[i];
+      const double phase = w.k * (w.dx * point.x() + w.dz * point.z()) + w.phase0;
       // Filter trains shorter than two pixels' footprint: they would only alias.
-      const double ratio = footprint_m / (0.5 * kWavelength[i]);
+      const double ratio = footprint_m / (0.5 * w.wavelength_m);
       const double keep = ratio < 0.03 ? 1.0 : std::exp(-ratio * ratio);
       const double a = swell_slope_ * keep / (i + 1.0);
+      const double dx = w.dx, dz = w.dz;
       sx += a * dx * std::cos(phase);
       sz += a * dz * std::cos(phase);
     }

@@ -39,6 +39,10 @@ class SeaSkyShader {
   Eigen::Vector3d sun_dir_;
   double slope_variance_;   // Cox-Munk mean-square slope
   double swell_slope_;      // amplitude of the swell slopes
+  struct SwellTrain {
+    double wavelength_m, k, dx, dz, phase0;  // phase = k (dx x + dz z) + phase0
+  };
+  SwellTrain swell_[3];
   double extinction_per_m_; // Koschmieder: 3.912 / visibility
   Eigen::Vector3f horizon_color_, zenith_color_, sun_color_, water_color_;
 };

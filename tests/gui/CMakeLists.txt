@@ -1,0 +1,25 @@
+# GUI tests: QTest in a real window on a real X server (GUIDE §7). With xvfb-run installed
+# each test starts its own virtual screen, so it runs the same on a desktop, over ssh and in CI;
+# QT_QPA_PLATFORM=offscreen is not used (it gives black VTK grabs, GUIDE §4).
+find_program(LOOKOUT_XVFB_RUN xvfb-run)
+
+# lookout_add_gui_test(NAME name SRCS ... LINK ...)
+function(lookout_add_gui_test)
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;LINK" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SRCS})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LINK} Qt5::Test)
+  set_target_properties(${ARG_NAME} PROPERTIES AUTOMOC ON)
+  lookout_target_defaults(${ARG_NAME})
+  if(LOOKOUT_XVFB_RUN)
+    set(launcher ${LOOKOUT_XVFB_RUN} -a -s "-screen 0 1600x1000x24")
+  else()
+    set(launcher)  # needs $DISPLAY
+  endif()
+  add_test(NAME ${ARG_NAME} COMMAND ${launcher} $<TARGET_FILE:${ARG_NAME}>)
+  set_tests_properties(${ARG_NAME} PROPERTIES
+    ENVIRONMENT "LOOKOUT_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output"
+    TIMEOUT 300 LABELS gui)
+endfunction()
+
+lookout_add_gui_test(NAME gui_player_window_test SRCS player_window_test.cc LINK lookout::gui)
+lookout_add_gui_test(NAME gui_demo_recording_test SRCS demo_recording_test.cc LINK lookout::gui)
