@@ -1,4 +1,5 @@
 add_subdirectory(core)
+add_subdirectory(cli)
 if(LOOKOUT_BUILD_GUI)
   add_subdirectory(gui)
 endif()

@@ -104,13 +104,7 @@ void WriteCamera(YAML::Emitter& out, const RigCamera& cam) {
 }  // namespace
 
 StereoRig ParseRig(const std::string& yaml_text, const std::string& file_label) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(file_label + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
-                ": " + e.msg);
-  }
+  const YAML::Node root = ParseYamlText(yaml_text, file_label);
   const YamlFields top(root, file_label, "");
   top.RejectUnknown({"format_version", "name", "cameras", "hull_points"});
   const int version = top.Int("format_version", -1, -1, 1000);

@@ -104,13 +104,7 @@ const char* VesselTypeName(VesselType type) {
 int Scenario::FrameCount() const { return std::max(1, static_cast<int>(std::lround(duration_s * fps))); }
 
 Scenario ParseScenario(const std::string& yaml_text, const std::string& file_label) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(file_label + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
-                ": " + e.msg);
-  }
+  const YAML::Node root = ParseYamlText(yaml_text, file_label);
   if (!root.IsMap()) throw Error(file_label + ": a scenario must be a map of key: value");
   const YamlFields top(root, file_label, "");
   top.RejectUnknown({"duration_s", "fps", "seed", "supersampling", "rig", "own_ship",

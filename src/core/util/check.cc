@@ -4,14 +4,11 @@ namespace lookout::internal {
 
 void ThrowCheckFailure(const char* file, int line, const char* condition,
                        const std::string& message) {
+  // A message written for the user stands alone; a bare check is a programming error, and
+  // then where it failed is what a developer needs.
+  if (!message.empty()) throw Error(message);
   std::ostringstream out;
-  if (!message.empty()) {
-    out << message;
-  } else {
-    out << "check failed: " << condition;
-  }
-  // Where in the code is useful to developers, not to the officer: keep it last.
-  out << " [" << file << ":" << line << "]";
+  out << "internal check failed: " << condition << " at " << file << ":" << line;
   throw Error(out.str());
 }
 

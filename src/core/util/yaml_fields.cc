@@ -119,6 +119,15 @@ std::vector<YamlFields> YamlFields::List(const char* key) const {
   return items;
 }
 
+YAML::Node ParseYamlText(const std::string& text, const std::string& file_label) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(file_label + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
+                ": " + e.msg);
+  }
+}
+
 YAML::Node LoadYamlFile(const std::string& path) {
   if (!std::filesystem::exists(path)) throw Error(path + ": file not found");
   try {

@@ -41,6 +41,9 @@ class YamlFields {
   std::string path_;
 };
 
+// Parses YAML text; throws lookout::Error naming `file_label` and the line on a syntax error.
+YAML::Node ParseYamlText(const std::string& text, const std::string& file_label);
+
 // Loads a YAML file; throws lookout::Error naming the file on a missing file or a syntax error.
 YAML::Node LoadYamlFile(const std::string& path);
 
