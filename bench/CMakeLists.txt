@@ -6,3 +6,4 @@ function(lookout_add_bench name)
 endfunction()
 
 lookout_add_bench(sim_bench)
+lookout_add_bench(preprocess_bench)

@@ -31,5 +31,6 @@ class ProgressBar {
 // Each subcommand adds itself to the app; its callback throws lookout::Error on failure.
 void AddSimCommand(CLI::App& app, const GlobalOptions& global);
 void AddInfoCommand(CLI::App& app, const GlobalOptions& global);
+void AddRigErrorCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace lookout::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.add_flag("--json", global.json, "Print one JSON object instead of text");
   lookout::cli::AddSimCommand(app, global);
   lookout::cli::AddInfoCommand(app, global);
+  lookout::cli::AddRigErrorCommand(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,8 @@
 // The `lookout` command line as a user runs it: real process, real files, exit codes.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +22,11 @@ struct CliRun {
 };
 
 CliRun Lookout(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / "lookout_cli_test_stderr.txt";
+  // Per process and call: ctest runs these tests in parallel processes.
+  static int calls = 0;
+  const fs::path err_file = fs::temp_directory_path() /
+                            ("lookout_cli_test_stderr_" + std::to_string(getpid()) + "_" +
+                             std::to_string(++calls) + ".txt");
   const std::string command = std::string(LOOKOUT_CLI) + " " + args + " 2>" + err_file.string();
   CliRun run;
   FILE* pipe = popen(command.c_str(), "r");
@@ -33,6 +39,7 @@ CliRun Lookout(const std::string& args) {
   std::stringstream text;
   text << in.rdbuf();
   run.err = text.str();
+  fs::remove(err_file);
   return run;
 }
 
@@ -95,6 +102,59 @@ TEST(Cli, MissingRecordingNamesThePath) {
 
 TEST(Cli, UnknownSubcommandFails) {
   EXPECT_NE(Lookout("frobnicate").exit_code, 0);
+}
+
+// The dissertation's rig (ch. 4.2, 4.4): 8.14 m, 43°, 720 px, δ = 0.1 px. Hand-computed from
+// Eq. (4-8) ε = 2 · 0.1 / 720 · tan 21.5° = 1.094195766e-4 and Eq. (4-7) on the axis,
+// ΔZ = εZ² / (L_B - εZ):
+//   1000 m: 109.4195766 / (8.14 - 0.1094195766) = 13.62536 m, 1.362536 %
+//   2000 m: 437.6783063 / (8.14 - 0.2188391531) = 55.25431 m, 2.762716 %
+//   1 % at 0.01 · 8.14 / (ε · 1.01) = 736.560 m; 5 % at 0.05 · 8.14 / (ε · 1.05) = 3542.50 m.
+constexpr const char* kDissertationRig =
+    "rig-error --baseline-m 8.14 --hfov-deg 43 --width-px 720 --match-error-px 0.1";
+
+TEST(Cli, RigErrorJsonForTheDissertationsRig) {
+  const CliRun run = Lookout(std::string(kDissertationRig) + " --range-m 1000 2000 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json result = nlohmann::json::parse(run.out);
+  EXPECT_DOUBLE_EQ(result["baseline_m"].get<double>(), 8.14);
+  EXPECT_DOUBLE_EQ(result["hfov_deg"].get<double>(), 43.0);
+  EXPECT_EQ(result["width_px"], 720);
+  EXPECT_DOUBLE_EQ(result["match_error_px"].get<double>(), 0.1);
+  ASSERT_EQ(result["ranges"].size(), 2u);
+  EXPECT_DOUBLE_EQ(result["ranges"][0]["range_m"].get<double>(), 1000.0);
+  EXPECT_NEAR(result["ranges"][0]["error_m"].get<double>(), 13.62536, 1e-5);
+  EXPECT_NEAR(result["ranges"][0]["error_percent"].get<double>(), 1.362536, 1e-6);
+  EXPECT_DOUBLE_EQ(result["ranges"][1]["range_m"].get<double>(), 2000.0);
+  EXPECT_NEAR(result["ranges"][1]["error_m"].get<double>(), 55.25431, 1e-5);
+  EXPECT_NEAR(result["ranges"][1]["error_percent"].get<double>(), 2.762716, 1e-6);
+  EXPECT_NEAR(result["range_at_1_percent_m"].get<double>(), 736.560, 1e-3);
+  EXPECT_NEAR(result["range_at_5_percent_m"].get<double>(), 3542.50, 1e-2);
+}
+
+TEST(Cli, RigErrorTextUsesTheDefaultRanges) {
+  const CliRun run = Lookout(kDissertationRig);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* expected : {"1852", "3704", "5000", "+13.625", "+55.254", "736.6 m", "3542.5 m"}) {
+    EXPECT_NE(run.out.find(expected), std::string::npos) << expected << " in\n" << run.out;
+  }
+  const CliRun json = Lookout(std::string(kDissertationRig) + " --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  EXPECT_EQ(nlohmann::json::parse(json.out)["ranges"].size(), 8u);
+}
+
+TEST(Cli, RigErrorBadValuesNameTheOption) {
+  const CliRun run =
+      Lookout("rig-error --baseline-m -8.14 --hfov-deg 43 --width-px 720 --match-error-px 0.1");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find("--baseline-m"), std::string::npos) << run.err;
+  const CliRun zero =
+      Lookout("rig-error --baseline-m 8.14 --hfov-deg 43 --width-px 720 --match-error-px 0");
+  EXPECT_NE(zero.exit_code, 0);
+  EXPECT_NE(zero.err.find("--match-error-px"), std::string::npos) << zero.err;
+  const CliRun range = Lookout(std::string(kDissertationRig) + " --range-m 1000 -5");
+  EXPECT_NE(range.exit_code, 0);
+  EXPECT_NE(range.err.find("--range-m"), std::string::npos) << range.err;
 }
 
 }  // namespace

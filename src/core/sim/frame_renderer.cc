@@ -77,7 +77,7 @@ SimulatedFrame StereoSimulator::Render(int frame) const {
     const SeaSkyShader shader(sc.environment, sc.seed, frame, c, t);
     const ViewRenderer& renderer = side == Side::kLeft ? left_ : right_;
     RenderedView view = renderer.Render(scene_, poses_at[c], cams[c], shader, gain_[c],
-                                        sc.environment.noise_sigma,
+                                        sc.rig.camera.blur_px, sc.environment.noise_sigma,
                                         (uint64_t(sc.seed) << 32) ^ (uint64_t(frame) << 1) ^ c,
                                         &scratch_[c]);
     (side == Side::kLeft ? out.frame.left : out.frame.right) = view.image;

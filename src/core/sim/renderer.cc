@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/geometry/earth.h"
 
@@ -91,8 +92,9 @@ struct RowStat {
 
 RenderedView ViewRenderer::Render(const SceneModel& scene, const std::vector<VesselPose>& poses,
                                   const Camera& camera, const SeaSkyShader& shader,
-                                  const Eigen::Vector3f& gain, double noise_sigma,
-                                  uint64_t noise_seed, RenderScratch* scratch) const {
+                                  const Eigen::Vector3f& gain, double blur_px,
+                                  double noise_sigma, uint64_t noise_seed,
+                                  RenderScratch* scratch) const {
   const int w = intrinsics_.width_px, h = intrinsics_.height_px;
   const Eigen::Matrix3d world_from_camera = camera.camera_from_world().transpose();
   const Eigen::Vector3d eye = camera.center_world();
@@ -209,6 +211,8 @@ RenderedView ViewRenderer::Render(const SceneModel& scene, const std::vector<Ves
     }
   }
 
+  // Optics: a Gaussian spread, so that edges are as smooth as a real lens makes them.
+  if (blur_px > 0.0) cv::GaussianBlur(radiance, radiance, cv::Size(0, 0), blur_px);
   // Sensor: per-channel gain, noise, 8-bit BGR.
   cv::Mat& noise = scratch->noise;
   noise.create(h, w, CV_32FC3);

@@ -39,11 +39,12 @@ class ViewRenderer {
   ViewRenderer(const RigCamera& camera, int supersampling);
 
   // `camera` is the calibrated camera placed in the world at capture time; `gain` the
-  // per-channel sensor gain (RGB); noise is drawn from `noise_seed`.
+  // per-channel sensor gain (RGB); `blur_px` the lens spread; noise is drawn from `noise_seed`.
   // `scratch` holds working images between calls (saves page faults on every frame).
   RenderedView Render(const SceneModel& scene, const std::vector<VesselPose>& poses,
                       const Camera& camera, const SeaSkyShader& shader,
-                      const Eigen::Vector3f& gain, double noise_sigma, uint64_t noise_seed,
+                      const Eigen::Vector3f& gain, double blur_px, double noise_sigma,
+                      uint64_t noise_seed,
                       RenderScratch* scratch) const;
 
  private:

@@ -129,10 +129,11 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file_lab
   r.timestamp_jitter_ms = rig.DoubleIn("timestamp_jitter_ms", r.timestamp_jitter_ms, 0.0, 500.0);
   r.gain_spread = rig.DoubleIn("gain_spread", r.gain_spread, 0.0, 0.3);
   const YamlFields cam = rig.MapOrEmpty("camera");
-  cam.RejectUnknown({"width_px", "height_px", "hfov_deg", "k1", "k2", "p1", "p2", "k3"});
+  cam.RejectUnknown({"width_px", "height_px", "hfov_deg", "blur_px", "k1", "k2", "p1", "p2", "k3"});
   r.camera.width_px = cam.Int("width_px", r.camera.width_px, 16, 8192);
   r.camera.height_px = cam.Int("height_px", r.camera.height_px, 16, 8192);
   r.camera.hfov_deg = cam.DoubleIn("hfov_deg", r.camera.hfov_deg, 1.0, 120.0);
+  r.camera.blur_px = cam.DoubleIn("blur_px", r.camera.blur_px, 0.0, 5.0);
   Distortion& d = r.camera.distortion;
   d.k1 = cam.DoubleIn("k1", 0.0, -1.0, 1.0);
   d.k2 = cam.DoubleIn("k2", 0.0, -1.0, 1.0);

@@ -16,6 +16,7 @@ struct SimCameraSpec {
   int width_px = 720;
   int height_px = 480;
   double hfov_deg = 43.0;
+  double blur_px = 0.7;   // lens and sensor spread: s.d. of a Gaussian, pixels (0: none)
   Distortion distortion;  // the lens, both cameras (OpenCV model by default when k1/k2 given)
 };
 

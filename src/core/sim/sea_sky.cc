@@ -168,7 +168,9 @@ Eigen::Vector3f SeaSkyShader::Sea(const Eigen::Vector3d& eye, const Eigen::Vecto
     // Sparkle: the pixel sees glints of single facets, a Poisson count with that mean
     // brightness; cells are fixed on the sea, drawn anew per frame and per camera (at these
     // ranges the baseline spans more than the sun's disc, so the views glint independently).
-    constexpr double kGlint = 1.4;
+    // A facet mirroring the sun outshines the sky many times: glints saturate the sensor even
+    // after the lens has spread them over a few pixels.
+    constexpr double kGlint = 4.0;
     if (expected < 1e-6) return Haze(sea, distance_m);
     // Cells come in power-of-two sizes near the pixel footprint so that they stay fixed on the
     // sea while a pixel looks at about one of them.

@@ -62,14 +62,15 @@ TEST(StereoSimulator, VerticalEdgeAtItsSubPixelPosition) {
         const double f = (v - pb.y()) / (pt.y() - pb.y());
         const double u_true = pb.x() + f * (pt.x() - pb.x());
         const int u = static_cast<int>(std::lround(u_true));
-        // Background 3 px outside, face 3 px inside; the edge pixel's mix gives the coverage.
-        const float outside = gray.at<float>(v, u + 3 * sign), inside = gray.at<float>(v, u - 3 * sign);
-        double covered = 0.0;  // face share of the three pixels around the edge
-        for (int k = u - 1; k <= u + 1; ++k) {
+        // Background 5 px outside, face 5 px inside. The lens blur spreads the edge but keeps
+        // its integral: the face's share of the seven pixels around it places the edge.
+        const float outside = gray.at<float>(v, u + 5 * sign), inside = gray.at<float>(v, u - 5 * sign);
+        double covered = 0.0;
+        for (int k = u - 3; k <= u + 3; ++k) {
           covered += (gray.at<float>(v, k) - outside) / (inside - outside);
         }
-        // The face fills the three pixels from the edge inwards.
-        const double u_measured = sign < 0 ? (u + 1.5) - covered : (u - 1.5) + covered;
+        // The face fills the seven pixels from the edge inwards.
+        const double u_measured = sign < 0 ? (u + 3.5) - covered : (u - 3.5) + covered;
         const double err = std::abs(u_measured - u_true);
         worst = std::max(worst, err);
         EXPECT_LT(err, 0.05) << "z " << z << " side " << sign << " row " << v << " true " << u_true

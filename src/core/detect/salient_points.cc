@@ -1,0 +1,79 @@
+#include "core/detect/salient_points.h"
+
+#include <cmath>
+
+#include "core/util/check.h"
+
+namespace lookout {
+
+void SalientOptions::Check() const {
+  LOOKOUT_CHECK(window_px >= 3 && window_px <= 101 && window_px % 2 == 1)
+      << "salient.window_px must be odd and in [3, 101], got " << window_px;
+  LOOKOUT_CHECK(min_area > 0.0 && std::isfinite(min_area))
+      << "salient.min_area must be positive, got " << min_area;
+  LOOKOUT_CHECK(row_step >= 1 && row_step <= 64) << "salient.row_step must be in [1, 64], got " << row_step;
+}
+
+namespace {
+
+// One scan line: difference to the centred moving average (window shrinks at the ends).
+void DifferenceToAverage(const uchar* row, int width, int half, std::vector<float>* diff) {
+  diff->resize(width);
+  int sum = 0, lo = 0, hi = -1;  // running sum over [lo, hi]
+  for (int u = 0; u < width; ++u) {
+    const int want_lo = std::max(0, u - half), want_hi = std::min(width - 1, u + half);
+    while (hi < want_hi) sum += row[++hi];
+    while (lo < want_lo) sum -= row[lo++];
+    (*diff)[u] = row[u] - static_cast<float>(sum) / static_cast<float>(hi - lo + 1);
+  }
+}
+
+}  // namespace
+
+std::vector<SalientPoint> DetectSalientPoints(const cv::Mat& channel, const SalientOptions& options,
+                                              const cv::Range& rows) {
+  options.Check();
+  LOOKOUT_CHECK(channel.type() == CV_8UC1) << "salient points need an 8-bit single-channel image";
+  std::vector<SalientPoint> points;
+  std::vector<float> diff;
+  // Runs of one sign of (intensity - average): start column, end column, area.
+  struct Run {
+    int start, end;
+    float area;
+  };
+  std::vector<Run> runs;
+  const int first = std::max(0, rows.start), last = std::min(channel.rows, rows.end);
+  for (int v = first; v < last; v += options.row_step) {
+    DifferenceToAverage(channel.ptr<uchar>(v), channel.cols, options.window_px / 2, &diff);
+    runs.clear();
+    int start = 0;
+    float area = std::abs(diff[0]);
+    for (int u = 1; u < channel.cols; ++u) {
+      if ((diff[u] > 0.0f) != (diff[u - 1] > 0.0f)) {
+        runs.push_back({start, u - 1, area});
+        start = u;
+        area = 0.0f;
+      }
+      area += std::abs(diff[u]);
+    }
+    runs.push_back({start, channel.cols - 1, area});
+    // A crossing between two runs is salient when both areas reach the threshold.
+    for (size_t i = 0; i + 1 < runs.size(); ++i) {
+      const Run& before = runs[i];
+      const Run& after = runs[i + 1];
+      if (before.area < options.min_area || after.area < options.min_area) continue;
+      const int u = before.end;
+      const float d0 = diff[u], d1 = diff[u + 1];
+      SalientPoint p;
+      p.u = static_cast<float>(u) + d0 / (d0 - d1);  // zero of the linear interpolation
+      p.v = v;
+      p.polarity = d1 > d0 ? +1 : -1;
+      p.area_before = before.area;
+      p.area_after = after.area;
+      points.push_back(p);
+    }
+  }
+  return points;
+}
+
+}  // namespace lookout

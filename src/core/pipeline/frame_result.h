@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/detect/salient_points.h"
+#include "core/geometry/rotation.h"
+#include "core/stereo/ssd_matcher.h"
+
+namespace lookout {
+
+// A verified point measured in 3D.
+struct MeasuredPoint {
+  StereoMatch match;                  // in rectified image coordinates
+  Eigen::Vector2d left_px;            // the same point in the original left image
+  Eigen::Vector3d world_m;            // world frame (ch. 7): X starboard, Y up, Z ahead
+  double range_m = 0.0;               // horizontal distance from own ship
+  double height_m = 0.0;              // above the sea surface
+  double bearing_deg = 0.0;           // clockwise from ahead, [0, 360)
+};
+
+// Wall-clock time of each stage of one frame, in milliseconds.
+struct StageTimes {
+  double rectify_ms = 0.0;
+  double preprocess_ms = 0.0;  // channel, smoothing, colour adjustment
+  double detect_ms = 0.0;
+  double match_ms = 0.0;
+  double triangulate_ms = 0.0;
+  double total_ms = 0.0;
+};
+
+// Everything one frame produced, so that displays draw and never recompute (GUIDE §2).
+struct FrameResult {
+  int64_t frame_index = -1;
+  double time_s = 0.0;
+  Attitude attitude;                   // own-ship attitude used for the world frame
+  int band_top_px = 0, band_bottom_px = 0;  // rectified rows searched
+  std::vector<SalientPoint> salient;   // rectified left image coordinates
+  MatchStats match_stats;
+  int sea_surface_points = 0;          // verified, but lying on the sea: dropped
+  std::vector<MeasuredPoint> points;
+  StageTimes times;
+};
+
+}  // namespace lookout

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "core/detect/salient_points.h"
+#include "core/geometry/rig.h"
+#include "core/image/preprocess.h"
+#include "core/image/rectification.h"
+#include "core/io/stereo_frame.h"
+#include "core/pipeline/frame_result.h"
+#include "core/stereo/ssd_matcher.h"
+
+namespace lookout {
+
+// Which images the SSD search compares (ch. 8.3). Detection always runs on the smoothed left.
+enum class MatchStrategy {
+  kRawToRaw,            // non-filtered left to non-filtered right (the dissertation's choice)
+  kFilteredToRaw,       // filtered left to non-filtered right
+  kFilteredToFiltered,  // filtered left to filtered right
+};
+
+struct MeasurementOptions {
+  DetectionChannel channel = DetectionChannel::kRed;  // ch. 3.2
+  SmoothingOptions smoothing;                         // ch. 5, before detection
+  MatchStrategy strategy = MatchStrategy::kRawToRaw;
+  bool adjust_colors = true;                          // Eq. (3-1) on the right image
+  int band_top_px = 0;                                // rectified rows searched: [top, bottom)
+  int band_bottom_px = -1;                            // -1: to the bottom of the image
+  SalientOptions salient;
+  MatchOptions match;
+  // Points lower than this above the sea are dropped as sea clutter: swell and wave texture
+  // match truly between the views but are not targets. Targets rise above it (at 2 km a
+  // 0.07 px disparity error is ~0.4 m of height on a 20 m high rig).
+  double min_height_m = 1.5;
+  // Throws lookout::Error naming the bad field.
+  void Check() const;
+};
+
+// The measurement chain of ch. 3, 4, 5 and 8 for one rig: rectification, colour adjustment,
+// channel and smoothing, salient points, SSD matching with reverse check and sub-pixel
+// refinement, triangulation (Eq. 3-5) into the world frame. Holds the rectification maps and
+// working images; one instance per worker thread.
+class StereoMeasurement {
+ public:
+  explicit StereoMeasurement(const StereoRig& rig);
+
+  const StereoRectification& rectification() const { return rectification_; }
+
+  FrameResult ProcessFrame(const StereoFrame& frame, const Attitude& attitude,
+                           const MeasurementOptions& options);
+
+ private:
+  StereoRectification rectification_;
+  cv::Mat left_rect_, right_rect_;  // working images, reused from frame to frame
+};
+
+}  // namespace lookout

@@ -1,0 +1,242 @@
+#include "core/stereo/ssd_matcher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/util/check.h"
+
+namespace lookout {
+
+void MatchOptions::Check() const {
+  LOOKOUT_CHECK(window_px >= 3 && window_px <= 31 && window_px % 2 == 1)
+      << "match.window_px must be odd and in [3, 31], got " << window_px;
+  LOOKOUT_CHECK(min_range_m > 0.0 && min_range_m < max_range_m)
+      << "match.min_range_m must be positive and below match.max_range_m, got " << min_range_m
+      << " and " << max_range_m;
+  LOOKOUT_CHECK(std::isfinite(max_range_m)) << "match.max_range_m must be finite";
+  LOOKOUT_CHECK(reverse_tolerance_px >= 0.0 && reverse_tolerance_px <= 5.0)
+      << "match.reverse_tolerance_px must be in [0, 5], got " << reverse_tolerance_px;
+  LOOKOUT_CHECK(ambiguity_ratio > 0.0 && ambiguity_ratio <= 1.0)
+      << "match.ambiguity_ratio must be in (0, 1], got " << ambiguity_ratio;
+  LOOKOUT_CHECK(min_curvature >= 0.0 && std::isfinite(min_curvature))
+      << "match.min_curvature must be >= 0, got " << min_curvature;
+  LOOKOUT_CHECK(max_relative_ssd > 0.0 && max_relative_ssd <= 4.0)
+      << "match.max_relative_ssd must be in (0, 4], got " << max_relative_ssd;
+  LOOKOUT_CHECK(max_saturated_share >= 0.0 && max_saturated_share <= 1.0)
+      << "match.max_saturated_share must be in [0, 1], got " << max_saturated_share;
+}
+
+cv::Range DisparityRange(const MatchOptions& options, double focal_px, double baseline_m) {
+  const double d_far = focal_px * baseline_m / options.max_range_m;
+  const double d_near = focal_px * baseline_m / options.min_range_m;
+  // One pixel of slack on each side so the parabola has neighbours at the limits.
+  return cv::Range(static_cast<int>(std::floor(d_far)) - 1, static_cast<int>(std::ceil(d_near)) + 2);
+}
+
+double ParabolaVertex(double r_minus, double r_zero, double r_plus) {
+  const double denom = 2.0 * r_minus - 4.0 * r_zero + 2.0 * r_plus;
+  if (denom <= 0.0) return 0.0;
+  return (r_minus - r_plus) / denom;  // Eq. (4-10)
+}
+
+namespace {
+
+// Eq. (3-2): SSD over B, G, R between the window at (ua, v) in a and at (ub, v) in b.
+float Ssd(const cv::Mat& a, int ua, const cv::Mat& b, int ub, int v, int half) {
+  int sum = 0;
+  const int n = 3 * (2 * half + 1);
+  for (int dv = -half; dv <= half; ++dv) {
+    const uchar* pa = a.ptr<uchar>(v + dv) + 3 * (ua - half);
+    const uchar* pb = b.ptr<uchar>(v + dv) + 3 * (ub - half);
+    for (int k = 0; k < n; ++k) {
+      const int d = int(pa[k]) - int(pb[k]);
+      sum += d * d;
+    }
+  }
+  return static_cast<float>(sum);
+}
+
+// Sum of squared deviations from the mean, per channel, over the window at (u, v).
+float WindowEnergy(const cv::Mat& image, int u, int v, int half) {
+  double sum[3] = {0, 0, 0}, sq[3] = {0, 0, 0};
+  const int n = 2 * half + 1;
+  for (int dv = -half; dv <= half; ++dv) {
+    const uchar* p = image.ptr<uchar>(v + dv) + 3 * (u - half);
+    for (int k = 0; k < n; ++k) {
+      for (int c = 0; c < 3; ++c) {
+        sum[c] += p[3 * k + c];
+        sq[c] += double(p[3 * k + c]) * p[3 * k + c];
+      }
+    }
+  }
+  const double count = double(n) * n;
+  return static_cast<float>(sq[0] + sq[1] + sq[2] - (sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]) / count);
+}
+
+// Share of the window's pixels with a channel at or above 250.
+float SaturatedShare(const cv::Mat& image, int u, int v, int half) {
+  int clipped = 0;
+  const int n = 2 * half + 1;
+  for (int dv = -half; dv <= half; ++dv) {
+    const uchar* p = image.ptr<uchar>(v + dv) + 3 * (u - half);
+    for (int k = 0; k < n; ++k) {
+      clipped += (p[3 * k] >= 250 || p[3 * k + 1] >= 250 || p[3 * k + 2] >= 250) ? 1 : 0;
+    }
+  }
+  return static_cast<float>(clipped) / static_cast<float>(n * n);
+}
+
+struct Curve {
+  std::vector<float> cost;  // cost[i] for disparity range.start + i
+  int best = -1;            // index of the minimum
+};
+
+// SSD along the scan line: template at (u, v) in `ref`, candidates at u + sign * d in `other`.
+void ScanLine(const cv::Mat& ref, const cv::Mat& other, int u, int v, int sign,
+              const cv::Range& range, int half, Curve* curve) {
+  curve->cost.resize(range.size());
+  curve->best = 0;
+  for (int i = 0; i < range.size(); ++i) {
+    curve->cost[i] = Ssd(ref, u, other, u + sign * (range.start + i), v, half);
+    if (curve->cost[i] < curve->cost[curve->best]) curve->best = i;
+  }
+}
+
+// Best minimum at least two steps away from the global one that is a local minimum.
+float SecondMinimum(const Curve& c) {
+  float second = std::numeric_limits<float>::infinity();
+  const int n = static_cast<int>(c.cost.size());
+  for (int i = 0; i < n; ++i) {
+    if (std::abs(i - c.best) < 2) continue;
+    const bool local = (i == 0 || c.cost[i] <= c.cost[i - 1]) && (i == n - 1 || c.cost[i] <= c.cost[i + 1]);
+    if (local) second = std::min(second, c.cost[i]);
+  }
+  return second;
+}
+
+// One channel of a BGR row at a fractional column, by Keys' cubic convolution (a = -0.5).
+inline float Sample(const uchar* row, float x, int channel) {
+  const int x0 = static_cast<int>(std::floor(x));
+  const float t = x - static_cast<float>(x0);
+  const float t2 = t * t, t3 = t2 * t;
+  const float w0 = -0.5f * t3 + t2 - 0.5f * t;
+  const float w1 = 1.5f * t3 - 2.5f * t2 + 1.0f;
+  const float w2 = -1.5f * t3 + 2.0f * t2 + 0.5f * t;
+  const float w3 = 0.5f * t3 - 0.5f * t2;
+  const uchar* p = row + 3 * (x0 - 1) + channel;
+  return w0 * p[0] + w1 * p[3] + w2 * p[6] + w3 * p[9];
+}
+
+// Gauss-Newton on s for sum (L(x - s/2) - R(x - d + s/2))^2. Shifting both windows half-way
+// gives both the same interpolation blur (the idea of Shimizu and Okutomi's bias cancellation).
+double RefineShift(const cv::Mat& left, const cv::Mat& right, int u, int v, int d, int half,
+                   double s) {
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    double jtj = 0.0, jte = 0.0;
+    const float h = static_cast<float>(0.5 * s);
+    for (int dv = -half; dv <= half; ++dv) {
+      const uchar* pl = left.ptr<uchar>(v + dv);
+      const uchar* pr = right.ptr<uchar>(v + dv);
+      for (int du = -half; du <= half; ++du) {
+        const float xl = static_cast<float>(u + du) - h;
+        const float xr = static_cast<float>(u + du - d) + h;
+        for (int c = 0; c < 3; ++c) {
+          const float gl = 0.5f * (Sample(pl, xl + 1.0f, c) - Sample(pl, xl - 1.0f, c));
+          const float gr = 0.5f * (Sample(pr, xr + 1.0f, c) - Sample(pr, xr - 1.0f, c));
+          const float e = Sample(pl, xl, c) - Sample(pr, xr, c);
+          const float j = -0.5f * (gl + gr);  // de/ds
+          jtj += double(j) * j;
+          jte += double(j) * e;
+        }
+      }
+    }
+    if (jtj <= 1e-9) break;
+    const double step = std::clamp(-jte / jtj, -0.5, 0.5);
+    s = std::clamp(s + step, -1.0, 1.0);
+    if (std::abs(step) < 1e-4) break;
+  }
+  return s;
+}
+
+}  // namespace
+
+MatchResult MatchSalientPoints(const cv::Mat& left, const cv::Mat& right,
+                               const std::vector<SalientPoint>& points, const MatchOptions& options,
+                               double focal_px, double baseline_m) {
+  options.Check();
+  LOOKOUT_CHECK(left.type() == CV_8UC3 && right.type() == CV_8UC3 && left.size() == right.size())
+      << "matching needs two 8-bit BGR images of one size";
+  const cv::Range range = DisparityRange(options, focal_px, baseline_m);
+  const int half = options.window_px / 2;
+  const double window_pixels = 3.0 * options.window_px * options.window_px;
+  MatchResult result;
+  MatchStats& stats = result.stats;
+  Curve forward, reverse;
+  for (const SalientPoint& p : points) {
+    ++stats.candidates;
+    const int u = static_cast<int>(std::lround(p.u)), v = p.v;
+    // The window and all its right candidates, with 4 px for interpolation, stay inside.
+    if (v - half < 0 || v + half >= left.rows || u - half < 0 || u + half >= left.cols ||
+        u - range.end - half - 4 < 0 || u - range.start + half + 4 >= right.cols) {
+      ++stats.near_border;
+      continue;
+    }
+    if (SaturatedShare(left, u, v, half) > options.max_saturated_share) {
+      ++stats.saturated;
+      continue;
+    }
+    ScanLine(left, right, u, v, -1, range, half, &forward);
+    const int best = forward.best;
+    const int n = static_cast<int>(forward.cost.size());
+    const auto [lowest, highest] = std::minmax_element(forward.cost.begin(), forward.cost.end());
+    if (*highest - *lowest < options.min_curvature * window_pixels) {
+      ++stats.flat;  // nothing along the line stands out
+      continue;
+    }
+    if (best == 0 || best == n - 1) {
+      ++stats.at_range_limit;
+      continue;
+    }
+    // Eq. (4-9)'s R(s) looks at right column u - d + s: s = -1 is disparity d + 1.
+    const float r0 = forward.cost[best], rm = forward.cost[best + 1], rp = forward.cost[best - 1];
+    if (rm + rp - 2.0f * r0 < options.min_curvature * window_pixels) {
+      ++stats.flat;
+      continue;
+    }
+    if (r0 > options.max_relative_ssd * WindowEnergy(left, u, v, half)) {
+      ++stats.dissimilar;
+      continue;
+    }
+    // A second minimum nearly as deep: repeated texture. The floor of one grey level squared
+    // per pixel keeps two perfect (zero) minima ambiguous too.
+    const double floor = window_pixels;
+    if (r0 + floor > options.ambiguity_ratio * (SecondMinimum(forward) + floor)) {
+      ++stats.ambiguous;
+      continue;
+    }
+    const int d = range.start + best;
+    // Fig. 3-7: the right window searched back along the left scan line must land on u.
+    const int u_right = u - d;
+    if (u_right + range.end + half + 4 >= left.cols) {
+      ++stats.near_border;
+      continue;
+    }
+    ScanLine(right, left, u_right, v, +1, range, half, &reverse);
+    if (std::abs(reverse.best - best) > options.reverse_tolerance_px) {
+      ++stats.reverse_failed;
+      continue;
+    }
+    // The minimum of R(s) at s* puts the match at right column u - d + s*: disparity d - s*.
+    double s = 0.0;
+    if (options.subpixel != SubpixelMethod::kNone) s = ParabolaVertex(rm, r0, rp);  // Eq. (4-10)
+    if (options.subpixel == SubpixelMethod::kParabolaGradient) {
+      s = RefineShift(left, right, u, v, d, half, s);
+    }
+    result.matches.push_back({u, v, static_cast<float>(d - s), p.polarity, r0});
+    ++stats.accepted;
+  }
+  return result;
+}
+
+}  // namespace lookout

@@ -1,0 +1,111 @@
+// The measurement chain on simulator frames, scored point by point against ground truth: each
+// verified point's left pixel is traced back into the simulated scene to find what it really
+// saw, and its disparity compared with that surface point's.
+#include "core/pipeline/measurement.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "core/geometry/error_model.h"
+#include "core/sim/frame_renderer.h"
+#include "core/sim/truth_probe.h"
+#include "core/util/check.h"
+
+namespace lookout {
+namespace {
+
+Scenario TwoShips(double glitter) {
+  Scenario s = ParseScenario(
+      "duration_s: 1\nfps: 10\nseed: 11\n"
+      "rig: {baseline_m: 8.14, height_m: 20, camera: {width_px: 720, height_px: 480, hfov_deg: 43}}\n"
+      "own_ship: {speed_kn: 10}\n"
+      "environment: {sun: {elevation_deg: 35, azimuth_deg: 140}, sea_state: 3, clouds: 0.2}\n"
+      "targets:\n"
+      "  - {name: near, type: ferry, length_m: 110, start: {x_m: -120, z_m: 1000}, course_deg: 80, speed_kn: 12}\n"
+      "  - {name: far, type: cargo, length_m: 190, start: {x_m: 180, z_m: 2000}, course_deg: 260, speed_kn: 14}\n",
+      "two_ships.yaml");
+  s.environment.glitter = glitter;
+  if (glitter > 0.5) {  // the sun low ahead: its glitter path runs through the view
+    s.environment.sun_azimuth_deg = 5.0;
+    s.environment.sun_elevation_deg = 15.0;
+    s.environment.sea_state = 4;
+  }
+  return s;
+}
+
+struct Score {
+  int on_target = 0, off_target = 0;
+  double disparity_sq[2] = {0, 0}, range_sq_percent[2] = {0, 0};
+  int n[2] = {0, 0};
+};
+
+Score Measure(const Scenario& scenario, int frames) {
+  const StereoSimulator sim(scenario);
+  StereoMeasurement measurement(sim.scene().rig());
+  const StereoRectification& rect = measurement.rectification();
+  Score score;
+  for (int f = 0; f < frames; ++f) {
+    const SimulatedFrame frame = sim.Render(f);
+    const double t = frame.frame.left_time_s;
+    const FrameResult result = measurement.ProcessFrame(frame.frame, sim.scene().AttitudeAt(t), MeasurementOptions{});
+    const Camera left = sim.scene().CameraAt(Side::kLeft, f, t);
+    for (const MeasuredPoint& p : result.points) {
+      // On a target when a vessel lies within the SSD window around the point.
+      const std::optional<ProbeHit> hit = ProbeVessel(sim.scene(), left, t, p.left_px, 3.0);
+      if (!hit) {
+        ++score.off_target;
+        continue;
+      }
+      ++score.on_target;
+      // The true point in the rectified frame gives the true disparity f B / Z.
+      const Eigen::Vector3d ship = WorldFromShip(sim.scene().AttitudeAt(t)).transpose() * hit->world_m;
+      const Eigen::Vector3d in_rect = rect.ship_from_rect().transpose() * (ship - rect.center_ship_m());
+      const double true_disparity = rect.focal_px() * rect.baseline_m() / in_rect.z();
+      const double true_range = std::hypot(hit->world_m.x(), hit->world_m.z());
+      const int k = hit->vessel;
+      score.disparity_sq[k] += std::pow(p.match.disparity_px - true_disparity, 2);
+      score.range_sq_percent[k] += std::pow(100.0 * (p.range_m - true_range) / true_range, 2);
+      ++score.n[k];
+    }
+  }
+  return score;
+}
+
+TEST(StereoMeasurement, DisparityAndRangeErrorOnSimulatedShips) {
+  const Score score = Measure(TwoShips(0.0), 3);
+  const StereoErrorModel model{8.14, 43.0, 720, 0.1};
+  const double ranges[2] = {1000.0, 2000.0};
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_GE(score.n[k], 10) << "too few points on target " << k;
+    const double disparity_rms = std::sqrt(score.disparity_sq[k] / score.n[k]);
+    const double range_rms = std::sqrt(score.range_sq_percent[k] / score.n[k]);
+    std::printf("target at %.0f m: %d points, disparity RMS %.3f px, range RMS %.2f %% (theory %.2f %%)\n",
+                ranges[k], score.n[k], disparity_rms, range_rms, model.RangeErrorPercent(ranges[k]));
+    EXPECT_LT(disparity_rms, 0.1);
+    EXPECT_LT(range_rms, 1.5 * model.RangeErrorPercent(ranges[k]));
+  }
+  EXPECT_GT(score.on_target, 0.95 * (score.on_target + score.off_target));
+}
+
+TEST(StereoMeasurement, FewVerifiedPointsOnGlitter) {
+  const Score score = Measure(TwoShips(1.0), 2);
+  const double share = double(score.on_target) / std::max(1, score.on_target + score.off_target);
+  std::printf("glitter-heavy: %d on targets, %d off (%.1f %% on targets)\n", score.on_target,
+              score.off_target, 100.0 * share);
+  // The goal is 95 %; matching alone reaches 89 % here (sun low ahead, sea state 4). The rest
+  // is for the spatio-temporal feedback of ch. 6.3, which glitter cannot survive.
+  EXPECT_GT(share, 0.85);
+}
+
+TEST(MeasurementOptions, CheckRejectsABadBand) {
+  MeasurementOptions options;
+  options.band_top_px = 200;
+  options.band_bottom_px = 100;
+  EXPECT_THROW(options.Check(), Error);
+}
+
+}  // namespace
+}  // namespace lookout

@@ -1,0 +1,166 @@
+#include "core/stereo/ssd_matcher.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <opencv2/core.hpp>
+
+#include "core/util/check.h"
+
+namespace lookout {
+namespace {
+
+// Focal length, baseline and ranges that make disparities 0..50 px searchable.
+constexpr double kFocal = 1000.0, kBaseline = 10.0;
+
+MatchOptions Options() {
+  MatchOptions o;
+  o.min_range_m = 200.0;   // 50 px
+  o.max_range_m = 20000.0;  // 0.5 px
+  return o;
+}
+
+// Share of pixel u (spanning u - 0.5 .. u + 0.5) lit by a step at `a` blurred by a Gaussian
+// lens spread of sigma: the integral of the normal CDF over the pixel.
+double StepCover(int u, double a, double sigma) {
+  const auto g = [](double t) {  // antiderivative of the normal CDF
+    return t * 0.5 * std::erfc(-t / std::sqrt(2.0)) + std::exp(-0.5 * t * t) / std::sqrt(2.0 * M_PI);
+  };
+  return sigma * (g((u + 0.5 - a) / sigma) - g((u - 0.5 - a) / sigma));
+}
+
+// A dark box on a brightness gradient, striped, its left edge at `edge`, as a camera sees it
+// (lens blur of 0.7 px, pixel-area integration), rows 20..59; the whole picture moves with it.
+cv::Mat BoxImage(double edge, double width = 40.0) {
+  cv::Mat image(80, 320, CV_8UC3);
+  for (int v = 0; v < image.rows; ++v) {
+    for (int u = 0; u < image.cols; ++u) {
+      const double cover = StepCover(u, edge, 0.7) - StepCover(u, edge + width, 0.7);
+      const bool on_rows = v >= 20 && v < 60;
+      const double sky = 190.0 + 0.1 * (u - edge);  // shifts with the box: a pure shift
+      const double hull = 60.0 + 25.0 * ((v / 6) % 2);  // horizontal stripes on the hull
+      const double value = on_rows ? cover * hull + (1.0 - cover) * sky : sky;
+      image.at<cv::Vec3b>(v, u) = cv::Vec3b(cv::saturate_cast<uchar>(value * 1.05),
+                                            cv::saturate_cast<uchar>(value),
+                                            cv::saturate_cast<uchar>(value * 0.9));
+    }
+  }
+  return image;
+}
+
+std::vector<SalientPoint> PointsAt(double u, std::initializer_list<int> rows, int polarity) {
+  std::vector<SalientPoint> points;
+  for (int v : rows) points.push_back({static_cast<float>(u), v, polarity, 100.f, 100.f});
+  return points;
+}
+
+TEST(ParabolaVertex, IsEq410) {
+  // (R(-1) - R(1)) / (2R(-1) - 4R(0) + 2R(1)) = (4 - 2) / (8 - 4 + 4) = 0.25
+  EXPECT_DOUBLE_EQ(ParabolaVertex(4.0, 1.0, 2.0), 0.25);
+  EXPECT_DOUBLE_EQ(ParabolaVertex(3.0, 1.0, 3.0), 0.0);
+  EXPECT_DOUBLE_EQ(ParabolaVertex(1.0, 1.0, 1.0), 0.0);  // flat: no vertex
+}
+
+TEST(DisparityRange, FollowsTheRangeLimits) {
+  const cv::Range r = DisparityRange(Options(), kFocal, kBaseline);
+  EXPECT_EQ(r.start, -1);  // floor(0.5) - 1
+  EXPECT_EQ(r.end, 52);    // ceil(50) + 2, exclusive
+}
+
+TEST(MatchSalientPoints, RecoversASubPixelShiftOfAnEdge) {
+  // Eq. (4-10)'s parabola is asserted; the gradient refinement is reported (it helps on the
+  // simulator's ships, not on this clean edge).
+  double worst = 0.0, worst_whole = 0.0, worst_refined = 0.0;
+  for (double truth : {12.0, 12.13, 12.25, 12.5, 12.71, 12.9, 23.37}) {
+    const cv::Mat left = BoxImage(150.3), right = BoxImage(150.3 - truth);
+    for (SubpixelMethod method : {SubpixelMethod::kNone, SubpixelMethod::kParabola,
+                                  SubpixelMethod::kParabolaGradient}) {
+      MatchOptions options = Options();
+      options.subpixel = method;
+      const MatchResult r = MatchSalientPoints(left, right, PointsAt(150.0, {30, 40, 50}, -1),
+                                               options, kFocal, kBaseline);
+      ASSERT_EQ(r.matches.size(), 3u) << "truth " << truth;
+      double& w = method == SubpixelMethod::kParabola ? worst
+                  : method == SubpixelMethod::kNone   ? worst_whole
+                                                      : worst_refined;
+      for (const StereoMatch& m : r.matches) w = std::max(w, std::abs(m.disparity_px - truth));
+    }
+  }
+  std::printf("edge shift: worst error %.4f px parabola, %.4f refined, %.4f whole-pixel\n", worst,
+              worst_refined, worst_whole);
+  EXPECT_LT(worst, 0.02);
+  EXPECT_LT(worst_refined, 0.03);
+  EXPECT_GT(worst_whole, 0.3);  // the case the parabola is there for
+}
+
+TEST(MatchSalientPoints, ReverseCheckRejectsARepeatedTextureFalseMatch) {
+  // The left image holds the hull twice (at 100 and, 4 levels lighter, at 130); the right holds
+  // it once, at 90. From the copy the best right window is that hull (d = 40), but searching
+  // back from it along the left scan line lands on the true hull at 100 (d = 10).
+  cv::Mat left = BoxImage(100.0, 20.0);
+  const cv::Mat copy = BoxImage(130.0, 20.0);
+  for (int v = 20; v < 60; ++v) {
+    for (int u = 128; u < 160; ++u) left.at<cv::Vec3b>(v, u) = copy.at<cv::Vec3b>(v, u) + cv::Vec3b::all(4);
+  }
+  const cv::Mat right = BoxImage(90.0, 20.0);  // the true hull, disparity 10
+  MatchOptions options = Options();
+  const MatchResult true_edge = MatchSalientPoints(left, right, PointsAt(100.0, {40}, -1), options, kFocal, kBaseline);
+  ASSERT_EQ(true_edge.matches.size(), 1u);
+  EXPECT_NEAR(true_edge.matches[0].disparity_px, 10.0, 0.05);
+  const MatchResult copy_edge = MatchSalientPoints(left, right, PointsAt(130.0, {40}, -1), options, kFocal, kBaseline);
+  EXPECT_TRUE(copy_edge.matches.empty());
+  EXPECT_EQ(copy_edge.stats.reverse_failed, 1);
+}
+
+TEST(MatchSalientPoints, RejectsPeriodicTextureAsAmbiguous) {
+  cv::Mat left(60, 320, CV_8UC3), right(60, 320, CV_8UC3);
+  for (int v = 0; v < 60; ++v) {
+    for (int u = 0; u < 320; ++u) {
+      // Stripes with a 16 px period: every 16 px of disparity fits as well.
+      const uchar l = (u / 8) % 2 ? 200 : 60, r = ((u + 10) / 8) % 2 ? 200 : 60;
+      left.at<cv::Vec3b>(v, u) = cv::Vec3b::all(l);
+      right.at<cv::Vec3b>(v, u) = cv::Vec3b::all(r);
+    }
+  }
+  const MatchResult r = MatchSalientPoints(left, right, PointsAt(160.0, {30}, +1), Options(), kFocal, kBaseline);
+  EXPECT_TRUE(r.matches.empty());
+  EXPECT_EQ(r.stats.ambiguous, 1);
+}
+
+TEST(MatchSalientPoints, RejectsFlatRegionsAndBorders) {
+  const cv::Mat flat(60, 320, CV_8UC3, cv::Scalar::all(128));
+  const MatchResult r = MatchSalientPoints(flat, flat, PointsAt(160.0, {30}, +1), Options(), kFocal, kBaseline);
+  EXPECT_EQ(r.stats.flat, 1);
+  const MatchResult edge = MatchSalientPoints(flat, flat, PointsAt(20.0, {30}, +1), Options(), kFocal, kBaseline);
+  EXPECT_EQ(edge.stats.near_border, 1);
+}
+
+TEST(MatchOptions, CheckNamesEachField) {
+  const auto message = [](MatchOptions o) {
+    try {
+      o.Check();
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  MatchOptions o;
+  o.window_px = 8;
+  EXPECT_NE(message(o).find("match.window_px"), std::string::npos);
+  o = MatchOptions();
+  o.min_range_m = 30000.0;
+  EXPECT_NE(message(o).find("match.min_range_m"), std::string::npos);
+  o = MatchOptions();
+  o.ambiguity_ratio = 1.5;
+  EXPECT_NE(message(o).find("match.ambiguity_ratio"), std::string::npos);
+  o = MatchOptions();
+  o.reverse_tolerance_px = -1;
+  EXPECT_NE(message(o).find("match.reverse_tolerance_px"), std::string::npos);
+  o = MatchOptions();
+  o.min_curvature = std::nan("");
+  EXPECT_NE(message(o).find("match.min_curvature"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace lookout
