@@ -32,5 +32,6 @@ class ProgressBar {
 void AddSimCommand(CLI::App& app, const GlobalOptions& global);
 void AddInfoCommand(CLI::App& app, const GlobalOptions& global);
 void AddRigErrorCommand(CLI::App& app, const GlobalOptions& global);
+void AddMeasureCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace lookout::cli

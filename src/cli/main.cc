@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   lookout::cli::AddSimCommand(app, global);
   lookout::cli::AddInfoCommand(app, global);
   lookout::cli::AddRigErrorCommand(app, global);
+  lookout::cli::AddMeasureCommand(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

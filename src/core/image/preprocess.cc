@@ -1,7 +1,5 @@
 #include "core/image/preprocess.h"
 
-#include "core/util/check.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -10,6 +8,8 @@
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "core/util/check.h"
 
 namespace lookout {
 namespace {

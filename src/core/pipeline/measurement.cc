@@ -60,27 +60,31 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Atti
   rectification_.Rectify(Side::kRight, frame.right, rows, &right_rect_);
   result.times.rectify_ms = clock.Lap();
 
-  cv::Mat right_for_match = right_rect_;
+  // From here on, work on the rows read (`rows`) only: views, row 0 = rows.start.
+  const cv::Mat left_band = left_rect_.rowRange(rows), right_band = right_rect_.rowRange(rows);
+  cv::Mat right_for_match = right_band;
   if (options.adjust_colors) {
-    right_for_match = AdjustColors(right_rect_, BandMean(left_rect_, rows), BandMean(right_rect_, rows));
+    right_for_match = AdjustColors(right_band, BandMean(left_band, cv::Range::all()),
+                                   BandMean(right_band, cv::Range::all()));
   }
-  const cv::Mat channel = ExtractChannel(left_rect_, options.channel);
-  const cv::Mat detect_on = Smooth(channel, options.smoothing, rows);
-  cv::Mat left_for_match = left_rect_;
-  if (options.strategy != MatchStrategy::kRawToRaw) {
-    left_for_match = Smooth(left_rect_, options.smoothing, rows);
-  }
+  const cv::Mat detect_on = Smooth(ExtractChannel(left_band, options.channel), options.smoothing);
+  cv::Mat left_for_match = left_band;
+  if (options.strategy != MatchStrategy::kRawToRaw) left_for_match = Smooth(left_band, options.smoothing);
   if (options.strategy == MatchStrategy::kFilteredToFiltered) {
-    right_for_match = Smooth(right_for_match, options.smoothing, rows);
+    right_for_match = Smooth(right_for_match, options.smoothing);
   }
   result.times.preprocess_ms = clock.Lap();
 
-  result.salient = DetectSalientPoints(detect_on, options.salient, cv::Range(top, bottom));
+  result.salient = DetectSalientPoints(detect_on, options.salient,
+                                       cv::Range(top - rows.start, bottom - rows.start));
   result.times.detect_ms = clock.Lap();
 
   MatchResult matched = MatchSalientPoints(left_for_match, right_for_match, result.salient,
                                            options.match, rectification_.focal_px(),
                                            rectification_.baseline_m());
+  // Back to whole-image rows.
+  for (SalientPoint& p : result.salient) p.v += rows.start;
+  for (StereoMatch& m : matched.matches) m.v += rows.start;
   result.match_stats = matched.stats;
   result.times.match_ms = clock.Lap();
 

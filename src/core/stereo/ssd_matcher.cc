@@ -23,6 +23,8 @@ void MatchOptions::Check() const {
       << "match.min_curvature must be >= 0, got " << min_curvature;
   LOOKOUT_CHECK(max_relative_ssd > 0.0 && max_relative_ssd <= 4.0)
       << "match.max_relative_ssd must be in (0, 4], got " << max_relative_ssd;
+  LOOKOUT_CHECK(min_row_support >= 0 && min_row_support <= 8)
+      << "match.min_row_support must be in [0, 8], got " << min_row_support;
   LOOKOUT_CHECK(max_saturated_share >= 0.0 && max_saturated_share <= 1.0)
       << "match.max_saturated_share must be in [0, 1], got " << max_saturated_share;
 }
@@ -159,6 +161,36 @@ double RefineShift(const cv::Mat& left, const cv::Mat& right, int u, int v, int 
   return s;
 }
 
+// Drops matches without enough like them on the rows around (see MatchOptions).
+void RequireRowSupport(int min_support, MatchResult* result) {
+  if (min_support <= 0) return;
+  std::vector<StereoMatch>& m = result->matches;
+  // Matches arrive row by row (salient points are scanned in row order); sort to be sure.
+  std::sort(m.begin(), m.end(), [](const StereoMatch& a, const StereoMatch& b) {
+    return a.v != b.v ? a.v < b.v : a.u < b.u;
+  });
+  std::vector<char> keep(m.size(), 0);
+  size_t lo = 0;
+  for (size_t i = 0; i < m.size(); ++i) {
+    while (m[lo].v < m[i].v - 2) ++lo;
+    int support = 0;
+    for (size_t j = lo; j < m.size() && m[j].v <= m[i].v + 2; ++j) {
+      if (j == i || m[j].v == m[i].v) continue;
+      if (std::abs(m[j].u - m[i].u) <= 2 && std::abs(m[j].disparity_px - m[i].disparity_px) <= 0.5f) {
+        ++support;
+      }
+    }
+    keep[i] = support >= min_support;
+  }
+  size_t out = 0;
+  for (size_t i = 0; i < m.size(); ++i) {
+    if (keep[i]) m[out++] = m[i];
+  }
+  result->stats.unsupported = static_cast<int>(m.size() - out);
+  result->stats.accepted -= result->stats.unsupported;
+  m.resize(out);
+}
+
 }  // namespace
 
 MatchResult MatchSalientPoints(const cv::Mat& left, const cv::Mat& right,
@@ -236,6 +268,7 @@ MatchResult MatchSalientPoints(const cv::Mat& left, const cv::Mat& right,
     result.matches.push_back({u, v, static_cast<float>(d - s), p.polarity, r0});
     ++stats.accepted;
   }
+  RequireRowSupport(options.min_row_support, &result);
   return result;
 }
 

@@ -31,6 +31,10 @@ struct MatchOptions {
   // (sun glitter), the scene's true pattern is unknown and windows match by accident.
   double max_saturated_share = 0.2;
   SubpixelMethod subpixel = SubpixelMethod::kParabolaGradient;
+  // Keep a match only with this many others on the neighbouring rows (within 2 rows, 2 px,
+  // 0.5 px of disparity): edges of hulls and masts run over many rows, a chance match between
+  // sparkles does not. 0 turns the check off.
+  int min_row_support = 2;
   // Throws lookout::Error naming the bad field.
   void Check() const;
 };
@@ -54,6 +58,7 @@ struct MatchStats {
   int ambiguous = 0;       // repeated texture: a second minimum nearly as good
   int dissimilar = 0;      // even the best window differs too much (glitter, occlusion)
   int saturated = 0;       // too much of the template clipped by the sensor
+  int unsupported = 0;     // no match like it on the neighbouring rows
   int reverse_failed = 0;  // right-to-left search lands elsewhere
 };
 

@@ -95,9 +95,8 @@ TEST(StereoMeasurement, FewVerifiedPointsOnGlitter) {
   const double share = double(score.on_target) / std::max(1, score.on_target + score.off_target);
   std::printf("glitter-heavy: %d on targets, %d off (%.1f %% on targets)\n", score.on_target,
               score.off_target, 100.0 * share);
-  // The goal is 95 %; matching alone reaches 89 % here (sun low ahead, sea state 4). The rest
-  // is for the spatio-temporal feedback of ch. 6.3, which glitter cannot survive.
-  EXPECT_GT(share, 0.85);
+  // The goal of the measurement issue: 95 % with the sun low ahead and sea state 4.
+  EXPECT_GT(share, 0.95);
 }
 
 TEST(MeasurementOptions, CheckRejectsABadBand) {

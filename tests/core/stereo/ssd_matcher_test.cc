@@ -18,6 +18,7 @@ MatchOptions Options() {
   MatchOptions o;
   o.min_range_m = 200.0;   // 50 px
   o.max_range_m = 20000.0;  // 0.5 px
+  o.min_row_support = 0;     // single points here; row support has its own test
   return o;
 }
 
@@ -128,6 +129,19 @@ TEST(MatchSalientPoints, RejectsPeriodicTextureAsAmbiguous) {
   EXPECT_EQ(r.stats.ambiguous, 1);
 }
 
+TEST(MatchSalientPoints, RowSupportKeepsEdgesAndDropsLoners) {
+  const cv::Mat left = BoxImage(150.3), right = BoxImage(140.3);
+  MatchOptions options = Options();
+  options.min_row_support = 2;
+  // Five rows of one edge support each other; a lone point on the hull's other edge does not.
+  std::vector<SalientPoint> points = PointsAt(150.0, {36, 37, 38, 39, 40}, -1);
+  points.push_back({190.0f, 50, +1, 100.f, 100.f});
+  const MatchResult r = MatchSalientPoints(left, right, points, options, kFocal, kBaseline);
+  EXPECT_EQ(r.matches.size(), 5u);
+  EXPECT_EQ(r.stats.unsupported, 1);
+  EXPECT_EQ(r.stats.accepted, 5);
+}
+
 TEST(MatchSalientPoints, RejectsFlatRegionsAndBorders) {
   const cv::Mat flat(60, 320, CV_8UC3, cv::Scalar::all(128));
   const MatchResult r = MatchSalientPoints(flat, flat, PointsAt(160.0, {30}, +1), Options(), kFocal, kBaseline);
@@ -157,6 +171,15 @@ TEST(MatchOptions, CheckNamesEachField) {
   o = MatchOptions();
   o.reverse_tolerance_px = -1;
   EXPECT_NE(message(o).find("match.reverse_tolerance_px"), std::string::npos);
+  o = MatchOptions();
+  o.min_row_support = 9;
+  EXPECT_NE(message(o).find("match.min_row_support"), std::string::npos);
+  o = MatchOptions();
+  o.max_relative_ssd = 0;
+  EXPECT_NE(message(o).find("match.max_relative_ssd"), std::string::npos);
+  o = MatchOptions();
+  o.max_saturated_share = 2;
+  EXPECT_NE(message(o).find("match.max_saturated_share"), std::string::npos);
   o = MatchOptions();
   o.min_curvature = std::nan("");
   EXPECT_NE(message(o).find("match.min_curvature"), std::string::npos);

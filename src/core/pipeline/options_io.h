@@ -1,0 +1,14 @@
+#pragma once
+
+#include <string>
+
+#include "core/pipeline/measurement.h"
+
+namespace lookout {
+
+// Measurement options from YAML (docs/ARCHITECTURE.md, "Options files"): every key optional,
+// unknown keys and bad values rejected with a message naming the file and key.
+MeasurementOptions LoadMeasurementOptions(const std::string& path);
+MeasurementOptions ParseMeasurementOptions(const std::string& yaml_text, const std::string& label);
+
+}  // namespace lookout
