@@ -7,3 +7,4 @@ endfunction()
 
 lookout_add_bench(sim_bench)
 lookout_add_bench(preprocess_bench)
+lookout_add_bench(measurement_bench)

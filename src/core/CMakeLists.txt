@@ -15,3 +15,5 @@ target_include_directories(lookout_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(lookout_core PRIVATE
   LOOKOUT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/resources"
   LOOKOUT_INSTALL_DATA_DIR="${LOOKOUT_DATA_DIR}")
+# The SSD search is the measurement's inner loop: let the compiler vectorise it.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/stereo/ssd_matcher.cc PROPERTIES COMPILE_OPTIONS "-O3")

@@ -1,7 +1,9 @@
 #include "core/pipeline/measurement.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <Eigen/Dense>
 
@@ -37,7 +39,20 @@ void MeasurementOptions::Check() const {
       << "min_height_m must be in [-10, 50], got " << min_height_m;
 }
 
-StereoMeasurement::StereoMeasurement(const StereoRig& rig) : rectification_(rig) {}
+StereoMeasurement::StereoMeasurement(const StereoRig& rig)
+    : rectification_(rig), left_position_ship_m_(rig.left.position_ship_m), height_m_(rig.HeightM()) {}
+
+double StereoMeasurement::SeaDisparity(const Eigen::Matrix3d& world_from_rect,
+                                       const Eigen::Vector3d& eye_world,
+                                       const Eigen::Vector3d& center_world, double u, double v) const {
+  const Intrinsics& in = rectification_.intrinsics();
+  const Eigen::Vector3d ray_rect((u - in.u0) / in.alpha_u, (v - in.v0) / in.alpha_v, 1.0);
+  const Eigen::Vector3d dir = (world_from_rect * ray_rect).normalized();
+  const std::optional<double> t = IntersectSea(eye_world, dir);
+  if (!t) return 0.0;
+  const Eigen::Vector3d in_rect = world_from_rect.transpose() * (eye_world + *t * dir - center_world);
+  return rectification_.focal_px() * rectification_.baseline_m() / in_rect.z();
+}
 
 FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Attitude& attitude,
                                             const MeasurementOptions& options) {
@@ -48,8 +63,27 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Atti
   result.time_s = frame.left_time_s;
   result.attitude = attitude;
   const int height = rectification_.intrinsics().height_px;
+  const Eigen::Matrix3d world_from_ship = WorldFromShip(attitude);
+  const Eigen::Matrix3d world_from_rect = world_from_ship * rectification_.ship_from_rect();
+  const Eigen::Vector3d eye = world_from_ship * left_position_ship_m_;
+  const Eigen::Vector3d center = world_from_ship * rectification_.center_ship_m();
+  const double nearest_disparity =
+      rectification_.focal_px() * rectification_.baseline_m() / options.match.min_range_m;
   const int top = std::min(options.band_top_px, height);
-  const int bottom = options.band_bottom_px < 0 ? height : std::min(options.band_bottom_px, height);
+  int bottom = options.band_bottom_px < 0 ? height : std::min(options.band_bottom_px, height);
+  if (options.bound_by_sea) {
+    // Up from the bottom, drop rows whose sea is nearer than min_range_m at both ends and the
+    // middle (the row's sea distance varies monotonically across it).
+    const double w = rectification_.intrinsics().width_px - 1.0;
+    while (bottom > top) {
+      const double v = bottom - 1.0;
+      const double nearest_sea = std::min({SeaDisparity(world_from_rect, eye, center, 0.0, v),
+                                           SeaDisparity(world_from_rect, eye, center, 0.5 * w, v),
+                                           SeaDisparity(world_from_rect, eye, center, w, v)});
+      if (nearest_sea <= nearest_disparity) break;
+      --bottom;
+    }
+  }
   result.band_top_px = top;
   result.band_bottom_px = bottom;
   // Rows the SSD windows and filters read around the band.
@@ -79,16 +113,28 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Atti
                                        cv::Range(top - rows.start, bottom - rows.start));
   result.times.detect_ms = clock.Lap();
 
+  std::vector<float> lowest;
+  if (options.bound_by_sea) {
+    // A point at least min_height_m above the sea stands nearer than the sea behind it by the
+    // factor h / (h - min_height_m) (small angles); half a pixel of slack for matching error.
+    const double raise = options.min_height_m > 0.0 && options.min_height_m < height_m_
+                             ? height_m_ / (height_m_ - options.min_height_m) : 1.0;
+    lowest.reserve(result.salient.size());
+    for (const SalientPoint& p : result.salient) {
+      const double sea = SeaDisparity(world_from_rect, eye, center, std::round(p.u), p.v + rows.start);
+      lowest.push_back(static_cast<float>(sea * raise - 0.5));
+    }
+  }
   MatchResult matched = MatchSalientPoints(left_for_match, right_for_match, result.salient,
                                            options.match, rectification_.focal_px(),
-                                           rectification_.baseline_m());
+                                           rectification_.baseline_m(),
+                                           options.bound_by_sea ? &lowest : nullptr);
   // Back to whole-image rows.
   for (SalientPoint& p : result.salient) p.v += rows.start;
   for (StereoMatch& m : matched.matches) m.v += rows.start;
   result.match_stats = matched.stats;
   result.times.match_ms = clock.Lap();
 
-  const Eigen::Matrix3d world_from_ship = WorldFromShip(attitude);
   result.points.reserve(matched.matches.size());
   for (const StereoMatch& m : matched.matches) {
     if (m.disparity_px <= 0.0f) continue;  // at or beyond infinity: no position

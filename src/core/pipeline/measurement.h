@@ -32,6 +32,10 @@ struct MeasurementOptions {
   // match truly between the views but are not targets. Targets rise above it (at 2 km a
   // 0.07 px disparity error is ~0.4 m of height on a 20 m high rig).
   double min_height_m = 1.5;
+  // Use the sea behind each point: an object stands in front of it, so its disparity is at
+  // least the sea's there (raised for min_height_m), and rows whose sea is nearer than
+  // match.min_range_m everywhere hold no target and are not searched.
+  bool bound_by_sea = true;
   // Throws lookout::Error naming the bad field.
   void Check() const;
 };
@@ -50,7 +54,13 @@ class StereoMeasurement {
                            const MeasurementOptions& options);
 
  private:
+  // Disparity of the sea seen through a rectified left pixel (0 where the ray sees sky).
+  double SeaDisparity(const Eigen::Matrix3d& world_from_rect, const Eigen::Vector3d& eye_world,
+                      const Eigen::Vector3d& center_world, double u, double v) const;
+
   StereoRectification rectification_;
+  Eigen::Vector3d left_position_ship_m_;
+  double height_m_ = 0.0;
   cv::Mat left_rect_, right_rect_;  // working images, reused from frame to frame
 };
 

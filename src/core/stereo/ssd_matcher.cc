@@ -195,18 +195,31 @@ void RequireRowSupport(int min_support, MatchResult* result) {
 
 MatchResult MatchSalientPoints(const cv::Mat& left, const cv::Mat& right,
                                const std::vector<SalientPoint>& points, const MatchOptions& options,
-                               double focal_px, double baseline_m) {
+                               double focal_px, double baseline_m,
+                               const std::vector<float>* lowest_disparity) {
   options.Check();
   LOOKOUT_CHECK(left.type() == CV_8UC3 && right.type() == CV_8UC3 && left.size() == right.size())
       << "matching needs two 8-bit BGR images of one size";
-  const cv::Range range = DisparityRange(options, focal_px, baseline_m);
+  const cv::Range full_range = DisparityRange(options, focal_px, baseline_m);
+  LOOKOUT_CHECK(!lowest_disparity || lowest_disparity->size() == points.size())
+      << "one lowest disparity per salient point expected";
   const int half = options.window_px / 2;
   const double window_pixels = 3.0 * options.window_px * options.window_px;
   MatchResult result;
   MatchStats& stats = result.stats;
   Curve forward, reverse;
-  for (const SalientPoint& p : points) {
+  for (size_t k = 0; k < points.size(); ++k) {
+    const SalientPoint& p = points[k];
     ++stats.candidates;
+    cv::Range range = full_range;
+    if (lowest_disparity) {
+      // One pixel below the bound so the parabola has a neighbour there.
+      range.start = std::max(range.start, static_cast<int>(std::floor((*lowest_disparity)[k])) - 1);
+      if (range.size() < 3) {
+        ++stats.nothing_to_search;
+        continue;
+      }
+    }
     const int u = static_cast<int>(std::lround(p.u)), v = p.v;
     // The window and all its right candidates, with 4 px for interpolation, stay inside.
     if (v - half < 0 || v + half >= left.rows || u - half < 0 || u + half >= left.cols ||

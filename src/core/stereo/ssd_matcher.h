@@ -27,9 +27,10 @@ struct MatchOptions {
   // deviations from its mean): a true match explains the texture, glitter that differs
   // between the views does not.
   double max_relative_ssd = 0.1;
-  // Reject templates with more than this share of saturated pixels: where the sensor clips
-  // (sun glitter), the scene's true pattern is unknown and windows match by accident.
-  double max_saturated_share = 0.2;
+  // Reject templates with more than this share of saturated pixels (2 of a 7x7 window): where
+  // the sensor clips
+  // (sun glitter) the true pattern is unknown and windows match by accident.
+  double max_saturated_share = 0.05;
   SubpixelMethod subpixel = SubpixelMethod::kParabolaGradient;
   // Keep a match only with this many others on the neighbouring rows (within 2 rows, 2 px,
   // 0.5 px of disparity): edges of hulls and masts run over many rows, a chance match between
@@ -53,6 +54,7 @@ struct MatchStats {
   int candidates = 0;
   int accepted = 0;
   int near_border = 0;     // window or disparity range leaves the image
+  int nothing_to_search = 0;  // the sea there is nearer than min_range_m: no target possible
   int at_range_limit = 0;  // best disparity on the edge of the searched range
   int flat = 0;            // no texture: the SSD minimum is too shallow
   int ambiguous = 0;       // repeated texture: a second minimum nearly as good
@@ -72,9 +74,12 @@ cv::Range DisparityRange(const MatchOptions& options, double focal_px, double ba
 
 // Eq. (3-2) SSD over B, G, R in rectified 8-bit BGR images, along the scan line, for each salient
 // point of the left image; reverse check, rejection of flat and ambiguous minima, sub-pixel.
+// `lowest_disparity`, when given, holds per point the smallest disparity a real object can have
+// there (it must stand in front of the sea seen behind it); the search starts at it.
 MatchResult MatchSalientPoints(const cv::Mat& left, const cv::Mat& right,
                                const std::vector<SalientPoint>& points, const MatchOptions& options,
-                               double focal_px, double baseline_m);
+                               double focal_px, double baseline_m,
+                               const std::vector<float>* lowest_disparity = nullptr);
 
 // Eq. (4-10): the parabola's vertex offset from R(-1), R(0), R(1).
 double ParabolaVertex(double r_minus, double r_zero, double r_plus);

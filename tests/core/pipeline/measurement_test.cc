@@ -91,7 +91,7 @@ TEST(StereoMeasurement, DisparityAndRangeErrorOnSimulatedShips) {
 }
 
 TEST(StereoMeasurement, FewVerifiedPointsOnGlitter) {
-  const Score score = Measure(TwoShips(1.0), 2);
+  const Score score = Measure(TwoShips(1.0), 5);
   const double share = double(score.on_target) / std::max(1, score.on_target + score.off_target);
   std::printf("glitter-heavy: %d on targets, %d off (%.1f %% on targets)\n", score.on_target,
               score.off_target, 100.0 * share);
