@@ -8,3 +8,10 @@ endfunction()
 lookout_add_bench(sim_bench)
 lookout_add_bench(preprocess_bench)
 lookout_add_bench(measurement_bench)
+
+# Accuracy against ground truth: a plain program printing tables (not a timing benchmark).
+add_executable(measurement_accuracy measurement_accuracy.cc)
+target_link_libraries(measurement_accuracy PRIVATE lookout::core nlohmann_json::nlohmann_json)
+target_compile_definitions(measurement_accuracy PRIVATE
+  LOOKOUT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+lookout_target_defaults(measurement_accuracy)

@@ -221,9 +221,12 @@ MatchResult MatchSalientPoints(const cv::Mat& left, const cv::Mat& right,
       }
     }
     const int u = static_cast<int>(std::lround(p.u)), v = p.v;
-    // The window and all its right candidates, with 4 px for interpolation, stay inside.
+    // The window and its right candidates, with 4 px for interpolation, stay inside: larger
+    // disparities would put the point outside the right image, where it cannot be matched.
+    constexpr int kPad = 4;
+    range.end = std::min(range.end, u - half - kPad + 1);
     if (v - half < 0 || v + half >= left.rows || u - half < 0 || u + half >= left.cols ||
-        u - range.end - half - 4 < 0 || u - range.start + half + 4 >= right.cols) {
+        range.size() < 3 || u - range.start + half + kPad >= right.cols) {
       ++stats.near_border;
       continue;
     }
@@ -263,12 +266,15 @@ MatchResult MatchSalientPoints(const cv::Mat& left, const cv::Mat& right,
     const int d = range.start + best;
     // Fig. 3-7: the right window searched back along the left scan line must land on u.
     const int u_right = u - d;
-    if (u_right + range.end + half + 4 >= left.cols) {
+    // Back along the left line, as far as the left image reaches.
+    cv::Range back = range;
+    back.end = std::min(back.end, left.cols - kPad - half - u_right);
+    if (back.size() < 3 || back.end <= d) {
       ++stats.near_border;
       continue;
     }
-    ScanLine(right, left, u_right, v, +1, range, half, &reverse);
-    if (std::abs(reverse.best - best) > options.reverse_tolerance_px) {
+    ScanLine(right, left, u_right, v, +1, back, half, &reverse);
+    if (std::abs(back.start + reverse.best - d) > options.reverse_tolerance_px) {
       ++stats.reverse_failed;
       continue;
     }

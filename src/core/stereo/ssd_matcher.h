@@ -21,15 +21,14 @@ struct MatchOptions {
   double min_range_m = 150.0;       // nearest range searched: gives the largest disparity
   double max_range_m = 20000.0;     // farthest range searched: gives the smallest disparity
   double reverse_tolerance_px = 1.0;  // right-to-left check (Fig. 3-7): allowed difference
-  double ambiguity_ratio = 0.85;    // reject when best SSD > ratio x a distinct second minimum
+  double ambiguity_ratio = 0.5;     // reject when best SSD > ratio x a distinct second minimum
   double min_curvature = 4.0;       // reject flat minima: curvature per window pixel, grey^2
   // Reject when the best SSD exceeds this share of the template's own energy (its squared
   // deviations from its mean): a true match explains the texture, glitter that differs
   // between the views does not.
   double max_relative_ssd = 0.1;
   // Reject templates with more than this share of saturated pixels (2 of a 7x7 window): where
-  // the sensor clips
-  // (sun glitter) the true pattern is unknown and windows match by accident.
+  // the sensor clips (sun glitter) the true pattern is unknown and windows match by accident.
   double max_saturated_share = 0.05;
   SubpixelMethod subpixel = SubpixelMethod::kParabolaGradient;
   // Keep a match only with this many others on the neighbouring rows (within 2 rows, 2 px,

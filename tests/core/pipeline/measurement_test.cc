@@ -11,7 +11,7 @@
 
 #include "core/geometry/error_model.h"
 #include "core/sim/frame_renderer.h"
-#include "core/sim/truth_probe.h"
+#include "core/eval/measurement_score.h"
 #include "core/util/check.h"
 
 namespace lookout {
@@ -45,29 +45,25 @@ struct Score {
 Score Measure(const Scenario& scenario, int frames) {
   const StereoSimulator sim(scenario);
   StereoMeasurement measurement(sim.scene().rig());
-  const StereoRectification& rect = measurement.rectification();
+  const MeasurementOptions options;
   Score score;
   for (int f = 0; f < frames; ++f) {
     const SimulatedFrame frame = sim.Render(f);
-    const double t = frame.frame.left_time_s;
-    const FrameResult result = measurement.ProcessFrame(frame.frame, sim.scene().AttitudeAt(t), MeasurementOptions{});
-    const Camera left = sim.scene().CameraAt(Side::kLeft, f, t);
-    for (const MeasuredPoint& p : result.points) {
-      // On a target when a vessel lies within the SSD window around the point.
-      const std::optional<ProbeHit> hit = ProbeVessel(sim.scene(), left, t, p.left_px, 3.0);
-      if (!hit) {
+    const FrameResult result = measurement.ProcessFrame(
+        frame.frame, sim.scene().AttitudeAt(frame.frame.left_time_s), options);
+    const std::vector<PointTruth> truths = ScorePoints(
+        sim.scene(), measurement.rectification(), result, f, options.match.window_px / 2);
+    for (size_t i = 0; i < truths.size(); ++i) {
+      const PointTruth& truth = truths[i];
+      if (!truth.on_target) {
         ++score.off_target;
         continue;
       }
       ++score.on_target;
-      // The true point in the rectified frame gives the true disparity f B / Z.
-      const Eigen::Vector3d ship = WorldFromShip(sim.scene().AttitudeAt(t)).transpose() * hit->world_m;
-      const Eigen::Vector3d in_rect = rect.ship_from_rect().transpose() * (ship - rect.center_ship_m());
-      const double true_disparity = rect.focal_px() * rect.baseline_m() / in_rect.z();
-      const double true_range = std::hypot(hit->world_m.x(), hit->world_m.z());
-      const int k = hit->vessel;
-      score.disparity_sq[k] += std::pow(p.match.disparity_px - true_disparity, 2);
-      score.range_sq_percent[k] += std::pow(100.0 * (p.range_m - true_range) / true_range, 2);
+      const MeasuredPoint& p = result.points[i];
+      const int k = truth.vessel;
+      score.disparity_sq[k] += std::pow(p.match.disparity_px - truth.disparity_px, 2);
+      score.range_sq_percent[k] += std::pow(100.0 * (p.range_m - truth.range_m) / truth.range_m, 2);
       ++score.n[k];
     }
   }

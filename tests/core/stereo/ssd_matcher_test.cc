@@ -146,7 +146,8 @@ TEST(MatchSalientPoints, RejectsFlatRegionsAndBorders) {
   const cv::Mat flat(60, 320, CV_8UC3, cv::Scalar::all(128));
   const MatchResult r = MatchSalientPoints(flat, flat, PointsAt(160.0, {30}, +1), Options(), kFocal, kBaseline);
   EXPECT_EQ(r.stats.flat, 1);
-  const MatchResult edge = MatchSalientPoints(flat, flat, PointsAt(20.0, {30}, +1), Options(), kFocal, kBaseline);
+  // So near the left edge that no disparity keeps its window inside the right image.
+  const MatchResult edge = MatchSalientPoints(flat, flat, PointsAt(5.0, {30}, +1), Options(), kFocal, kBaseline);
   EXPECT_EQ(edge.stats.near_border, 1);
 }
 

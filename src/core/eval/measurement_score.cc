@@ -1,0 +1,34 @@
+#include "core/eval/measurement_score.h"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "core/sim/truth_probe.h"
+
+namespace lookout {
+
+std::vector<PointTruth> ScorePoints(const SceneModel& scene, const StereoRectification& rect,
+                                    const FrameResult& result, int frame, double window_radius_px) {
+  const double t = scene.CaptureTime(Side::kLeft, frame);
+  const Camera left = scene.CameraAt(Side::kLeft, frame, t);
+  const Eigen::Matrix3d ship_from_world = WorldFromShip(scene.AttitudeAt(t)).transpose();
+  std::vector<PointTruth> truths;
+  truths.reserve(result.points.size());
+  for (const MeasuredPoint& p : result.points) {
+    PointTruth truth;
+    if (const std::optional<ProbeHit> hit = ProbeVessel(scene, left, t, p.left_px, window_radius_px)) {
+      truth.on_target = true;
+      truth.vessel = hit->vessel;
+      // The true point in the rectified frame: disparity f B / Z.
+      const Eigen::Vector3d in_rect =
+          rect.ship_from_rect().transpose() * (ship_from_world * hit->world_m - rect.center_ship_m());
+      truth.disparity_px = rect.focal_px() * rect.baseline_m() / in_rect.z();
+      truth.range_m = std::hypot(hit->world_m.x(), hit->world_m.z());
+    }
+    truths.push_back(truth);
+  }
+  return truths;
+}
+
+}  // namespace lookout

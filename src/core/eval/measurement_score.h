@@ -1,0 +1,26 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/image/rectification.h"
+#include "core/pipeline/frame_result.h"
+#include "core/sim/scene.h"
+
+namespace lookout {
+
+// What a measured point really was, from the simulator's scene.
+struct PointTruth {
+  bool on_target = false;      // a vessel lies within the SSD window around it
+  int vessel = -1;             // which one
+  double disparity_px = 0.0;   // of the true surface point, in the rectified images
+  double range_m = 0.0;        // its horizontal range
+};
+
+// Traces each point's left pixel back into the scene of frame `frame` (the left camera at its
+// capture time): the vessel seen within `window_radius_px`, and that surface point's true
+// disparity and range. For scoring measurements against ground truth.
+std::vector<PointTruth> ScorePoints(const SceneModel& scene, const StereoRectification& rect,
+                                    const FrameResult& result, int frame, double window_radius_px);
+
+}  // namespace lookout
