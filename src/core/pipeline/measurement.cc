@@ -35,12 +35,28 @@ void MeasurementOptions::Check() const {
   LOOKOUT_CHECK(band_top_px >= 0) << "band_top_px must be >= 0, got " << band_top_px;
   LOOKOUT_CHECK(band_bottom_px == -1 || band_bottom_px > band_top_px)
       << "band_bottom_px must be -1 or below band_top_px, got " << band_bottom_px;
+  LOOKOUT_CHECK(smooth_within_deg >= 0.0 && smooth_within_deg <= 90.0)
+      << "smooth_within_deg must be in [0, 90], got " << smooth_within_deg;
   LOOKOUT_CHECK(std::isfinite(min_height_m) && min_height_m >= -10.0 && min_height_m <= 50.0)
       << "min_height_m must be in [-10, 50], got " << min_height_m;
 }
 
 StereoMeasurement::StereoMeasurement(const StereoRig& rig)
     : rectification_(rig), left_position_ship_m_(rig.left.position_ship_m), height_m_(rig.HeightM()) {}
+
+double StereoMeasurement::HorizonRow(const Eigen::Matrix3d& world_from_rect,
+                                     const Eigen::Vector3d& eye_world,
+                                     const Eigen::Vector3d& center_world, double u) const {
+  // Sky above, sea below: bisect on whether the ray meets the sea.
+  double sky = -rectification_.intrinsics().height_px, sea = 2.0 * rectification_.intrinsics().height_px;
+  if (SeaDisparity(world_from_rect, eye_world, center_world, u, sea) <= 0.0) return sea;
+  if (SeaDisparity(world_from_rect, eye_world, center_world, u, sky) > 0.0) return sky;
+  while (sea - sky > 0.5) {
+    const double mid = 0.5 * (sky + sea);
+    (SeaDisparity(world_from_rect, eye_world, center_world, u, mid) > 0.0 ? sea : sky) = mid;
+  }
+  return sea;
+}
 
 double StereoMeasurement::SeaDisparity(const Eigen::Matrix3d& world_from_rect,
                                        const Eigen::Vector3d& eye_world,
@@ -101,7 +117,17 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Atti
     right_for_match = AdjustColors(right_band, BandMean(left_band, cv::Range::all()),
                                    BandMean(right_band, cv::Range::all()));
   }
-  const cv::Mat detect_on = Smooth(ExtractChannel(left_band, options.channel), options.smoothing);
+  cv::Range smooth_rows = cv::Range::all();
+  if (options.smooth_within_deg > 0.0) {
+    const double w = rectification_.intrinsics().width_px - 1.0;
+    const double a = HorizonRow(world_from_rect, eye, center, 0.0);
+    const double b = HorizonRow(world_from_rect, eye, center, w);
+    const double margin = rectification_.focal_px() * std::tan(DegToRad(options.smooth_within_deg));
+    smooth_rows = cv::Range(std::clamp(static_cast<int>(std::min(a, b) - margin) - rows.start, 0, rows.size()),
+                            std::clamp(static_cast<int>(std::max(a, b) + margin) - rows.start, 0, rows.size()));
+  }
+  const cv::Mat detect_on =
+      Smooth(ExtractChannel(left_band, options.channel), options.smoothing, smooth_rows);
   cv::Mat left_for_match = left_band;
   if (options.strategy != MatchStrategy::kRawToRaw) left_for_match = Smooth(left_band, options.smoothing);
   if (options.strategy == MatchStrategy::kFilteredToFiltered) {

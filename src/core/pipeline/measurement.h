@@ -36,6 +36,9 @@ struct MeasurementOptions {
   // least the sea's there (raised for min_height_m), and rows whose sea is nearer than
   // match.min_range_m everywhere hold no target and are not searched.
   bool bound_by_sea = true;
+  // Smooth for detection only within this many degrees of the sea-sky line, where distant
+  // targets sit and glitter is worst (the fast edge-preserving path); 0: the whole band.
+  double smooth_within_deg = 3.0;
   // Throws lookout::Error naming the bad field.
   void Check() const;
 };
@@ -54,6 +57,9 @@ class StereoMeasurement {
                            const MeasurementOptions& options);
 
  private:
+  // Rectified row where the sea-sky line crosses column u (the first row that sees the sea).
+  double HorizonRow(const Eigen::Matrix3d& world_from_rect, const Eigen::Vector3d& eye_world,
+                    const Eigen::Vector3d& center_world, double u) const;
   // Disparity of the sea seen through a rectified left pixel (0 where the ray sees sky).
   double SeaDisparity(const Eigen::Matrix3d& world_from_rect, const Eigen::Vector3d& eye_world,
                       const Eigen::Vector3d& center_world, double u, double v) const;

@@ -27,7 +27,8 @@ Enum ReadChoice(const YamlFields& f, const char* key, Enum fallback,
 MeasurementOptions ParseMeasurementOptions(const std::string& yaml_text, const std::string& label) {
   const YamlFields top(ParseYamlText(yaml_text, label), label, "");
   top.RejectUnknown({"channel", "strategy", "adjust_colors", "band_top_px", "band_bottom_px",
-                     "min_height_m", "bound_by_sea", "smoothing", "salient", "match"});
+                     "min_height_m", "bound_by_sea", "smooth_within_deg", "smoothing", "salient",
+                     "match"});
   MeasurementOptions o;
   o.channel = ReadChoice(top, "channel", o.channel,
                          {{"red", DetectionChannel::kRed}, {"gray", DetectionChannel::kGray},
@@ -40,6 +41,7 @@ MeasurementOptions ParseMeasurementOptions(const std::string& yaml_text, const s
   o.band_top_px = top.Int("band_top_px", o.band_top_px, -1000000, 1000000);
   o.band_bottom_px = top.Int("band_bottom_px", o.band_bottom_px, -1000000, 1000000);
   o.min_height_m = top.Double("min_height_m", o.min_height_m);
+  o.smooth_within_deg = top.Double("smooth_within_deg", o.smooth_within_deg);
   o.bound_by_sea = ReadChoice(top, "bound_by_sea", o.bound_by_sea, {{"true", true}, {"false", false}});
 
   const YamlFields sm = top.MapOrEmpty("smoothing");
