@@ -137,10 +137,7 @@ StereoRig ParseRig(const std::string& yaml_text, const std::string& file_label) 
 }
 
 StereoRig LoadRig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": rig calibration file not found or not readable");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return ParseRig(text, path);
+  return ParseRig(ReadTextFile(path, "rig calibration file"), path);
 }
 
 std::string RigToYaml(const StereoRig& rig) {

@@ -1,7 +1,5 @@
 #include "core/pipeline/options_io.h"
 
-#include <fstream>
-#include <sstream>
 
 #include "core/util/check.h"
 #include "core/util/yaml_fields.h"
@@ -90,11 +88,7 @@ MeasurementOptions ParseMeasurementOptions(const std::string& yaml_text, const s
 }
 
 MeasurementOptions LoadMeasurementOptions(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": options file not found or not readable");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseMeasurementOptions(text.str(), path);
+  return ParseMeasurementOptions(ReadTextFile(path, "options file"), path);
 }
 
 }  // namespace lookout

@@ -1,9 +1,7 @@
 #include "core/sim/scenario.h"
 
 #include <cmath>
-#include <fstream>
 #include <random>
-#include <sstream>
 
 #include "core/util/check.h"
 #include "core/util/yaml_fields.h"
@@ -169,11 +167,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file_lab
 }
 
 Scenario LoadScenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": scenario file not found or not readable");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseScenario(text.str(), path);
+  return ParseScenario(ReadTextFile(path, "scenario file"), path);
 }
 
 StereoRig ScenarioRig(const Scenario& s) {

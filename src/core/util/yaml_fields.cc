@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "core/util/check.h"
@@ -117,6 +118,14 @@ std::vector<YamlFields> YamlFields::List(const char* key) const {
     items.emplace_back(list[i], file_, KeyPath(key) + "[" + std::to_string(i) + "]");
   }
   return items;
+}
+
+std::string ReadTextFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": " + what + " not found or not readable");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 YAML::Node ParseYamlText(const std::string& text, const std::string& file_label) {

@@ -41,6 +41,9 @@ class YamlFields {
   std::string path_;
 };
 
+// The whole of a text file; throws lookout::Error "PATH: <what> not found or not readable".
+std::string ReadTextFile(const std::string& path, const std::string& what);
+
 // Parses YAML text; throws lookout::Error naming `file_label` and the line on a syntax error.
 YAML::Node ParseYamlText(const std::string& text, const std::string& file_label);
 
