@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <opencv2/core/utility.hpp>
+
 #include "core/util/check.h"
 
 namespace lookout {
@@ -28,51 +30,66 @@ void DifferenceToAverage(const uchar* row, int width, int half, std::vector<floa
   }
 }
 
+// Runs of one sign of (intensity - average): start column, end column, area.
+struct Run {
+  int start, end;
+  float area;
+};
+
+// The salient points of row v.
+void ScanRow(const cv::Mat& channel, int v, const SalientOptions& options, std::vector<float>* diff_buffer,
+             std::vector<Run>* runs_buffer, std::vector<SalientPoint>* points) {
+  std::vector<float>& diff = *diff_buffer;
+  std::vector<Run>& runs = *runs_buffer;
+  DifferenceToAverage(channel.ptr<uchar>(v), channel.cols, options.window_px / 2, &diff);
+  runs.clear();
+  int start = 0;
+  float area = std::abs(diff[0]);
+  for (int u = 1; u < channel.cols; ++u) {
+    if ((diff[u] > 0.0f) != (diff[u - 1] > 0.0f)) {
+      runs.push_back({start, u - 1, area});
+      start = u;
+      area = 0.0f;
+    }
+    area += std::abs(diff[u]);
+  }
+  runs.push_back({start, channel.cols - 1, area});
+  // A crossing between two runs is salient when both areas reach the threshold.
+  for (size_t i = 0; i + 1 < runs.size(); ++i) {
+    const Run& before = runs[i];
+    const Run& after = runs[i + 1];
+    if (before.area < options.min_area || after.area < options.min_area) continue;
+    const int u = before.end;
+    const float d0 = diff[u], d1 = diff[u + 1];
+    SalientPoint p;
+    p.u = static_cast<float>(u) + d0 / (d0 - d1);  // zero of the linear interpolation
+    p.v = v;
+    p.polarity = d1 > d0 ? +1 : -1;
+    p.area_before = before.area;
+    p.area_after = after.area;
+    points->push_back(p);
+  }
+}
+
 }  // namespace
 
 std::vector<SalientPoint> DetectSalientPoints(const cv::Mat& channel, const SalientOptions& options,
                                               const cv::Range& rows) {
   options.Check();
   LOOKOUT_CHECK(channel.type() == CV_8UC1) << "salient points need an 8-bit single-channel image";
-  std::vector<SalientPoint> points;
-  std::vector<float> diff;
-  // Runs of one sign of (intensity - average): start column, end column, area.
-  struct Run {
-    int start, end;
-    float area;
-  };
-  std::vector<Run> runs;
   const int first = std::max(0, rows.start), last = std::min(channel.rows, rows.end);
-  for (int v = first; v < last; v += options.row_step) {
-    DifferenceToAverage(channel.ptr<uchar>(v), channel.cols, options.window_px / 2, &diff);
-    runs.clear();
-    int start = 0;
-    float area = std::abs(diff[0]);
-    for (int u = 1; u < channel.cols; ++u) {
-      if ((diff[u] > 0.0f) != (diff[u - 1] > 0.0f)) {
-        runs.push_back({start, u - 1, area});
-        start = u;
-        area = 0.0f;
-      }
-      area += std::abs(diff[u]);
+  const int count = first < last ? (last - first + options.row_step - 1) / options.row_step : 0;
+  // Rows are independent: scan them in parallel, each into its own list, joined in row order.
+  std::vector<std::vector<SalientPoint>> per_row(count);
+  cv::parallel_for_(cv::Range(0, count), [&](const cv::Range& range) {
+    std::vector<float> diff;
+    std::vector<Run> runs;
+    for (int i = range.start; i < range.end; ++i) {
+      ScanRow(channel, first + i * options.row_step, options, &diff, &runs, &per_row[i]);
     }
-    runs.push_back({start, channel.cols - 1, area});
-    // A crossing between two runs is salient when both areas reach the threshold.
-    for (size_t i = 0; i + 1 < runs.size(); ++i) {
-      const Run& before = runs[i];
-      const Run& after = runs[i + 1];
-      if (before.area < options.min_area || after.area < options.min_area) continue;
-      const int u = before.end;
-      const float d0 = diff[u], d1 = diff[u + 1];
-      SalientPoint p;
-      p.u = static_cast<float>(u) + d0 / (d0 - d1);  // zero of the linear interpolation
-      p.v = v;
-      p.polarity = d1 > d0 ? +1 : -1;
-      p.area_before = before.area;
-      p.area_after = after.area;
-      points.push_back(p);
-    }
-  }
+  });
+  std::vector<SalientPoint> points;
+  for (const std::vector<SalientPoint>& row : per_row) points.insert(points.end(), row.begin(), row.end());
   return points;
 }
 
