@@ -44,30 +44,60 @@ void MeasurementOptions::Check() const {
 StereoMeasurement::StereoMeasurement(const StereoRig& rig)
     : rectification_(rig), left_position_ship_m_(rig.left.position_ship_m), height_m_(rig.HeightM()) {}
 
-double StereoMeasurement::HorizonRow(const Eigen::Matrix3d& world_from_rect,
-                                     const Eigen::Vector3d& eye_world,
-                                     const Eigen::Vector3d& center_world, double u) const {
+double StereoMeasurement::HorizonRow(const SeaView& sea, double u) const {
   // Sky above, sea below: bisect on whether the ray meets the sea.
-  double sky = -rectification_.intrinsics().height_px, sea = 2.0 * rectification_.intrinsics().height_px;
-  if (SeaDisparity(world_from_rect, eye_world, center_world, u, sea) <= 0.0) return sea;
-  if (SeaDisparity(world_from_rect, eye_world, center_world, u, sky) > 0.0) return sky;
-  while (sea - sky > 0.5) {
-    const double mid = 0.5 * (sky + sea);
-    (SeaDisparity(world_from_rect, eye_world, center_world, u, mid) > 0.0 ? sea : sky) = mid;
+  const double h = rectification_.intrinsics().height_px;
+  double sky = -h, below = 2.0 * h;
+  if (SeaDisparity(sea, u, below) <= 0.0) return below;
+  if (SeaDisparity(sea, u, sky) > 0.0) return sky;
+  while (below - sky > 0.5) {
+    const double mid = 0.5 * (sky + below);
+    (SeaDisparity(sea, u, mid) > 0.0 ? below : sky) = mid;
   }
-  return sea;
+  return below;
 }
 
-double StereoMeasurement::SeaDisparity(const Eigen::Matrix3d& world_from_rect,
-                                       const Eigen::Vector3d& eye_world,
-                                       const Eigen::Vector3d& center_world, double u, double v) const {
+double StereoMeasurement::SeaDisparity(const SeaView& sea, double u, double v) const {
   const Intrinsics& in = rectification_.intrinsics();
   const Eigen::Vector3d ray_rect((u - in.u0) / in.alpha_u, (v - in.v0) / in.alpha_v, 1.0);
-  const Eigen::Vector3d dir = (world_from_rect * ray_rect).normalized();
-  const std::optional<double> t = IntersectSea(eye_world, dir);
+  const Eigen::Vector3d dir = (sea.world_from_rect * ray_rect).normalized();
+  const std::optional<double> t = IntersectSea(sea.eye_world, dir);
   if (!t) return 0.0;
-  const Eigen::Vector3d in_rect = world_from_rect.transpose() * (eye_world + *t * dir - center_world);
+  const Eigen::Vector3d in_rect =
+      sea.world_from_rect.transpose() * (sea.eye_world + *t * dir - sea.center_world);
   return rectification_.focal_px() * rectification_.baseline_m() / in_rect.z();
+}
+
+int StereoMeasurement::SearchBottom(const SeaView& sea, const MeasurementOptions& options) const {
+  const int height = rectification_.intrinsics().height_px;
+  const int top = std::min(options.band_top_px, height);
+  int bottom = options.band_bottom_px < 0 ? height : std::min(options.band_bottom_px, height);
+  if (!options.bound_by_sea) return bottom;
+  // Up from the bottom, drop rows whose sea is nearer than min_range_m at both ends and the
+  // middle (the row's sea distance varies monotonically across it).
+  const double nearest = rectification_.focal_px() * rectification_.baseline_m() / options.match.min_range_m;
+  const double w = rectification_.intrinsics().width_px - 1.0;
+  while (bottom > top) {
+    const double v = bottom - 1.0;
+    if (std::min({SeaDisparity(sea, 0.0, v), SeaDisparity(sea, 0.5 * w, v), SeaDisparity(sea, w, v)}) <=
+        nearest) {
+      break;
+    }
+    --bottom;
+  }
+  return bottom;
+}
+
+cv::Range StereoMeasurement::SmoothingRows(const SeaView& sea, const MeasurementOptions& options,
+                                           const cv::Range& rows) const {
+  if (options.smooth_within_deg <= 0.0) return cv::Range::all();
+  const double a = HorizonRow(sea, 0.0);
+  const double b = HorizonRow(sea, rectification_.intrinsics().width_px - 1.0);
+  const double margin = rectification_.focal_px() * std::tan(DegToRad(options.smooth_within_deg));
+  const auto in_band = [&rows](double row) {
+    return std::clamp(static_cast<int>(row) - rows.start, 0, rows.size());
+  };
+  return cv::Range(in_band(std::min(a, b) - margin), in_band(std::max(a, b) + margin));
 }
 
 FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Attitude& attitude,
@@ -80,31 +110,15 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Atti
   result.attitude = attitude;
   const int height = rectification_.intrinsics().height_px;
   const Eigen::Matrix3d world_from_ship = WorldFromShip(attitude);
-  const Eigen::Matrix3d world_from_rect = world_from_ship * rectification_.ship_from_rect();
-  const Eigen::Vector3d eye = world_from_ship * left_position_ship_m_;
-  const Eigen::Vector3d center = world_from_ship * rectification_.center_ship_m();
-  const double nearest_disparity =
-      rectification_.focal_px() * rectification_.baseline_m() / options.match.min_range_m;
+  const SeaView sea{world_from_ship * rectification_.ship_from_rect(),
+                    world_from_ship * left_position_ship_m_,
+                    world_from_ship * rectification_.center_ship_m()};
   const int top = std::min(options.band_top_px, height);
-  int bottom = options.band_bottom_px < 0 ? height : std::min(options.band_bottom_px, height);
-  if (options.bound_by_sea) {
-    // Up from the bottom, drop rows whose sea is nearer than min_range_m at both ends and the
-    // middle (the row's sea distance varies monotonically across it).
-    const double w = rectification_.intrinsics().width_px - 1.0;
-    while (bottom > top) {
-      const double v = bottom - 1.0;
-      const double nearest_sea = std::min({SeaDisparity(world_from_rect, eye, center, 0.0, v),
-                                           SeaDisparity(world_from_rect, eye, center, 0.5 * w, v),
-                                           SeaDisparity(world_from_rect, eye, center, w, v)});
-      if (nearest_sea <= nearest_disparity) break;
-      --bottom;
-    }
-  }
+  const int bottom = SearchBottom(sea, options);
   result.band_top_px = top;
   result.band_bottom_px = bottom;
   // Rows the SSD windows and filters read around the band.
-  const int margin = options.match.window_px / 2 + options.smoothing.bilateral_diameter_px / 2 +
-                     2 * options.smoothing.gaussian_passes + 4;
+  const int margin = options.match.window_px / 2 + SmoothingMarginRows(options.smoothing) + 2;
   const cv::Range rows(std::max(0, top - margin), std::min(height, bottom + margin));
   rectification_.Rectify(Side::kLeft, frame.left, rows, &left_rect_);
   rectification_.Rectify(Side::kRight, frame.right, rows, &right_rect_);
@@ -117,15 +131,7 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Atti
     right_for_match = AdjustColors(right_band, BandMean(left_band, cv::Range::all()),
                                    BandMean(right_band, cv::Range::all()));
   }
-  cv::Range smooth_rows = cv::Range::all();
-  if (options.smooth_within_deg > 0.0) {
-    const double w = rectification_.intrinsics().width_px - 1.0;
-    const double a = HorizonRow(world_from_rect, eye, center, 0.0);
-    const double b = HorizonRow(world_from_rect, eye, center, w);
-    const double margin = rectification_.focal_px() * std::tan(DegToRad(options.smooth_within_deg));
-    smooth_rows = cv::Range(std::clamp(static_cast<int>(std::min(a, b) - margin) - rows.start, 0, rows.size()),
-                            std::clamp(static_cast<int>(std::max(a, b) + margin) - rows.start, 0, rows.size()));
-  }
+  const cv::Range smooth_rows = SmoothingRows(sea, options, rows);
   const cv::Mat detect_on =
       Smooth(ExtractChannel(left_band, options.channel), options.smoothing, smooth_rows);
   cv::Mat left_for_match = left_band;
@@ -147,8 +153,8 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Atti
                              ? height_m_ / (height_m_ - options.min_height_m) : 1.0;
     lowest.reserve(result.salient.size());
     for (const SalientPoint& p : result.salient) {
-      const double sea = SeaDisparity(world_from_rect, eye, center, std::round(p.u), p.v + rows.start);
-      lowest.push_back(static_cast<float>(sea * raise - 0.5));
+      const double behind = SeaDisparity(sea, std::round(p.u), p.v + rows.start);
+      lowest.push_back(static_cast<float>(behind * raise - 0.5));
     }
   }
   MatchResult matched = MatchSalientPoints(left_for_match, right_for_match, result.salient,

@@ -57,12 +57,21 @@ class StereoMeasurement {
                            const MeasurementOptions& options);
 
  private:
+  // Where the sea is, for the attitude of one frame.
+  struct SeaView {
+    Eigen::Matrix3d world_from_rect;
+    Eigen::Vector3d eye_world;     // the left camera's centre
+    Eigen::Vector3d center_world;  // the rectified frame's origin, midway between the cameras
+  };
   // Rectified row where the sea-sky line crosses column u (the first row that sees the sea).
-  double HorizonRow(const Eigen::Matrix3d& world_from_rect, const Eigen::Vector3d& eye_world,
-                    const Eigen::Vector3d& center_world, double u) const;
+  double HorizonRow(const SeaView& sea, double u) const;
   // Disparity of the sea seen through a rectified left pixel (0 where the ray sees sky).
-  double SeaDisparity(const Eigen::Matrix3d& world_from_rect, const Eigen::Vector3d& eye_world,
-                      const Eigen::Vector3d& center_world, double u, double v) const;
+  double SeaDisparity(const SeaView& sea, double u, double v) const;
+  // Bottom of the rows searched: the option, raised past rows whose sea is too near.
+  int SearchBottom(const SeaView& sea, const MeasurementOptions& options) const;
+  // Rows of the band `rows` to smooth for detection: those near the sea-sky line.
+  cv::Range SmoothingRows(const SeaView& sea, const MeasurementOptions& options,
+                          const cv::Range& rows) const;
 
   StereoRectification rectification_;
   Eigen::Vector3d left_position_ship_m_;
