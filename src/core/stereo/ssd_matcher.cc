@@ -32,7 +32,8 @@ void MatchOptions::Check() const {
 cv::Range DisparityRange(const MatchOptions& options, double focal_px, double baseline_m) {
   const double d_far = focal_px * baseline_m / options.max_range_m;
   const double d_near = focal_px * baseline_m / options.min_range_m;
-  // One pixel of slack on each side so the parabola has neighbours at the limits.
+  // One pixel of slack on each side so the parabola has neighbours at the limits (the end is
+  // exclusive).
   return cv::Range(static_cast<int>(std::floor(d_far)) - 1, static_cast<int>(std::ceil(d_near)) + 2);
 }
 
