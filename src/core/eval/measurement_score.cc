@@ -13,11 +13,12 @@ std::vector<PointTruth> ScorePoints(const SceneModel& scene, const StereoRectifi
   const double t = scene.CaptureTime(Side::kLeft, frame);
   const Camera left = scene.CameraAt(Side::kLeft, frame, t);
   const Eigen::Matrix3d ship_from_world = WorldFromShip(scene.AttitudeAt(t)).transpose();
+  const std::vector<PlacedVessel> placed = scene.PlaceVessels(t, left.center_world());
   std::vector<PointTruth> truths;
   truths.reserve(result.points.size());
   for (const MeasuredPoint& p : result.points) {
     PointTruth truth;
-    if (const std::optional<ProbeHit> hit = ProbeVessel(scene, left, t, p.left_px, window_radius_px)) {
+    if (const std::optional<ProbeHit> hit = ProbeVessel(scene, placed, left, p.left_px, window_radius_px)) {
       truth.on_target = true;
       truth.vessel = hit->vessel;
       // The true point in the rectified frame: disparity f B / Z.

@@ -54,10 +54,9 @@ Eigen::Vector3d ViewRenderer::CameraRay(int u, int v, float du, float dv) const 
 
 namespace {
 
+// A vessel in front of the camera and the pixels that can show it.
 struct Placed {
-  size_t index;
-  Eigen::Matrix3d local_from_world;
-  Eigen::Vector3d eye_local;
+  PlacedVessel vessel;
   cv::Rect rect;
 };
 
@@ -136,19 +135,20 @@ RenderedView ViewRenderer::Render(const SceneModel& scene, const std::vector<Ves
     const cv::Rect rect = ScreenRect(scene.vessels()[i], poses[i], camera);
     if (rect.empty()) continue;
     view.vessels[i].in_front = true;
-    const Eigen::Matrix3d local_from_world = poses[i].world_from_local.transpose();
-    placed.push_back({i, local_from_world, local_from_world * (eye - poses[i].position_world), rect});
+    placed.push_back({PlaceVessel(i, poses[i], eye), rect});
   }
+  std::vector<const PlacedVessel*> placed_by_index(poses.size(), nullptr);
+  for (const Placed& p : placed) placed_by_index[p.vessel.index] = &p.vessel;
   std::vector<RowStat> stats(static_cast<size_t>(h) * poses.size());
   cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
-    std::vector<const Placed*> here;
+    std::vector<const PlacedVessel*> here;
     std::vector<int> samples_on(poses.size());
     for (int v = rows.start; v < rows.end; ++v) {
       auto* out = radiance.ptr<cv::Vec3f>(v);
       for (int u = 0; u < w; ++u) {
         here.clear();
         for (const Placed& p : placed) {
-          if (p.rect.contains(cv::Point(u, v))) here.push_back(&p);
+          if (p.rect.contains(cv::Point(u, v))) here.push_back(&p.vessel);
         }
         if (here.empty()) continue;
         Eigen::Vector3f on_vessels = Eigen::Vector3f::Zero();
@@ -156,24 +156,14 @@ RenderedView ViewRenderer::Render(const SceneModel& scene, const std::vector<Ves
         std::fill(samples_on.begin(), samples_on.end(), 0);
         for (const Eigen::Vector2f& o : offsets_) {
           const Eigen::Vector3d d = (world_from_camera * CameraRay(u, v, o.x(), o.y())).normalized();
-          double nearest = IntersectSea(eye, d).value_or(1e12);
-          const Placed* hit_by = nullptr;
-          RayHit hit;
-          for (const Placed* p : here) {
-            const std::optional<RayHit> h_local =
-                IntersectVessel(scene.vessels()[p->index], p->eye_local, p->local_from_world * d);
-            if (h_local && h_local->t < nearest) {
-              nearest = h_local->t;
-              hit = *h_local;
-              hit_by = p;
-            }
-          }
-          if (!hit_by) continue;
-          const VesselModel& model = scene.vessels()[hit_by->index];
-          const Eigen::Vector3d normal_world = hit_by->local_from_world.transpose() * hit.normal_local;
-          on_vessels += shader.Haze(shader.ShadeSurface(model.parts[hit.part].albedo, normal_world), nearest);
+          const std::optional<VesselHit> hit = scene.NearestVesselHit(here, eye, d);
+          if (!hit) continue;
+          const Eigen::Vector3d normal_world =
+              placed_by_index[hit->index]->local_from_world.transpose() * hit->hit.normal_local;
+          const Eigen::Vector3f albedo = scene.vessels()[hit->index].parts[hit->hit.part].albedo;
+          on_vessels += shader.Haze(shader.ShadeSurface(albedo, normal_world), hit->hit.t);
           ++covered;
-          ++samples_on[hit_by->index];
+          ++samples_on[hit->index];
         }
         if (covered == 0) continue;
         const float bg_share = static_cast<float>((nn - covered) / nn);
@@ -181,7 +171,7 @@ RenderedView ViewRenderer::Render(const SceneModel& scene, const std::vector<Ves
         const Eigen::Vector3f mixed = on_vessels / static_cast<float>(nn) +
                                       Eigen::Vector3f(bg[0], bg[1], bg[2]) * bg_share;
         out[u] = cv::Vec3f(mixed.x(), mixed.y(), mixed.z());
-        for (const Placed* p : here) {
+        for (const PlacedVessel* p : here) {
           if (samples_on[p->index] == 0) continue;
           RowStat& s = stats[static_cast<size_t>(v) * poses.size() + p->index];
           s.min_u = std::min(s.min_u, u);

@@ -93,6 +93,32 @@ double SceneModel::CaptureTime(Side side, int frame) const {
   return std::max(0.0, nominal + sd * HashNormal(scenario_.seed, c, static_cast<unsigned>(frame), 4));
 }
 
+PlacedVessel PlaceVessel(size_t index, const VesselPose& pose, const Eigen::Vector3d& eye_world) {
+  const Eigen::Matrix3d local_from_world = pose.world_from_local.transpose();
+  return {index, local_from_world, local_from_world * (eye_world - pose.position_world)};
+}
+
+std::vector<PlacedVessel> SceneModel::PlaceVessels(double time_s, const Eigen::Vector3d& eye_world) const {
+  std::vector<PlacedVessel> placed;
+  for (size_t i = 0; i < vessels_.size(); ++i) placed.push_back(PlaceVessel(i, VesselAt(i, time_s), eye_world));
+  return placed;
+}
+
+std::optional<VesselHit> SceneModel::NearestVesselHit(const std::vector<const PlacedVessel*>& candidates,
+                                                      const Eigen::Vector3d& eye_world,
+                                                      const Eigen::Vector3d& dir) const {
+  double nearest = IntersectSea(eye_world, dir).value_or(1e12);
+  std::optional<VesselHit> best;
+  for (const PlacedVessel* p : candidates) {
+    const std::optional<RayHit> hit = IntersectVessel(vessels_[p->index], p->eye_local, p->local_from_world * dir);
+    if (hit && hit->t < nearest) {
+      nearest = hit->t;
+      best = VesselHit{p->index, *hit};
+    }
+  }
+  return best;
+}
+
 Camera SceneModel::CameraAt(Side side, int frame, double time_s) const {
   RigCamera cam = rig_.camera(side);
   cam.phi_deg += VibrationDeg(side, frame);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,6 +23,20 @@ struct VesselPose {
   double speed_kn = 0.0;              // over ground
 };
 
+// A vessel as seen from one eye: its frame relative to that eye, ready for casting rays.
+struct PlacedVessel {
+  size_t index = 0;                  // into the scenario's targets
+  Eigen::Matrix3d local_from_world;
+  Eigen::Vector3d eye_local;         // the eye in the vessel's frame
+};
+
+struct VesselHit {
+  size_t index = 0;
+  RayHit hit;  // hit.t is the distance from the eye
+};
+
+PlacedVessel PlaceVessel(size_t index, const VesselPose& pose, const Eigen::Vector3d& eye_world);
+
 // The scenario's kinematics: own-ship attitude, vessel motion, camera poses at any time.
 class SceneModel {
  public:
@@ -35,6 +50,13 @@ class SceneModel {
   VesselPose VesselAt(size_t index, double time_s) const;
   // The camera as it really was at capture time of frame `frame`, vibration included.
   Camera CameraAt(Side side, int frame, double time_s) const;
+  // Every vessel at time_s, placed for rays from eye_world.
+  std::vector<PlacedVessel> PlaceVessels(double time_s, const Eigen::Vector3d& eye_world) const;
+  // The nearest of `candidates` that the ray eye + t dir (dir unit) meets before the sea:
+  // what the images show and the ground truth says, in one rule.
+  std::optional<VesselHit> NearestVesselHit(const std::vector<const PlacedVessel*>& candidates,
+                                            const Eigen::Vector3d& eye_world,
+                                            const Eigen::Vector3d& dir) const;
   // Capture time of a camera's frame: frame / fps plus its timestamp jitter.
   double CaptureTime(Side side, int frame) const;
 

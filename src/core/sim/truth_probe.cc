@@ -9,31 +9,23 @@
 namespace lookout {
 namespace {
 
-std::optional<ProbeHit> CastRay(const SceneModel& scene, const std::vector<VesselPose>& poses,
+std::optional<ProbeHit> CastRay(const SceneModel& scene, const std::vector<const PlacedVessel*>& placed,
                                 const Camera& camera, const Eigen::Vector2d& pixel) {
   const Eigen::Vector3d eye = camera.center_world();
   const Eigen::Vector3d dir = camera.Unproject(pixel);
-  double nearest = IntersectSea(eye, dir).value_or(1e12);
-  std::optional<ProbeHit> best;
-  for (size_t i = 0; i < poses.size(); ++i) {
-    const Eigen::Matrix3d local_from_world = poses[i].world_from_local.transpose();
-    const std::optional<RayHit> hit = IntersectVessel(
-        scene.vessels()[i], local_from_world * (eye - poses[i].position_world), local_from_world * dir);
-    if (hit && hit->t < nearest) {
-      nearest = hit->t;
-      best = ProbeHit{static_cast<int>(i), eye + hit->t * dir, hit->t};
-    }
-  }
-  return best;
+  const std::optional<VesselHit> hit = scene.NearestVesselHit(placed, eye, dir);
+  if (!hit) return std::nullopt;
+  return ProbeHit{static_cast<int>(hit->index), eye + hit->hit.t * dir, hit->hit.t};
 }
 
 }  // namespace
 
-std::optional<ProbeHit> ProbeVessel(const SceneModel& scene, const Camera& camera, double time_s,
-                                    const Eigen::Vector2d& pixel, double radius_px) {
-  std::vector<VesselPose> poses;
-  for (size_t i = 0; i < scene.vessels().size(); ++i) poses.push_back(scene.VesselAt(i, time_s));
-  if (std::optional<ProbeHit> hit = CastRay(scene, poses, camera, pixel)) return hit;
+std::optional<ProbeHit> ProbeVessel(const SceneModel& scene, const std::vector<PlacedVessel>& placed_vessels,
+                                    const Camera& camera, const Eigen::Vector2d& pixel,
+                                    double radius_px) {
+  std::vector<const PlacedVessel*> placed;
+  for (const PlacedVessel& p : placed_vessels) placed.push_back(&p);
+  if (std::optional<ProbeHit> hit = CastRay(scene, placed, camera, pixel)) return hit;
   // Rings of whole pixels around it, nearest ring first; in a ring, the hit nearest the pixel.
   const int rings = static_cast<int>(std::floor(radius_px));
   for (int r = 1; r <= rings; ++r) {
@@ -44,7 +36,7 @@ std::optional<ProbeHit> ProbeVessel(const SceneModel& scene, const Camera& camer
         if (std::max(std::abs(du), std::abs(dv)) != r) continue;
         const double d2 = du * du + dv * dv;
         if (d2 >= best_d2) continue;
-        if (std::optional<ProbeHit> hit = CastRay(scene, poses, camera, pixel + Eigen::Vector2d(du, dv))) {
+        if (std::optional<ProbeHit> hit = CastRay(scene, placed, camera, pixel + Eigen::Vector2d(du, dv))) {
           best = hit;
           best_d2 = d2;
         }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -16,11 +17,13 @@ struct ProbeHit {
   double distance_m = 0.0;  // from the camera
 };
 
-// The vessel seen through `pixel` of `camera` (placed as at time_s), or, when that ray misses,
+// The vessel seen through `pixel` of `camera`, with the vessels placed for that camera's eye
+// (SceneModel::PlaceVessels at its capture time), or, when that ray misses,
 // through the nearest whole pixel within `radius_px` (a matching window that holds a vessel's
 // edge belongs to that vessel, even where its centre looks through a gap). nullopt when all
 // see sea or sky. Used to score measurements against ground truth.
-std::optional<ProbeHit> ProbeVessel(const SceneModel& scene, const Camera& camera, double time_s,
-                                    const Eigen::Vector2d& pixel, double radius_px);
+std::optional<ProbeHit> ProbeVessel(const SceneModel& scene, const std::vector<PlacedVessel>& placed,
+                                    const Camera& camera, const Eigen::Vector2d& pixel,
+                                    double radius_px);
 
 }  // namespace lookout
