@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "core/geometry/earth.h"
+#include "core/geometry/horizon_geometry.h"
 #include "core/util/check.h"
 
 namespace lookout {
@@ -44,27 +45,12 @@ void MeasurementOptions::Check() const {
 StereoMeasurement::StereoMeasurement(const StereoRig& rig)
     : rectification_(rig), left_position_ship_m_(rig.left.position_ship_m), height_m_(rig.HeightM()) {}
 
-double StereoMeasurement::HorizonRow(const SeaView& sea, double u) const {
-  // Sky above, sea below: bisect on whether the ray meets the sea.
-  const double h = rectification_.intrinsics().height_px;
-  double sky = -h, below = 2.0 * h;
-  if (SeaDisparity(sea, u, below) <= 0.0) return below;
-  if (SeaDisparity(sea, u, sky) > 0.0) return sky;
-  while (below - sky > 0.5) {
-    const double mid = 0.5 * (sky + below);
-    (SeaDisparity(sea, u, mid) > 0.0 ? below : sky) = mid;
-  }
-  return below;
-}
-
 double StereoMeasurement::SeaDisparity(const SeaView& sea, double u, double v) const {
-  const Intrinsics& in = rectification_.intrinsics();
-  const Eigen::Vector3d ray_rect((u - in.u0) / in.alpha_u, (v - in.v0) / in.alpha_v, 1.0);
-  const Eigen::Vector3d dir = (sea.world_from_rect * ray_rect).normalized();
-  const std::optional<double> t = IntersectSea(sea.eye_world, dir);
+  const Eigen::Vector3d eye = sea.left.center_world();
+  const Eigen::Vector3d dir = sea.left.Unproject(Eigen::Vector2d(u, v));
+  const std::optional<double> t = IntersectSea(eye, dir);
   if (!t) return 0.0;
-  const Eigen::Vector3d in_rect =
-      sea.world_from_rect.transpose() * (sea.eye_world + *t * dir - sea.center_world);
+  const Eigen::Vector3d in_rect = sea.left.camera_from_world() * (eye + *t * dir - sea.center_world);
   return rectification_.focal_px() * rectification_.baseline_m() / in_rect.z();
 }
 
@@ -91,13 +77,15 @@ int StereoMeasurement::SearchBottom(const SeaView& sea, const MeasurementOptions
 cv::Range StereoMeasurement::SmoothingRows(const SeaView& sea, const MeasurementOptions& options,
                                            const cv::Range& rows) const {
   if (options.smooth_within_deg <= 0.0) return cv::Range::all();
-  const double a = HorizonRow(sea, 0.0);
-  const double b = HorizonRow(sea, rectification_.intrinsics().width_px - 1.0);
+  // The sea-sky line at both ends of the rows (no horizon in view: nothing to smooth for).
+  const std::optional<double> a = HorizonRowAt(sea.left, 0.0);
+  const std::optional<double> b = HorizonRowAt(sea.left, rectification_.intrinsics().width_px - 1.0);
+  if (!a || !b) return cv::Range(0, 0);
   const double margin = rectification_.focal_px() * std::tan(DegToRad(options.smooth_within_deg));
   const auto in_band = [&rows](double row) {
     return std::clamp(static_cast<int>(row) - rows.start, 0, rows.size());
   };
-  return cv::Range(in_band(std::min(a, b) - margin), in_band(std::max(a, b) + margin));
+  return cv::Range(in_band(std::min(*a, *b) - margin), in_band(std::max(*a, *b) + margin));
 }
 
 FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Attitude& attitude,
@@ -110,8 +98,9 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Atti
   result.attitude = attitude;
   const int height = rectification_.intrinsics().height_px;
   const Eigen::Matrix3d world_from_ship = WorldFromShip(attitude);
-  const SeaView sea{world_from_ship * rectification_.ship_from_rect(),
-                    world_from_ship * left_position_ship_m_,
+  const SeaView sea{Camera(rectification_.intrinsics(), Distortion{},
+                           (world_from_ship * rectification_.ship_from_rect()).transpose(),
+                           world_from_ship * left_position_ship_m_),
                     world_from_ship * rectification_.center_ship_m()};
   const int top = std::min(options.band_top_px, height);
   const int bottom = SearchBottom(sea, options);

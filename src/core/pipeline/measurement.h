@@ -59,12 +59,9 @@ class StereoMeasurement {
  private:
   // Where the sea is, for the attitude of one frame.
   struct SeaView {
-    Eigen::Matrix3d world_from_rect;
-    Eigen::Vector3d eye_world;     // the left camera's centre
+    Camera left;                   // the rectified left view, placed in the world
     Eigen::Vector3d center_world;  // the rectified frame's origin, midway between the cameras
   };
-  // Rectified row where the sea-sky line crosses column u (the first row that sees the sea).
-  double HorizonRow(const SeaView& sea, double u) const;
   // Disparity of the sea seen through a rectified left pixel (0 where the ray sees sky).
   double SeaDisparity(const SeaView& sea, double u, double v) const;
   // Bottom of the rows searched: the option, raised past rows whose sea is too near.
