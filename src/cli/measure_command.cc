@@ -27,7 +27,6 @@ void RunMeasure(const MeasureArgs& args, const GlobalOptions& global) {
   const StereoRig rig = LoadRig(reader.CalibrationPath());
   const MeasurementOptions options =
       args.options_file.empty() ? MeasurementOptions{} : LoadMeasurementOptions(args.options_file);
-  options.Check();
   std::vector<Attitude> attitudes;
   if (args.attitude == "truth") {
     if (!reader.HasTruth()) {
