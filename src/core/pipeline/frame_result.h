@@ -8,6 +8,7 @@
 #include "core/detect/salient_points.h"
 #include "core/geometry/rotation.h"
 #include "core/stereo/ssd_matcher.h"
+#include "core/track/target.h"
 
 namespace lookout {
 
@@ -28,6 +29,7 @@ struct StageTimes {
   double detect_ms = 0.0;
   double match_ms = 0.0;
   double triangulate_ms = 0.0;
+  double track_ms = 0.0;
   double total_ms = 0.0;
 };
 
@@ -41,6 +43,8 @@ struct FrameResult {
   MatchStats match_stats;
   int sea_surface_points = 0;          // verified, but lying on the sea: dropped
   std::vector<MeasuredPoint> points;
+  std::vector<Cluster> clusters;       // this frame's clusters (ch. 6.2)
+  std::vector<Target> targets;         // tracked targets after this frame, by id
   StageTimes times;
 };
 

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "core/pipeline/measurement.h"
+#include "core/track/tracker.h"
+
+namespace lookout {
+
+// Every option of the processing chain: measurement (ch. 3-5, 8) and tracking (ch. 6).
+struct PipelineOptions {
+  MeasurementOptions measurement;
+  TrackerOptions tracking;
+  void Check() const;
+};
+
+// What the pipeline needs to know about own ship for one frame.
+struct OwnShipState {
+  Attitude attitude;          // roll and pitch (from the horizon or an IMU; level by default)
+  double speed_kn = 0.0;      // over ground, for true course and speed of targets
+};
+
+// The whole chain for one rig: measurement, then tracking; FrameResult carries everything the
+// displays draw. Not thread-safe: one instance per worker thread; commands such as manual
+// acquisition are applied between frames by the thread that owns it.
+class Pipeline {
+ public:
+  explicit Pipeline(const StereoRig& rig);
+  ~Pipeline();
+
+  FrameResult ProcessFrame(const StereoFrame& frame, const OwnShipState& own_ship,
+                           const PipelineOptions& options);
+
+  // Manual acquisition (ch. 3.4): follow the point at `left_px` (original left image of the
+  // last processed frame) by template search; returns the new target's number, or 0 when
+  // the point has no texture to follow or no number is free.
+  int AcquireManualTarget(const Eigen::Vector2d& left_px);
+  void CancelTarget(int id);
+  void CancelAllTargets();
+  void Reset();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace lookout

@@ -1,0 +1,82 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "core/pipeline/frame_result.h"
+#include "core/track/target.h"
+
+namespace lookout {
+
+// Clustering of one frame's verified points (ch. 6.2, Fig. 6-2). Distances are in "levelled"
+// pixels: azimuth and elevation angles times the focal length, so a cluster does not smear
+// while the ship rolls; on a level ship they are the image's own pixels.
+struct ClusterOptions {
+  double max_du_px = 12.0;       // column distance from the running mean, 0.5..500
+  double max_dv_px = 10.0;       // row distance, 0.5..500
+  double max_dd_px = 0.6;        // disparity difference, 0.01..50
+  double max_dd_share = 0.08;    // or this share of the disparity, whichever is larger, 0..1
+  bool split_polarity = true;    // (+) and (-) edges cluster separately (ch. 6.4)
+  int min_points = 2;            // smaller clusters are dropped, 1..1000
+  void Check() const;
+};
+
+// Spatio-temporal tracking (ch. 6.3), grouping into ships (ch. 6.4) and the filters.
+struct TrackerOptions {
+  ClusterOptions cluster;
+  // Association of a frame's clusters to the tracked clusters, on their predicted place.
+  double gate_du_px = 16.0;     // 0.5..500
+  double gate_dv_px = 12.0;     // 0.5..500
+  double gate_dd_px = 0.8;      // 0.01..50
+  double gate_dd_share = 0.1;   // 0..1
+  int confirm_hits = 5;         // M: hits before a cluster counts (feedback against glitter), 1..100
+  int max_misses = 5;           // K: frames without a hit before a cluster is removed, 1..1000
+  // Eq. (4-11): 2nd-order Butterworth low-pass on each cluster's disparity; 0 switches it off.
+  double disparity_cutoff_hz = 0.0;  // 0..100
+  // Clusters whose ranges agree and whose gap across the line of sight is below this are one
+  // ship (bow and stern edges, superstructure between).
+  double group_gap_m = 30.0;    // 0..1000
+  double group_range_sigmas = 3.0;  // range agreement in standard deviations, 0.1..100
+  // Kalman filter on position (constant velocity): measurement and process noise.
+  double disparity_sd_px = 0.1;    // 0.001..10
+  double bearing_sd_deg = 0.03;    // 0.0001..10
+  double acceleration_sd_mps2 = 0.05;  // 0.0001..10
+  double confirm_s = 2.0;       // acquiring -> tracking after this long with hits, 0..600
+  double lost_after_s = 3.0;    // tracking -> lost without measurements, 0.1..600
+  double drop_after_s = 30.0;   // lost -> dropped, number freed, 0.1..3600
+  double trail_interval_s = 10.0;  // one trail point every, 0.1..600
+  int trail_points = 36;        // kept, 0..10000
+  void Check() const;
+};
+
+// One frame's input to the tracker.
+struct TrackerInput {
+  double time_s = 0.0;
+  double own_speed_kn = 0.0;  // over ground, along own heading (true vectors, ARPA)
+  const std::vector<MeasuredPoint>* points = nullptr;
+};
+
+struct TrackerOutput {
+  std::vector<Cluster> clusters;
+  std::vector<Target> targets;  // by id
+};
+
+// The tracker of ch. 6 with a Kalman filter per target. State across frames; one per pipeline.
+// `focal_px` and `baseline_m` are the rectified rig's, for disparity-based range errors.
+class Tracker {
+ public:
+  Tracker(double focal_px, double baseline_m);
+  ~Tracker();
+  Tracker(Tracker&&) noexcept;
+  Tracker& operator=(Tracker&&) noexcept;
+
+  TrackerOutput Update(const TrackerInput& input, const TrackerOptions& options);
+  void Reset();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace lookout
