@@ -88,6 +88,36 @@ cv::Range StereoMeasurement::SmoothingRows(const SeaView& sea, const Measurement
   return cv::Range(in_band(std::min(*a, *b) - margin), in_band(std::max(*a, *b) + margin));
 }
 
+MeasuredPoint StereoMeasurement::Locate(const StereoMatch& match,
+                                        const Eigen::Matrix3d& world_from_ship) const {
+  MeasuredPoint p;
+  p.match = match;
+  const Eigen::Vector2d rect(match.u, match.v);
+  p.left_px = rectification_.ToOriginal(Side::kLeft, rect);
+  p.world_m = world_from_ship * rectification_.TriangulateShip(rect, match.disparity_px);
+  p.height_m = (p.world_m - EarthCenterWorld()).norm() - kEarthRadiusM;
+  p.range_m = std::hypot(p.world_m.x(), p.world_m.z());
+  p.bearing_deg = std::fmod(RadToDeg(std::atan2(p.world_m.x(), p.world_m.z())) + 360.0, 360.0);
+  return p;
+}
+
+std::optional<MeasuredPoint> StereoMeasurement::MeasurePoint(const Eigen::Vector2d& rect_px,
+                                                             const MeasurementOptions& options) const {
+  const int v = static_cast<int>(std::lround(rect_px.y()));
+  if (last_left_match_.empty() || v < last_rows_.start || v >= last_rows_.end) return std::nullopt;
+  MatchOptions match = options.match;
+  match.min_row_support = 0;  // a single point has no neighbours on other rows
+  SalientPoint point;
+  point.u = static_cast<float>(rect_px.x());
+  point.v = v - last_rows_.start;
+  const MatchResult r = MatchSalientPoints(last_left_match_, last_right_match_, {point}, match,
+                                           rectification_.focal_px(), rectification_.baseline_m());
+  if (r.matches.empty() || r.matches[0].disparity_px <= 0.0f) return std::nullopt;
+  StereoMatch m = r.matches[0];
+  m.v += last_rows_.start;
+  return Locate(m, last_world_from_ship_);
+}
+
 FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Attitude& attitude,
                                             const MeasurementOptions& options) {
   options.Check();
@@ -159,20 +189,17 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Atti
   result.points.reserve(matched.matches.size());
   for (const StereoMatch& m : matched.matches) {
     if (m.disparity_px <= 0.0f) continue;  // at or beyond infinity: no position
-    MeasuredPoint p;
-    p.match = m;
-    const Eigen::Vector2d rect(m.u, m.v);
-    p.left_px = rectification_.ToOriginal(Side::kLeft, rect);
-    p.world_m = world_from_ship * rectification_.TriangulateShip(rect, m.disparity_px);
-    p.height_m = (p.world_m - EarthCenterWorld()).norm() - kEarthRadiusM;
+    const MeasuredPoint p = Locate(m, world_from_ship);
     if (p.height_m < options.min_height_m) {
       ++result.sea_surface_points;
       continue;
     }
-    p.range_m = std::hypot(p.world_m.x(), p.world_m.z());
-    p.bearing_deg = std::fmod(RadToDeg(std::atan2(p.world_m.x(), p.world_m.z())) + 360.0, 360.0);
     result.points.push_back(p);
   }
+  last_left_match_ = left_for_match;
+  last_right_match_ = right_for_match;
+  last_rows_ = rows;
+  last_world_from_ship_ = world_from_ship;
   result.times.triangulate_ms = clock.Lap();
   result.times.total_ms = result.times.rectify_ms + result.times.preprocess_ms +
                           result.times.detect_ms + result.times.match_ms + result.times.triangulate_ms;

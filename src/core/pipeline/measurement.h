@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include <opencv2/core.hpp>
 
 #include "core/detect/salient_points.h"
@@ -56,6 +58,17 @@ class StereoMeasurement {
   FrameResult ProcessFrame(const StereoFrame& frame, const Attitude& attitude,
                            const MeasurementOptions& options);
 
+  // The last frame's rectified left image (colour) and the rows of it that were rectified.
+  const cv::Mat& left_rectified() const { return left_rect_; }
+  const cv::Range& rectified_rows() const { return last_rows_; }
+
+  // Measures one point of the last frame's rectified left image by SSD matching (ch. 3.4, a
+  // manually picked point): no salient-point or row-support requirement and no sea bound,
+  // but the reverse, flatness and ambiguity checks of `options.match`. Nothing when the
+  // point is outside the rectified rows or does not match.
+  std::optional<MeasuredPoint> MeasurePoint(const Eigen::Vector2d& rect_px,
+                                            const MeasurementOptions& options) const;
+
  private:
   // Where the sea is, for the attitude of one frame.
   struct SeaView {
@@ -70,10 +83,17 @@ class StereoMeasurement {
   cv::Range SmoothingRows(const SeaView& sea, const MeasurementOptions& options,
                           const cv::Range& rows) const;
 
+  // The 3D point of a match in whole-image rectified coordinates, with range and bearing.
+  MeasuredPoint Locate(const StereoMatch& match, const Eigen::Matrix3d& world_from_ship) const;
+
   StereoRectification rectification_;
   Eigen::Vector3d left_position_ship_m_;
   double height_m_ = 0.0;
   cv::Mat left_rect_, right_rect_;  // working images, reused from frame to frame
+  // The last frame, for MeasurePoint: the images matched (views of the rows read) and pose.
+  cv::Mat last_left_match_, last_right_match_;
+  cv::Range last_rows_{0, 0};
+  Eigen::Matrix3d last_world_from_ship_ = Eigen::Matrix3d::Identity();
 };
 
 }  // namespace lookout

@@ -26,7 +26,7 @@ MeasurementOptions ParseMeasurementOptions(const std::string& yaml_text, const s
   const YamlFields top(ParseYamlText(yaml_text, label), label, "");
   top.RejectUnknown({"channel", "strategy", "adjust_colors", "band_top_px", "band_bottom_px",
                      "min_height_m", "bound_by_sea", "smooth_within_deg", "smoothing", "salient",
-                     "match"});
+                     "match", "tracking"});
   MeasurementOptions o;
   o.channel = ReadChoice(top, "channel", o.channel,
                          {{"red", DetectionChannel::kRed}, {"gray", DetectionChannel::kGray},
@@ -89,6 +89,17 @@ MeasurementOptions ParseMeasurementOptions(const std::string& yaml_text, const s
 
 MeasurementOptions LoadMeasurementOptions(const std::string& path) {
   return ParseMeasurementOptions(ReadTextFile(path, "options file"), path);
+}
+
+PipelineOptions ParsePipelineOptions(const std::string& yaml_text, const std::string& label) {
+  PipelineOptions o;
+  o.measurement = ParseMeasurementOptions(yaml_text, label);
+  o.tracking = ParseParameters(TrackerParameters(), yaml_text, label, TrackerOptions{}, "tracking");
+  return o;
+}
+
+PipelineOptions LoadPipelineOptions(const std::string& path) {
+  return ParsePipelineOptions(ReadTextFile(path, "options file"), path);
 }
 
 }  // namespace lookout

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/pipeline/measurement.h"
+#include "core/pipeline/pipeline.h"
 
 namespace lookout {
 
@@ -10,5 +11,10 @@ namespace lookout {
 // unknown keys and bad values rejected with a message naming the file and key.
 MeasurementOptions LoadMeasurementOptions(const std::string& path);
 MeasurementOptions ParseMeasurementOptions(const std::string& yaml_text, const std::string& label);
+
+// Pipeline options: the measurement keys at the top level, the tracker's under `tracking:`
+// (TrackerParameters()).
+PipelineOptions LoadPipelineOptions(const std::string& path);
+PipelineOptions ParsePipelineOptions(const std::string& yaml_text, const std::string& label);
 
 }  // namespace lookout

@@ -10,10 +10,9 @@
 #include "core/geometry/rotation.h"
 #include "core/sim/scenario.h"
 #include "core/sim/vessel_model.h"
+#include "core/util/units.h"
 
 namespace lookout {
-
-inline constexpr double kKnotMps = 1852.0 / 3600.0;
 
 // Where a vessel is at one instant, in the world frame (relative to own ship).
 struct VesselPose {

@@ -6,6 +6,7 @@
 
 #include "core/pipeline/frame_result.h"
 #include "core/track/target.h"
+#include "core/util/parameters.h"
 
 namespace lookout {
 
@@ -21,6 +22,9 @@ struct ClusterOptions {
   int min_points = 2;            // smaller clusters are dropped, 1..1000
   void Check() const;
 };
+
+// Keys, descriptions, units and ranges of ClusterOptions (GUIDE §2).
+const ParameterTable<ClusterOptions>& ClusterParameters();
 
 // Spatio-temporal tracking (ch. 6.3), grouping into ships (ch. 6.4) and the filters.
 struct TrackerOptions {
@@ -50,11 +54,24 @@ struct TrackerOptions {
   void Check() const;
 };
 
+// Keys, descriptions, units and ranges of TrackerOptions, "cluster." ones included.
+const ParameterTable<TrackerOptions>& TrackerParameters();
+
+// A manual target's measurement in one frame (ch. 3.4): its template found and triangulated.
+struct ManualMeasurement {
+  int id = 0;
+  bool found = false;         // false: the template was lost or the point did not match
+  Eigen::Vector2d xz_m = Eigen::Vector2d::Zero();
+  double disparity_px = 0.0;
+  Eigen::Vector2d left_px = Eigen::Vector2d::Zero();  // original left image
+};
+
 // One frame's input to the tracker.
 struct TrackerInput {
   double time_s = 0.0;
   double own_speed_kn = 0.0;  // over ground, along own heading (true vectors, ARPA)
   const std::vector<MeasuredPoint>* points = nullptr;
+  const std::vector<ManualMeasurement>* manual = nullptr;
 };
 
 struct TrackerOutput {
@@ -73,6 +90,19 @@ class Tracker {
 
   TrackerOutput Update(const TrackerInput& input, const TrackerOptions& options);
   void Reset();
+
+  // Manual acquisition: a new target at a measured position; its number, or 0 when all 99
+  // are in use. It is then fed by ManualMeasurements with that number (and by clusters that
+  // fall on it).
+  int StartManualTarget(double time_s, const Eigen::Vector2d& xz_m, double disparity_px);
+  // An automatic target the officer picked becomes manual: it is kept while its template is
+  // followed even if its clusters fade. False when there is no such target.
+  bool MakeManual(int id);
+  // The target (or every target) is dropped and its number freed.
+  void Cancel(int id);
+  void CancelAll();
+  // Targets as after the last update (for picking in the display's thread of the pipeline).
+  const std::vector<Target>& targets() const;
 
  private:
   struct State;

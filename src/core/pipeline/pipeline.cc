@@ -1,0 +1,124 @@
+#include "core/pipeline/pipeline.h"
+
+#include <chrono>
+#include <map>
+
+#include "core/track/template_follower.h"
+
+namespace lookout {
+
+void PipelineOptions::Check() const {
+  measurement.Check();
+  tracking.Check();
+}
+
+struct Pipeline::State {
+  explicit State(const StereoRig& rig)
+      : measurement(rig),
+        tracker(measurement.rectification().focal_px(), measurement.rectification().baseline_m()) {}
+
+  StereoMeasurement measurement;
+  Tracker tracker;
+  std::map<int, TemplateFollower> manual;  // by target number
+  MeasurementOptions last_options;
+  double last_time_s = 0.0;
+  bool has_frame = false;
+
+  // Follows each manual target's template into this frame and measures it.
+  std::vector<ManualMeasurement> FollowManual(const MeasurementOptions& options) {
+    std::vector<ManualMeasurement> out;
+    const StereoRectification& rect = measurement.rectification();
+    for (auto& [id, follower] : manual) {
+      ManualMeasurement m;
+      m.id = id;
+      const auto at = follower.Follow(measurement.left_rectified(), measurement.rectified_rows());
+      if (at) {
+        m.left_px = rect.ToOriginal(Side::kLeft, *at);
+        if (const auto p = measurement.MeasurePoint(*at, options)) {
+          m.found = true;
+          m.xz_m = Eigen::Vector2d(p->world_m.x(), p->world_m.z());
+          m.disparity_px = p->match.disparity_px;
+        }
+      }
+      out.push_back(m);
+    }
+    return out;
+  }
+};
+
+Pipeline::Pipeline(const StereoRig& rig) : state_(std::make_unique<State>(rig)) {}
+Pipeline::~Pipeline() = default;
+
+FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipState& own_ship,
+                                   const PipelineOptions& options) {
+  options.Check();
+  State& s = *state_;
+  FrameResult result = s.measurement.ProcessFrame(frame, own_ship.attitude, options.measurement);
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<ManualMeasurement> manual = s.FollowManual(options.measurement);
+  TrackerInput input;
+  input.time_s = result.time_s;
+  input.own_speed_kn = own_ship.speed_kn;
+  input.points = &result.points;
+  input.manual = &manual;
+  TrackerOutput tracked = s.tracker.Update(input, options.tracking);
+  // Manual targets the tracker dropped (lost too long) stop being followed.
+  for (auto it = s.manual.begin(); it != s.manual.end();) {
+    const bool alive = std::any_of(tracked.targets.begin(), tracked.targets.end(),
+                                   [&](const Target& t) { return t.id == it->first; });
+    it = alive ? std::next(it) : s.manual.erase(it);
+  }
+  result.clusters = std::move(tracked.clusters);
+  result.targets = std::move(tracked.targets);
+  result.times.track_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.times.total_ms += result.times.track_ms;
+  s.last_options = options.measurement;
+  s.last_time_s = result.time_s;
+  s.has_frame = true;
+  return result;
+}
+
+int Pipeline::AcquireManualTarget(const Eigen::Vector2d& left_px) {
+  State& s = *state_;
+  if (!s.has_frame) return 0;
+  const Eigen::Vector2d rect = s.measurement.rectification().ToRectified(Side::kLeft, left_px);
+  TemplateFollower follower;
+  const bool followable =
+      follower.Start(s.measurement.left_rectified(), s.measurement.rectified_rows(), rect);
+  // A pick on a target already tracked makes that target manual: no duplicate.
+  constexpr double kPickMarginPx = 6.0;
+  for (const Target& t : s.tracker.targets()) {
+    if (left_px.x() >= t.u_min_px - kPickMarginPx && left_px.x() <= t.u_max_px + kPickMarginPx &&
+        left_px.y() >= t.v_min_px - kPickMarginPx && left_px.y() <= t.v_max_px + kPickMarginPx) {
+      s.tracker.MakeManual(t.id);
+      if (followable) s.manual.insert_or_assign(t.id, follower);
+      return t.id;
+    }
+  }
+  if (!followable) return 0;
+  const auto point = s.measurement.MeasurePoint(rect, s.last_options);
+  if (!point) return 0;
+  const int id = s.tracker.StartManualTarget(
+      s.last_time_s, Eigen::Vector2d(point->world_m.x(), point->world_m.z()), point->match.disparity_px);
+  if (id != 0) s.manual.insert_or_assign(id, follower);
+  return id;
+}
+
+void Pipeline::CancelTarget(int id) {
+  state_->tracker.Cancel(id);
+  state_->manual.erase(id);
+}
+
+void Pipeline::CancelAllTargets() {
+  state_->tracker.CancelAll();
+  state_->manual.clear();
+}
+
+void Pipeline::Reset() {
+  state_->tracker.Reset();
+  state_->manual.clear();
+  state_->has_frame = false;
+}
+
+}  // namespace lookout

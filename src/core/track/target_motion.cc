@@ -1,0 +1,64 @@
+#include "core/track/target_motion.h"
+
+#include <cmath>
+#include <limits>
+
+#include "core/geometry/rotation.h"
+#include "core/track/encounter.h"
+#include "core/util/units.h"
+
+namespace lookout {
+namespace {
+
+double CourseDeg(const Eigen::Vector2d& v) {
+  return std::fmod(RadToDeg(std::atan2(v.x(), v.y())) + 360.0, 360.0);
+}
+
+}  // namespace
+
+void DescribeMotion(const ConstantVelocityKalman& filter, double own_speed_kn, bool motion_known,
+                    Target* target) {
+  constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  const Eigen::Vector2d p = filter.position();
+  const Eigen::Matrix4d& cov = filter.covariance();
+  target->xz_m = p;
+  target->covariance = cov;
+  target->range_m = p.norm();
+  target->bearing_deg = CourseDeg(p);
+  const Eigen::Vector2d along = p.normalized();
+  target->range_sd_m = std::sqrt(std::max(0.0, along.dot(cov.topLeftCorner<2, 2>() * along)));
+  if (!motion_known) {
+    target->velocity_rel_mps.setZero();
+    target->course_deg = target->speed_kn = target->course_sd_deg = target->speed_sd_kn = kNan;
+    target->rel_course_deg = target->rel_speed_kn = kNan;
+    target->cpa_m = target->tcpa_s = target->bcr_m = target->bct_s = kNan;
+    return;
+  }
+  const Eigen::Vector2d v_rel = filter.velocity();
+  const Eigen::Vector2d v_true = v_rel + Eigen::Vector2d(0.0, own_speed_kn * kKnotMps);
+  const Eigen::Matrix2d v_cov = cov.bottomRightCorner<2, 2>();
+  target->velocity_rel_mps = v_rel;
+  target->rel_speed_kn = v_rel.norm() / kKnotMps;
+  target->rel_course_deg = CourseDeg(v_rel);
+  const double speed = v_true.norm();
+  target->speed_kn = speed / kKnotMps;
+  target->course_deg = CourseDeg(v_true);
+  if (speed > 1e-6) {
+    // First-order propagation: along the velocity for speed, across it for course.
+    const Eigen::Vector2d unit = v_true / speed;
+    const Eigen::Vector2d across(unit.y(), -unit.x());
+    target->speed_sd_kn = std::sqrt(std::max(0.0, unit.dot(v_cov * unit))) / kKnotMps;
+    target->course_sd_deg =
+        RadToDeg(std::sqrt(std::max(0.0, across.dot(v_cov * across))) / speed);
+  } else {
+    target->speed_sd_kn = std::sqrt(v_cov.trace() / 2.0) / kKnotMps;
+    target->course_sd_deg = 180.0;
+  }
+  const Encounter e = ComputeEncounter(p, v_rel);
+  target->cpa_m = e.cpa_m;
+  target->tcpa_s = e.tcpa_s;
+  target->bcr_m = e.bcr_m;
+  target->bct_s = e.bct_s;
+}
+
+}  // namespace lookout

@@ -1,0 +1,482 @@
+#include "core/track/tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/geometry/rotation.h"
+#include "core/track/cluster_tracks.h"
+#include "core/track/clustering.h"
+#include "core/track/kalman.h"
+#include "core/track/ship_grouping.h"
+#include "core/track/target_motion.h"
+#include "core/track/target_numbers.h"
+
+namespace lookout {
+namespace {
+
+constexpr double kInitialVelocitySdMps = 8.0;  // ~16 kn: anything from a buoy to a ferry
+constexpr double kOffsetGain = 0.05;           // how fast a member's place on the hull adapts
+constexpr double kGate2 = 13.8;                // chi-square, 2 dof, 99.9 %
+constexpr int kConfidenceFrames = 16;
+constexpr double kLengthGain = 0.1;
+constexpr int kSuppressed = -1;                // cluster track of a cancelled target
+
+struct TargetTrack {
+  Target out;
+  ConstantVelocityKalman filter;
+  double last_update_s = 0.0;
+  std::map<int, Eigen::Vector2d> offsets;  // member cluster track -> its place from the centre
+  unsigned recent = 0;                     // one bit per frame, set when measured
+  int updates = 0;
+  double next_trail_s = 0.0;
+  bool updated = false;                    // in the current frame
+};
+
+// A frame's measurement of one ship: the cluster tracks that saw it.
+struct ShipMeasurement {
+  std::vector<int> members;  // indices into the cluster tracks
+  int target = -1;           // index into targets, once assigned
+};
+
+}  // namespace
+
+const char* TrackStateName(TrackState state) {
+  switch (state) {
+    case TrackState::kAcquiring: return "acquiring";
+    case TrackState::kTracking: return "tracking";
+    case TrackState::kLost: return "lost";
+  }
+  return "?";
+}
+
+const ParameterTable<ClusterOptions>& ClusterParameters() {
+  using O = ClusterOptions;
+  static const ParameterTable<O> table = ParameterTable<O>()
+      .Double("max_du_px", "Column distance of a point from a cluster's running mean", "px", 0.5, 500,
+              [](O& o) -> double& { return o.max_du_px; })
+      .Double("max_dv_px", "Row distance of a point from a cluster's running mean", "px", 0.5, 500,
+              [](O& o) -> double& { return o.max_dv_px; })
+      .Double("max_dd_px", "Disparity difference of a point from a cluster's mean", "px", 0.01, 50,
+              [](O& o) -> double& { return o.max_dd_px; })
+      .Double("max_dd_share", "Or this share of the disparity, whichever is larger", "", 0, 1,
+              [](O& o) -> double& { return o.max_dd_share; })
+      .Bool("split_polarity", "Cluster (+) and (-) edges separately (ch. 6.4)",
+            [](O& o) -> bool& { return o.split_polarity; })
+      .Int("min_points", "Smaller clusters are dropped", "", 1, 1000,
+           [](O& o) -> int& { return o.min_points; });
+  return table;
+}
+
+void ClusterOptions::Check() const { CheckParameters(ClusterParameters(), *this, "cluster."); }
+
+const ParameterTable<TrackerOptions>& TrackerParameters() {
+  using O = TrackerOptions;
+  static const ParameterTable<O> table = ParameterTable<O>()
+      .Nest("cluster.", ClusterParameters(), [](O& o) -> ClusterOptions& { return o.cluster; })
+      .Double("gate_du_px", "Column gate around a tracked cluster's predicted place", "px", 0.5, 500,
+              [](O& o) -> double& { return o.gate_du_px; })
+      .Double("gate_dv_px", "Row gate around a tracked cluster's predicted place", "px", 0.5, 500,
+              [](O& o) -> double& { return o.gate_dv_px; })
+      .Double("gate_dd_px", "Disparity gate around a tracked cluster's prediction", "px", 0.01, 50,
+              [](O& o) -> double& { return o.gate_dd_px; })
+      .Double("gate_dd_share", "Or this share of the disparity, whichever is larger", "", 0, 1,
+              [](O& o) -> double& { return o.gate_dd_share; })
+      .Int("confirm_hits", "Hits before a cluster counts (feedback against glitter, ch. 6.3)", "", 1, 100,
+           [](O& o) -> int& { return o.confirm_hits; })
+      .Int("max_misses", "Frames without a hit before a cluster is removed", "", 1, 1000,
+           [](O& o) -> int& { return o.max_misses; })
+      .Double("disparity_cutoff_hz", "Butterworth low-pass on cluster disparity, Eq. (4-11); 0: off", "Hz", 0, 100,
+              [](O& o) -> double& { return o.disparity_cutoff_hz; })
+      .Double("group_gap_m", "Largest gap across the line of sight inside one ship", "m", 0, 1000,
+              [](O& o) -> double& { return o.group_gap_m; })
+      .Double("group_range_sigmas", "Range agreement of one ship's clusters, in standard deviations", "", 0.1, 100,
+              [](O& o) -> double& { return o.group_range_sigmas; })
+      .Double("disparity_sd_px", "Expected disparity error of one frame (Kalman measurement noise)", "px", 0.001, 10,
+              [](O& o) -> double& { return o.disparity_sd_px; })
+      .Double("bearing_sd_deg", "Expected bearing error of one frame", "deg", 0.0001, 10,
+              [](O& o) -> double& { return o.bearing_sd_deg; })
+      .Double("acceleration_sd_mps2", "Targets' manoeuvring (Kalman process noise)", "m/s2", 0.0001, 10,
+              [](O& o) -> double& { return o.acceleration_sd_mps2; })
+      .Double("confirm_s", "Acquiring until seen this long", "s", 0, 600,
+              [](O& o) -> double& { return o.confirm_s; })
+      .Double("lost_after_s", "Lost after this long without measurements", "s", 0.1, 600,
+              [](O& o) -> double& { return o.lost_after_s; })
+      .Double("drop_after_s", "Dropped, number freed, after this long lost", "s", 0.1, 3600,
+              [](O& o) -> double& { return o.drop_after_s; })
+      .Double("trail_interval_s", "One past position every", "s", 0.1, 600,
+              [](O& o) -> double& { return o.trail_interval_s; })
+      .Int("trail_points", "Past positions kept per target", "", 0, 10000,
+           [](O& o) -> int& { return o.trail_points; });
+  return table;
+}
+
+void TrackerOptions::Check() const { CheckParameters(TrackerParameters(), *this); }
+
+struct Tracker::State {
+  double focal_px = 1.0;
+  double baseline_m = 1.0;
+  ClusterTracks clusters;
+  std::vector<TargetTrack> targets;
+  TargetNumbers numbers;
+  std::vector<Target> published;
+  double time_s = 0.0;
+  bool started = false;
+
+  // Covariance of a stereo position measurement at xz: range along the line of sight,
+  // bearing across it.
+  Eigen::Matrix2d MeasurementCovariance(const Eigen::Vector2d& xz, const TrackerOptions& o) const {
+    const double range = std::max(1.0, xz.norm());
+    const Eigen::Vector2d along = xz / range;
+    const Eigen::Vector2d across(along.y(), -along.x());
+    const double sd_along = StereoRangeSd(range, focal_px, baseline_m, o.disparity_sd_px);
+    const double sd_across = range * DegToRad(o.bearing_sd_deg);
+    return sd_along * sd_along * along * along.transpose() +
+           sd_across * sd_across * across * across.transpose();
+  }
+
+  // The ship's centre seen by a group that no target knows: midway between its outermost
+  // clusters across the line of sight, at their mean range weighted by points.
+  Eigen::Vector2d FreshCentre(const std::vector<int>& members) const {
+    const auto& tracks = clusters.tracks();
+    double u_min = 1e300, u_max = -1e300, range_sum = 0.0, weight = 0.0;
+    for (int m : members) {
+      const ClusterTrack& t = tracks[m];
+      u_min = std::min(u_min, t.position.u - t.half_width);
+      u_max = std::max(u_max, t.position.u + t.half_width);
+      range_sum += t.last.points * t.xz_m.norm();
+      weight += t.last.points;
+    }
+    const double bearing = 0.5 * (u_min + u_max) / focal_px;
+    const double range = range_sum / weight;
+    return range * Eigen::Vector2d(std::sin(bearing), std::cos(bearing));
+  }
+
+  // The centre as the members that the target already knows place it; fresh otherwise.
+  Eigen::Vector2d Centre(const TargetTrack& target, const std::vector<int>& members) const {
+    const auto& tracks = clusters.tracks();
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    double weight = 0.0;
+    for (int m : members) {
+      const auto it = target.offsets.find(tracks[m].id);
+      if (it == target.offsets.end()) continue;
+      sum += tracks[m].last.points * (tracks[m].xz_m - it->second);
+      weight += tracks[m].last.points;
+    }
+    return weight > 0.0 ? Eigen::Vector2d(sum / weight) : FreshCentre(members);
+  }
+
+  int NewTarget(double time_s, const Eigen::Vector2d& xz, TargetOrigin origin,
+                const TrackerOptions& o) {
+    const int id = numbers.Take();
+    if (id == 0) return -1;
+    TargetTrack t;
+    t.out.id = id;
+    t.out.origin = origin;
+    t.out.first_seen_s = time_s;
+    t.filter.Init(xz, MeasurementCovariance(xz, o), kInitialVelocitySdMps);
+    t.last_update_s = time_s;
+    t.next_trail_s = time_s;
+    targets.push_back(t);
+    return static_cast<int>(targets.size()) - 1;
+  }
+
+  void Measure(TargetTrack& target, const Eigen::Vector2d& xz, double time_s, const TrackerOptions& o) {
+    target.filter.Update(xz, MeasurementCovariance(xz, o));
+    target.last_update_s = time_s;
+    if (!target.updated) {
+      target.updated = true;
+      ++target.updates;
+    }
+  }
+
+  void AssignShips(std::vector<ShipMeasurement>* ships, const TrackerOptions& o);
+  void UpdateTargets(std::vector<ShipMeasurement>& ships, const TrackerOptions& o);
+  void ApplyManual(const std::vector<ManualMeasurement>& manual, const TrackerOptions& o);
+  void Publish(const TrackerInput& input, const TrackerOptions& o);
+};
+
+// Each ship measurement goes to the target most of its clusters belonged to; groups that
+// join two targets merge them into the older; groups no target knows are gated against the
+// targets' predictions, and start new targets when none is near.
+void Tracker::State::AssignShips(std::vector<ShipMeasurement>* ships, const TrackerOptions& o) {
+  auto& tracks = clusters.tracks();
+  std::map<int, int> index_of_id;
+  for (int i = 0; i < static_cast<int>(targets.size()); ++i) index_of_id[targets[i].out.id] = i;
+  std::vector<int> absorbed;  // target indices merged into others this frame
+  for (ShipMeasurement& ship : *ships) {
+    std::map<int, int> votes;  // target index -> hits of its members here
+    for (int m : ship.members) {
+      const auto it = index_of_id.find(tracks[m].target_id);
+      if (it != index_of_id.end()) votes[it->second] += tracks[m].hits;
+    }
+    if (votes.empty()) continue;
+    // The oldest of the targets voted for keeps the ship; a tie-free order by first sighting.
+    int winner = votes.begin()->first;
+    for (const auto& [index, weight] : votes) {
+      const Target& a = targets[index].out;
+      const Target& b = targets[winner].out;
+      if (a.first_seen_s < b.first_seen_s || (a.first_seen_s == b.first_seen_s && weight > votes[winner])) {
+        winner = index;
+      }
+    }
+    ship.target = winner;
+    for (const auto& [index, weight] : votes) {
+      if (index != winner) absorbed.push_back(index);
+    }
+  }
+  // Groups without votes: the nearest target prediction within the gate, else a new target.
+  for (ShipMeasurement& ship : *ships) {
+    if (ship.target >= 0) continue;
+    const Eigen::Vector2d centre = FreshCentre(ship.members);
+    const Eigen::Matrix2d r = MeasurementCovariance(centre, o);
+    double best = kGate2;
+    for (int i = 0; i < static_cast<int>(targets.size()); ++i) {
+      if (std::find(absorbed.begin(), absorbed.end(), i) != absorbed.end()) continue;
+      // A ship is an extent, not a point: its half length widens the gate.
+      const double half_length = 0.5 * targets[i].out.length_m;
+      const Eigen::Matrix2d extent = Eigen::Matrix2d::Identity() * half_length * half_length;
+      const double d2 = targets[i].filter.Mahalanobis2(centre, r + extent);
+      if (d2 < best) {
+        best = d2;
+        ship.target = i;
+      }
+    }
+    if (ship.target < 0) ship.target = NewTarget(time_s, centre, TargetOrigin::kAutomatic, o);
+  }
+  // Merged targets: their members now belong to the winner; the target itself goes.
+  std::sort(absorbed.begin(), absorbed.end());
+  absorbed.erase(std::unique(absorbed.begin(), absorbed.end()), absorbed.end());
+  for (int a : absorbed) {
+    bool still_measured = false;
+    for (const ShipMeasurement& ship : *ships) still_measured |= ship.target == a;
+    if (!still_measured && targets[a].out.origin == TargetOrigin::kAutomatic) targets[a].out.id = -targets[a].out.id;
+  }
+}
+
+void Tracker::State::UpdateTargets(std::vector<ShipMeasurement>& ships, const TrackerOptions& o) {
+  auto& tracks = clusters.tracks();
+  // Ships assigned to the same target are measured together.
+  std::map<int, std::vector<int>> members_of;
+  for (const ShipMeasurement& ship : ships) {
+    if (ship.target < 0) continue;
+    auto& m = members_of[ship.target];
+    m.insert(m.end(), ship.members.begin(), ship.members.end());
+  }
+  for (auto& [index, members] : members_of) {
+    TargetTrack& target = targets[index];
+    const bool fresh = target.updates == 0 && target.last_update_s == time_s;
+    const Eigen::Vector2d centre = Centre(target, members);
+    if (fresh) {
+      target.updated = true;
+      target.updates = 1;
+    } else {
+      Measure(target, centre, time_s, o);
+    }
+    // Each member's place on the hull relative to the filtered centre.
+    const Eigen::Vector2d estimate = target.filter.position();
+    double u_min = 1e300, u_max = -1e300, v_min = 1e300, v_max = -1e300;
+    double lev_min = 1e300, lev_max = -1e300;
+    for (int m : members) {
+      ClusterTrack& t = tracks[m];
+      t.target_id = target.out.id;
+      const Eigen::Vector2d offset = t.xz_m - estimate;
+      auto [it, inserted] = target.offsets.emplace(t.id, offset);
+      if (!inserted) it->second += kOffsetGain * (offset - it->second);
+      u_min = std::min(u_min, t.last.u_min_px);
+      u_max = std::max(u_max, t.last.u_max_px);
+      v_min = std::min(v_min, t.last.v_min_px);
+      v_max = std::max(v_max, t.last.v_max_px);
+      lev_min = std::min(lev_min, t.position.u - t.half_width);
+      lev_max = std::max(lev_max, t.position.u + t.half_width);
+    }
+    target.out.u_min_px = u_min;
+    target.out.u_max_px = u_max;
+    target.out.v_min_px = v_min;
+    target.out.v_max_px = v_max;
+    // Length from the extent across the line of sight, corrected for the aspect once the
+    // course is known (a ship end-on shows only its beam).
+    const double across_m = (lev_max - lev_min) / focal_px * estimate.norm();
+    double length = across_m;
+    if (target.out.state == TrackState::kTracking && std::isfinite(target.out.course_deg) &&
+        target.out.speed_kn > 1.0) {
+      const double aspect = DegToRad(target.out.course_deg - target.out.bearing_deg);
+      length = across_m / std::max(0.3, std::abs(std::sin(aspect)));
+    }
+    target.out.length_m = target.out.length_m > 0.0
+                              ? target.out.length_m + kLengthGain * (length - target.out.length_m)
+                              : length;
+  }
+  // Offsets of cluster tracks that are gone.
+  for (TargetTrack& target : targets) {
+    for (auto it = target.offsets.begin(); it != target.offsets.end();) {
+      const bool alive = std::any_of(tracks.begin(), tracks.end(), [&](const ClusterTrack& t) {
+        return t.id == it->first && t.target_id == target.out.id;
+      });
+      it = alive ? std::next(it) : target.offsets.erase(it);
+    }
+  }
+}
+
+void Tracker::State::ApplyManual(const std::vector<ManualMeasurement>& manual, const TrackerOptions& o) {
+  for (const ManualMeasurement& m : manual) {
+    if (!m.found) continue;
+    for (TargetTrack& target : targets) {
+      if (target.out.id != m.id) continue;
+      Measure(target, m.xz_m, time_s, o);
+      if (target.out.u_max_px <= target.out.u_min_px) {
+        target.out.u_min_px = target.out.u_max_px = m.left_px.x();
+        target.out.v_min_px = target.out.v_max_px = m.left_px.y();
+      }
+    }
+  }
+}
+
+void Tracker::State::Publish(const TrackerInput& input, const TrackerOptions& o) {
+  // Life cycle: unconfirmed targets that fade are dropped quietly; confirmed ones are lost,
+  // then dropped and their numbers freed.
+  for (TargetTrack& t : targets) {
+    if (t.out.id <= 0) continue;
+    t.recent = (t.recent << 1) | (t.updated ? 1u : 0u);
+    const double silent_s = time_s - t.last_update_s;
+    if (t.out.state == TrackState::kAcquiring) {
+      if (silent_s > o.lost_after_s) {
+        t.out.id = -t.out.id;
+      } else if (time_s - t.out.first_seen_s >= o.confirm_s && t.updates >= 3) {
+        t.out.state = TrackState::kTracking;
+      }
+    } else if (silent_s > o.lost_after_s + o.drop_after_s) {
+      t.out.id = -t.out.id;
+    } else {
+      t.out.state = silent_s > o.lost_after_s ? TrackState::kLost : TrackState::kTracking;
+    }
+  }
+  for (const TargetTrack& t : targets) {
+    if (t.out.id < 0) numbers.Release(-t.out.id);
+  }
+  for (ClusterTrack& c : clusters.tracks()) {
+    const bool gone = std::none_of(targets.begin(), targets.end(),
+                                   [&](const TargetTrack& t) { return t.out.id == c.target_id; });
+    if (gone && c.target_id > 0) c.target_id = 0;
+  }
+  targets.erase(std::remove_if(targets.begin(), targets.end(),
+                               [](const TargetTrack& t) { return t.out.id <= 0; }),
+                targets.end());
+
+  published.clear();
+  for (TargetTrack& t : targets) {
+    t.out.time_s = time_s;
+    DescribeMotion(t.filter, input.own_speed_kn, t.out.state != TrackState::kAcquiring, &t.out);
+    const int recent_hits = __builtin_popcount(t.recent & ((1u << kConfidenceFrames) - 1u));
+    const double frames = std::min<double>(kConfidenceFrames, std::max(1, t.updates));
+    t.out.confidence = std::min(1.0, recent_hits / frames) *
+                       std::min(1.0, t.updates / static_cast<double>(kConfidenceFrames));
+    if (t.updated && time_s >= t.next_trail_s && o.trail_points > 0) {
+      t.out.trail.push_back({time_s, t.filter.position()});
+      if (static_cast<int>(t.out.trail.size()) > o.trail_points) t.out.trail.erase(t.out.trail.begin());
+      t.next_trail_s = time_s + o.trail_interval_s;
+    }
+    published.push_back(t.out);
+  }
+  std::sort(published.begin(), published.end(),
+            [](const Target& a, const Target& b) { return a.id < b.id; });
+}
+
+Tracker::Tracker(double focal_px, double baseline_m) : state_(std::make_unique<State>()) {
+  state_->focal_px = focal_px;
+  state_->baseline_m = baseline_m;
+}
+Tracker::~Tracker() = default;
+Tracker::Tracker(Tracker&&) noexcept = default;
+Tracker& Tracker::operator=(Tracker&&) noexcept = default;
+
+void Tracker::Reset() {
+  const double f = state_->focal_px, b = state_->baseline_m;
+  state_ = std::make_unique<State>();
+  state_->focal_px = f;
+  state_->baseline_m = b;
+}
+
+const std::vector<Target>& Tracker::targets() const { return state_->published; }
+
+TrackerOutput Tracker::Update(const TrackerInput& input, const TrackerOptions& options) {
+  options.Check();
+  State& s = *state_;
+  const double dt = s.started ? input.time_s - s.time_s : 0.0;
+  s.started = true;
+  s.time_s = input.time_s;
+  for (TargetTrack& t : s.targets) {
+    t.filter.Predict(dt, options.acceleration_sd_mps2);
+    t.updated = false;
+  }
+  static const std::vector<MeasuredPoint> kNoPoints;
+  std::vector<FrameCluster> frame_clusters =
+      ClusterPoints(input.points ? *input.points : kNoPoints, s.focal_px, options.cluster);
+  s.clusters.Update(&frame_clusters, input.time_s, options);
+
+  std::vector<int> candidates;
+  const auto& tracks = s.clusters.tracks();
+  for (int i = 0; i < static_cast<int>(tracks.size()); ++i) {
+    if (tracks[i].hit && tracks[i].confirmed && tracks[i].target_id != kSuppressed) candidates.push_back(i);
+  }
+  std::vector<ShipMeasurement> ships;
+  for (auto& group : GroupIntoShips(tracks, candidates, s.focal_px, s.baseline_m, options)) {
+    ships.push_back({std::move(group), -1});
+  }
+  s.AssignShips(&ships, options);
+  s.UpdateTargets(ships, options);
+  if (input.manual) s.ApplyManual(*input.manual, options);
+  s.Publish(input, options);
+
+  TrackerOutput out;
+  out.clusters.reserve(frame_clusters.size());
+  for (const FrameCluster& fc : frame_clusters) out.clusters.push_back(fc.cluster);
+  out.targets = s.published;
+  return out;
+}
+
+int Tracker::StartManualTarget(double time_s, const Eigen::Vector2d& xz_m, double /*disparity_px*/) {
+  State& s = *state_;
+  const int index = s.NewTarget(time_s, xz_m, TargetOrigin::kManual, TrackerOptions{});
+  if (index < 0) return 0;
+  s.targets[index].updates = 1;
+  s.targets[index].out.time_s = time_s;
+  return s.targets[index].out.id;
+}
+
+bool Tracker::MakeManual(int id) {
+  for (TargetTrack& t : state_->targets) {
+    if (t.out.id == id) {
+      t.out.origin = TargetOrigin::kManual;
+      return true;
+    }
+  }
+  return false;
+}
+
+void Tracker::Cancel(int id) {
+  State& s = *state_;
+  for (TargetTrack& t : s.targets) {
+    if (t.out.id != id) continue;
+    s.numbers.Release(id);
+    // Its clusters must not start a new target at once: the officer cancelled it.
+    for (ClusterTrack& c : s.clusters.tracks()) {
+      if (c.target_id == id) c.target_id = kSuppressed;
+    }
+    t.out.id = 0;
+  }
+  s.targets.erase(std::remove_if(s.targets.begin(), s.targets.end(),
+                                 [](const TargetTrack& t) { return t.out.id == 0; }),
+                  s.targets.end());
+  s.published.erase(std::remove_if(s.published.begin(), s.published.end(),
+                                   [id](const Target& t) { return t.id == id; }),
+                    s.published.end());
+}
+
+void Tracker::CancelAll() {
+  std::vector<int> ids;
+  for (const TargetTrack& t : state_->targets) ids.push_back(t.out.id);
+  for (int id : ids) Cancel(id);
+}
+
+}  // namespace lookout

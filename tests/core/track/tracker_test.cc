@@ -1,0 +1,180 @@
+#include "core/track/tracker.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/util/units.h"
+#include "track_fixtures.h"
+
+namespace lookout {
+namespace {
+
+using testing::kBaselineM;
+using testing::kFocalPx;
+using testing::ShipPoints;
+
+TrackerOutput Step(Tracker& tracker, const std::vector<MeasuredPoint>& points, double time_s,
+                   double own_speed_kn = 0.0, const TrackerOptions& options = {}) {
+  TrackerInput input;
+  input.time_s = time_s;
+  input.own_speed_kn = own_speed_kn;
+  input.points = &points;
+  return tracker.Update(input, options);
+}
+
+TEST(Tracker, CrossingShipBecomesOneTargetWithItsMotion) {
+  // A 100 m ship at 1200 m ahead crossing to starboard at 5 m/s (9.7 kn relative); own ship
+  // makes 10 kn, so its true course is up and to starboard.
+  Tracker tracker(kFocalPx, kBaselineM);
+  TrackerOutput out;
+  int id = 0;
+  for (int frame = 0; frame <= 600; ++frame) {
+    const double t = 0.1 * frame;
+    out = Step(tracker, ShipPoints(-150.0 + 5.0 * t, 1200.0, 100.0), t, 10.0);
+    ASSERT_EQ(out.targets.size(), 1u) << "frame " << frame;
+    if (id == 0) id = out.targets[0].id;
+    ASSERT_EQ(out.targets[0].id, id) << "frame " << frame;
+  }
+  const Target& target = out.targets[0];
+  EXPECT_EQ(target.state, TrackState::kTracking);
+  EXPECT_NEAR(target.xz_m.x(), 150.0, 2.0);
+  EXPECT_NEAR(target.xz_m.y(), 1200.0, 2.0);
+  EXPECT_NEAR(target.velocity_rel_mps.x(), 5.0, 0.05);
+  EXPECT_NEAR(target.velocity_rel_mps.y(), 0.0, 0.05);
+  const double own = 10.0 * kKnotMps;
+  EXPECT_NEAR(target.speed_kn, std::hypot(5.0, own) / kKnotMps, 0.1);
+  EXPECT_NEAR(target.course_deg, std::atan2(5.0, own) * 180.0 / M_PI, 0.5);
+  EXPECT_NEAR(target.cpa_m, 1200.0, 5.0);   // passing ahead, moving across: CPA = its range ahead
+  EXPECT_NEAR(target.tcpa_s, -30.0, 1.0);   // it was dead ahead 30 s ago
+  EXPECT_NEAR(target.length_m, 100.0, 20.0);
+  EXPECT_GT(target.confidence, 0.9);
+  EXPECT_FALSE(target.trail.empty());
+}
+
+TEST(Tracker, GlitterThatNeverRepeatsMakesNoTarget) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> x(-600.0, 600.0), z(400.0, 3000.0);
+  Tracker tracker(kFocalPx, kBaselineM);
+  for (int frame = 0; frame < 300; ++frame) {
+    std::vector<MeasuredPoint> glints;
+    for (int i = 0; i < 20; ++i) {
+      const double gx = x(rng), gz = z(rng);
+      glints.push_back(testing::PointAt(gx, 2.0, gz, 1));
+      glints.push_back(testing::PointAt(gx + 0.3, 2.5, gz, 1));
+    }
+    const TrackerOutput out = Step(tracker, glints, 0.1 * frame);
+    ASSERT_TRUE(out.targets.empty()) << "frame " << frame;
+  }
+}
+
+TEST(Tracker, LostThenDroppedAndTheNumberIsNotReusedAtOnce) {
+  TrackerOptions options;
+  options.lost_after_s = 2.0;
+  options.drop_after_s = 5.0;
+  Tracker tracker(kFocalPx, kBaselineM);
+  double t = 0.0;
+  int first = 0;
+  for (; t < 10.0; t += 0.1) first = Step(tracker, ShipPoints(0.0, 1000.0, 60.0), t, 0.0, options).targets.at(0).id;
+  TrackerOutput out = Step(tracker, {}, t + 1.0, 0.0, options);
+  ASSERT_EQ(out.targets.size(), 1u);
+  EXPECT_EQ(out.targets[0].state, TrackState::kTracking);  // coasting, not yet lost
+  out = Step(tracker, {}, t + 3.0, 0.0, options);
+  ASSERT_EQ(out.targets.size(), 1u);
+  EXPECT_EQ(out.targets[0].state, TrackState::kLost);
+  EXPECT_NEAR(out.targets[0].xz_m.y(), 1000.0, 5.0);  // with its last position
+  out = Step(tracker, {}, t + 7.5, 0.0, options);
+  EXPECT_TRUE(out.targets.empty());
+  // A new ship gets the next number, not the one just freed.
+  int second = 0;
+  for (double s = t + 8.0; s < t + 12.0; s += 0.1) {
+    out = Step(tracker, ShipPoints(300.0, 2000.0, 80.0), s, 0.0, options);
+    if (!out.targets.empty()) second = out.targets[0].id;
+  }
+  EXPECT_EQ(second, first + 1);
+}
+
+TEST(Tracker, ShipsAtDifferentRangesOnOneBearingStayApart) {
+  // Two ships overlapping in bearing, 700 m apart in range: two targets.
+  Tracker tracker(kFocalPx, kBaselineM);
+  TrackerOutput out;
+  for (int frame = 0; frame < 50; ++frame) {
+    std::vector<MeasuredPoint> points = ShipPoints(0.0, 1000.0, 80.0);
+    const auto far = ShipPoints(30.0, 1700.0, 150.0);
+    points.insert(points.end(), far.begin(), far.end());
+    out = Step(tracker, points, 0.1 * frame);
+  }
+  ASSERT_EQ(out.targets.size(), 2u);
+  const double r0 = out.targets[0].range_m, r1 = out.targets[1].range_m;
+  EXPECT_NEAR(std::min(r0, r1), 1000.0, 5.0);
+  EXPECT_NEAR(std::max(r0, r1), 1700.0, 8.0);
+}
+
+TEST(Tracker, AcquiringUntilConfirmedWithNoMotionFigures) {
+  TrackerOptions options;
+  options.confirm_s = 2.0;
+  Tracker tracker(kFocalPx, kBaselineM);
+  TrackerOutput out;
+  for (int frame = 0; frame < 10; ++frame) out = Step(tracker, ShipPoints(0.0, 800.0, 40.0), 0.1 * frame, 0.0, options);
+  ASSERT_EQ(out.targets.size(), 1u);
+  EXPECT_EQ(out.targets[0].state, TrackState::kAcquiring);
+  EXPECT_TRUE(std::isnan(out.targets[0].course_deg));
+  EXPECT_TRUE(std::isnan(out.targets[0].cpa_m));
+  for (int frame = 10; frame < 30; ++frame) out = Step(tracker, ShipPoints(0.0, 800.0, 40.0), 0.1 * frame, 0.0, options);
+  EXPECT_EQ(out.targets[0].state, TrackState::kTracking);
+  EXPECT_TRUE(std::isfinite(out.targets[0].cpa_m));
+}
+
+TEST(Tracker, ManualTargetFollowsItsMeasurementsAndCancels) {
+  Tracker tracker(kFocalPx, kBaselineM);
+  const int id = tracker.StartManualTarget(0.0, Eigen::Vector2d(-200.0, 900.0), 8.3);
+  ASSERT_GT(id, 0);
+  TrackerOutput out;
+  for (int frame = 1; frame <= 200; ++frame) {
+    const double t = 0.1 * frame;
+    std::vector<ManualMeasurement> manual(1);
+    manual[0].id = id;
+    manual[0].found = true;
+    manual[0].xz_m = Eigen::Vector2d(-200.0 + 3.0 * t, 900.0 - 2.0 * t);
+    std::vector<MeasuredPoint> none;
+    TrackerInput input;
+    input.time_s = t;
+    input.points = &none;
+    input.manual = &manual;
+    out = tracker.Update(input, TrackerOptions{});
+  }
+  ASSERT_EQ(out.targets.size(), 1u);
+  EXPECT_EQ(out.targets[0].origin, TargetOrigin::kManual);
+  EXPECT_EQ(out.targets[0].state, TrackState::kTracking);
+  EXPECT_NEAR(out.targets[0].velocity_rel_mps.x(), 3.0, 0.1);
+  EXPECT_NEAR(out.targets[0].velocity_rel_mps.y(), -2.0, 0.1);
+  tracker.Cancel(id);
+  EXPECT_TRUE(tracker.targets().empty());
+}
+
+TEST(Tracker, CancelledTargetIsNotReacquiredFromTheSameClusters) {
+  Tracker tracker(kFocalPx, kBaselineM);
+  TrackerOutput out;
+  for (int frame = 0; frame < 30; ++frame) out = Step(tracker, ShipPoints(0.0, 1000.0, 50.0), 0.1 * frame);
+  ASSERT_EQ(out.targets.size(), 1u);
+  tracker.CancelAll();
+  for (int frame = 30; frame < 60; ++frame) out = Step(tracker, ShipPoints(0.0, 1000.0, 50.0), 0.1 * frame);
+  EXPECT_TRUE(out.targets.empty());
+}
+
+TEST(TrackerOptions, CheckNamesTheBadField) {
+  TrackerOptions options;
+  options.confirm_hits = 0;
+  try {
+    options.Check();
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("confirm_hits"), std::string::npos);
+  }
+  options = TrackerOptions{};
+  options.cluster.max_du_px = -1;
+  EXPECT_THROW(options.Check(), std::exception);
+}
+
+}  // namespace
+}  // namespace lookout
