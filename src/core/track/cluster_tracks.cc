@@ -30,13 +30,14 @@ void ClusterTracks::Update(std::vector<FrameCluster>* clusters, double time_s,
     const double pu = track.position.u + track.u_rate * since;
     const double pv = track.position.v + track.v_rate * since;
     const double pd = track.position.disparity_px + track.d_rate * since;
+    const double share = track.confirmed ? 1.0 : options.candidate_gate_share;
     for (int c = 0; c < static_cast<int>(clusters->size()); ++c) {
       const FrameCluster& fc = (*clusters)[c];
       if (options.cluster.split_polarity && fc.cluster.polarity != track.polarity) continue;
-      const double du = std::abs(fc.levelled.u - pu) / options.gate_du_px;
-      const double dv = std::abs(fc.levelled.v - pv) / options.gate_dv_px;
+      const double du = std::abs(fc.levelled.u - pu) / (share * options.gate_du_px);
+      const double dv = std::abs(fc.levelled.v - pv) / (share * options.gate_dv_px);
       const double dd = std::abs(fc.levelled.disparity_px - pd) /
-                        DisparityTolerance(pd, options.gate_dd_px, options.gate_dd_share);
+                        (share * DisparityTolerance(pd, options.gate_dd_px, options.gate_dd_share));
       if (du <= 1.0 && dv <= 1.0 && dd <= 1.0) pairs.emplace_back(du * du + dv * dv + dd * dd, t, c);
     }
   }
@@ -71,7 +72,10 @@ void ClusterTracks::Update(std::vector<FrameCluster>* clusters, double time_s,
     if (!track.hit) ++track.misses;
   }
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                               [&](const ClusterTrack& t) { return t.misses >= options.max_misses; }),
+                               [&](const ClusterTrack& t) {
+                                 return t.misses >= (t.confirmed ? options.max_misses
+                                                                 : options.candidate_max_misses);
+                               }),
                 tracks_.end());
 
   // Unassigned clusters start candidate tracks.

@@ -31,7 +31,8 @@ struct ClusterTrack {
 // Spatio-temporal clustering (ch. 6.3): the clusters of time t are kept; the clusters of t+1
 // join the nearest compatible one on its predicted place; unassigned ones start candidates;
 // a track not hit for max_misses frames is removed; a candidate counts only once it has been
-// hit confirm_hits times, which removes glitter that never repeats.
+// hit confirm_hits times, which removes glitter that never repeats. Until then it has tighter
+// gates and fewer misses allowed.
 class ClusterTracks {
  public:
   // Associates the frame's clusters, sets each one's cluster.track_id.

@@ -86,6 +86,10 @@ const ParameterTable<TrackerOptions>& TrackerParameters() {
            [](O& o) -> int& { return o.confirm_hits; })
       .Int("max_misses", "Frames without a hit before a cluster is removed", "", 1, 1000,
            [](O& o) -> int& { return o.max_misses; })
+      .Int("candidate_max_misses", "Frames without a hit before an unconfirmed cluster is removed", "", 1, 1000,
+           [](O& o) -> int& { return o.candidate_max_misses; })
+      .Double("candidate_gate_share", "Gates of unconfirmed clusters, as a share of the gates", "", 0.05, 1,
+              [](O& o) -> double& { return o.candidate_gate_share; })
       .Double("disparity_cutoff_hz", "Butterworth low-pass on cluster disparity, Eq. (4-11); 0: off", "Hz", 0, 100,
               [](O& o) -> double& { return o.disparity_cutoff_hz; })
       .Double("group_gap_m", "Largest gap across the line of sight inside one ship", "m", 0, 1000,

@@ -36,6 +36,10 @@ struct TrackerOptions {
   double gate_dd_share = 0.1;   // 0..1
   int confirm_hits = 5;         // M: hits before a cluster counts (feedback against glitter), 1..100
   int max_misses = 5;           // K: frames without a hit before a cluster is removed, 1..1000
+  // Candidates (not yet confirmed) go sooner and must hit closer to their prediction: chance
+  // alignments of glitter rarely repeat M times in a row in a small window.
+  int candidate_max_misses = 2;     // 1..1000
+  double candidate_gate_share = 0.5;  // of the gates, 0.05..1
   // Eq. (4-11): 2nd-order Butterworth low-pass on each cluster's disparity; 0 switches it off.
   double disparity_cutoff_hz = 0.0;  // 0..100
   // Clusters whose ranges agree and whose gap across the line of sight is below this are one

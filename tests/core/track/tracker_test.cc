@@ -32,6 +32,8 @@ TEST(Tracker, CrossingShipBecomesOneTargetWithItsMotion) {
   for (int frame = 0; frame <= 600; ++frame) {
     const double t = 0.1 * frame;
     out = Step(tracker, ShipPoints(-150.0 + 5.0 * t, 1200.0, 100.0), t, 10.0);
+    // It appears once its clusters are confirmed (confirm_hits frames), then keeps its number.
+    if (frame < TrackerOptions{}.confirm_hits - 1) continue;
     ASSERT_EQ(out.targets.size(), 1u) << "frame " << frame;
     if (id == 0) id = out.targets[0].id;
     ASSERT_EQ(out.targets[0].id, id) << "frame " << frame;
@@ -75,7 +77,11 @@ TEST(Tracker, LostThenDroppedAndTheNumberIsNotReusedAtOnce) {
   Tracker tracker(kFocalPx, kBaselineM);
   double t = 0.0;
   int first = 0;
-  for (; t < 10.0; t += 0.1) first = Step(tracker, ShipPoints(0.0, 1000.0, 60.0), t, 0.0, options).targets.at(0).id;
+  for (; t < 10.0; t += 0.1) {
+    const TrackerOutput out = Step(tracker, ShipPoints(0.0, 1000.0, 60.0), t, 0.0, options);
+    if (!out.targets.empty()) first = out.targets[0].id;
+  }
+  ASSERT_GT(first, 0);
   TrackerOutput out = Step(tracker, {}, t + 1.0, 0.0, options);
   ASSERT_EQ(out.targets.size(), 1u);
   EXPECT_EQ(out.targets[0].state, TrackState::kTracking);  // coasting, not yet lost
