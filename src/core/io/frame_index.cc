@@ -1,26 +1,16 @@
 #include "core/io/frame_index.h"
 
 #include "core/util/check.h"
+#include "core/util/number_text.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <string_view>
-#include <system_error>
 
 namespace lookout {
 namespace {
-
-// Parses all of `text` as a number; false on anything left over.
-template <typename T>
-bool ParseWhole(std::string_view text, T* value) {
-  if (text.empty()) return false;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
-  return ec == std::errc() && ptr == end;
-}
 
 // Parses "index,left_time_s,right_time_s"; false when malformed or the index is not `expected`.
 bool ParseRow(std::string_view line, int64_t expected_index, FrameTimes* times) {
@@ -34,11 +24,6 @@ bool ParseRow(std::string_view line, int64_t expected_index, FrameTimes* times) 
   if (!ParseWhole(line.substr(comma1 + 1, comma2 - comma1 - 1), &times->left_time_s)) return false;
   if (!ParseWhole(line.substr(comma2 + 1), &times->right_time_s)) return false;
   return std::isfinite(times->left_time_s) && std::isfinite(times->right_time_s);
-}
-
-std::string_view StripCarriageReturn(std::string_view line) {
-  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-  return line;
 }
 
 }  // namespace
