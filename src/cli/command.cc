@@ -2,8 +2,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
+
+#include "core/util/check.h"
 
 namespace lookout::cli {
 
@@ -12,6 +15,19 @@ void Emit(const GlobalOptions& global, const nlohmann::json& result, const std::
     std::cout << result.dump(2) << std::endl;
   } else {
     std::cout << text << std::flush;
+  }
+}
+
+void CheckNamingFlags(const std::function<void()>& check) {
+  try {
+    check();
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    const size_t end = message.find_first_of(": ");
+    if (end == std::string::npos || end == 0) throw;
+    std::string flag = message.substr(0, end);
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    throw Error("--" + flag + message.substr(end));
   }
 }
 

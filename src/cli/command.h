@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -28,10 +29,15 @@ class ProgressBar {
   int last_permille_ = -1;
 };
 
+// Runs an options struct's Check() and names the flag the user typed: a message starting with
+// a field name ("settle_s must be ...", "baseline_m: ...") comes back as "--settle-s must be ...".
+void CheckNamingFlags(const std::function<void()>& check);
+
 // Each subcommand adds itself to the app; its callback throws lookout::Error on failure.
 void AddSimCommand(CLI::App& app, const GlobalOptions& global);
 void AddInfoCommand(CLI::App& app, const GlobalOptions& global);
 void AddRigErrorCommand(CLI::App& app, const GlobalOptions& global);
 void AddMeasureCommand(CLI::App& app, const GlobalOptions& global);
+void AddEvaluateCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace lookout::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   lookout::cli::AddInfoCommand(app, global);
   lookout::cli::AddRigErrorCommand(app, global);
   lookout::cli::AddMeasureCommand(app, global);
+  lookout::cli::AddEvaluateCommand(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,7 +2,6 @@
 #include "core/geometry/error_model.h"
 #include "core/util/check.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -26,21 +25,6 @@ const std::vector<double>& DefaultRangesM() {
   return ranges;
 }
 
-// StereoErrorModel::Check() names the field first ("baseline_m: ..."); the options carry the
-// same names with dashes, so the user sees the option they typed ("--baseline-m: ...").
-void CheckModelNamingOptions(const StereoErrorModel& model) {
-  try {
-    model.Check();
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    const size_t colon = message.find(':');
-    if (colon == std::string::npos) throw;
-    std::string option = message.substr(0, colon);
-    std::replace(option.begin(), option.end(), '_', '-');
-    throw Error("--" + option + message.substr(colon));
-  }
-}
-
 std::string Format(const char* format, double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), format, value);
@@ -49,7 +33,7 @@ std::string Format(const char* format, double value) {
 
 void RunRigError(const RigErrorArgs& args, const GlobalOptions& global) {
   const StereoErrorModel& model = args.model;
-  CheckModelNamingOptions(model);
+  CheckNamingFlags([&model] { model.Check(); });
   const std::vector<double>& ranges_m = args.ranges_m.empty() ? DefaultRangesM() : args.ranges_m;
   for (double range_m : ranges_m) {
     LOOKOUT_CHECK(std::isfinite(range_m) && range_m > 0.0)

@@ -104,6 +104,72 @@ TEST(Cli, UnknownSubcommandFails) {
   EXPECT_NE(Lookout("frobnicate").exit_code, 0);
 }
 
+// A tiny recording and a tracks file built from its truth with known errors: 30 m to
+// starboard, range 2 % long, course 3 deg off once tracking (from frame 5), and a second track
+// on open water.
+TEST(Cli, EvaluateScoresHandcraftedTracks) {
+  const fs::path dir = TempDir("evaluate");
+  std::ofstream(dir / "s.yaml")
+      << "duration_s: 2\nfps: 10\nrig: {camera: {width_px: 160, height_px: 120, hfov_deg: 30}}\n"
+         "own_ship: {speed_kn: 10}\n"
+         "targets: [{name: crosser, length_m: 120, start: {x_m: 300, z_m: 2000}, course_deg: 270,"
+         " speed_kn: 10}]\n";
+  const CliRun sim = Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string() + " --json");
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  std::ifstream truth(dir / "rec" / "truth.jsonl");
+  std::ofstream tracks(dir / "tracks.csv");
+  tracks << "frame,time_s,id,state,range_m,bearing_deg,x_m,z_m,course_deg,speed_kn,cpa_m,tcpa_s,"
+            "length_m,confidence\n";
+  for (std::string line; std::getline(truth, line);) {
+    const nlohmann::json frame = nlohmann::json::parse(line);
+    const nlohmann::json& t = frame["targets"][0];
+    const int f = frame["frame"];
+    const bool tracking = f >= 5;
+    char row[256];
+    std::snprintf(row, sizeof(row), "%d,%.4f,3,%s,%.3f,0,%.3f,%.3f,%s,10,,,120,0.9\n", f,
+                  frame["time_s"].get<double>(), tracking ? "tracking" : "acquiring",
+                  t["range_m"].get<double>() * 1.02, t["position_m"][0].get<double>() + 30.0,
+                  t["position_m"][2].get<double>(), tracking ? "273" : "");
+    tracks << row;
+    std::snprintf(row, sizeof(row), "%d,%.4f,9,tracking,600,0,0,600,0,0,,,,0.5\n", f,
+                  frame["time_s"].get<double>());
+    tracks << row;
+  }
+  tracks.close();
+
+  const std::string args = "evaluate " + (dir / "rec").string() + " " + (dir / "tracks.csv").string();
+  const CliRun json = Lookout(args + " --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json e = nlohmann::json::parse(json.out);
+  ASSERT_EQ(e["targets"].size(), 1u);
+  const nlohmann::json& crosser = e["targets"][0];
+  EXPECT_EQ(crosser["name"], "crosser");
+  EXPECT_NEAR(crosser["time_to_track_s"].get<double>(), 0.5, 1e-9);
+  EXPECT_EQ(crosser["all"]["frames"], 15);
+  EXPECT_NEAR(crosser["all"]["position_rmse_m"].get<double>(), 30.0, 1e-3);
+  EXPECT_NEAR(crosser["all"]["range_error_rms_percent"].get<double>(), 2.0, 1e-3);
+  EXPECT_NEAR(crosser["all"]["course_error_rms_deg"].get<double>(), 3.0, 1e-9);
+  EXPECT_TRUE(crosser["settled"]["course_error_rms_deg"].is_null());  // 2 s < 60 s
+  EXPECT_EQ(e["false_track_ids"], nlohmann::json::array({9}));
+  EXPECT_NEAR(e["false_tracks_per_min"].get<double>(), 30.0, 1e-6);  // one in 2 s
+  EXPECT_EQ(e["id_switches"], 0);
+  EXPECT_EQ(e["missed_targets"], 0);
+
+  const CliRun text = Lookout(args + " --settle-s 1");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  for (const char* expected : {"crosser", "30.0", "2.00", "3.00", "false tracks per minute"}) {
+    EXPECT_NE(text.out.find(expected), std::string::npos) << expected << " in\n" << text.out;
+  }
+
+  const CliRun bad = Lookout(args + " --settle-s -1");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--settle-s"), std::string::npos) << bad.err;
+  fs::remove(dir / "rec" / "truth.jsonl");
+  const CliRun no_truth = Lookout(args);
+  EXPECT_EQ(no_truth.exit_code, 1);
+  EXPECT_NE(no_truth.err.find("no ground truth"), std::string::npos) << no_truth.err;
+}
+
 // The dissertation's rig (ch. 4.2, 4.4): 8.14 m, 43°, 720 px, δ = 0.1 px. Hand-computed from
 // Eq. (4-8) ε = 2 · 0.1 / 720 · tan 21.5° = 1.094195766e-4 and Eq. (4-7) on the axis,
 // ΔZ = εZ² / (L_B - εZ):
