@@ -15,3 +15,10 @@ target_link_libraries(measurement_accuracy PRIVATE lookout::core nlohmann_json::
 target_compile_definitions(measurement_accuracy PRIVATE
   LOOKOUT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 lookout_target_defaults(measurement_accuracy)
+
+# Plan view render time: needs the GUI and an X server (run it under xvfb-run).
+if(LOOKOUT_BUILD_GUI)
+  add_executable(plan_view_bench plan_view_bench.cc)
+  target_link_libraries(plan_view_bench PRIVATE lookout::gui)
+  lookout_target_defaults(plan_view_bench)
+endif()

@@ -13,7 +13,7 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavuti
 if(LOOKOUT_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Test)
   find_package(VTK 9 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 RenderingCore
-               RenderingAnnotation InteractionStyle CommonCore)
+               RenderingAnnotation RenderingFreeType InteractionStyle CommonCore)
 endif()
 
 if(LOOKOUT_BUILD_TESTS)

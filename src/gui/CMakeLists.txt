@@ -1,13 +1,32 @@
-# lookout_gui: the Qt Widgets (later VTK) front end on top of lookout_core (GUIDE §1, §4).
+# lookout_gui: the Qt Widgets + VTK front end on top of lookout_core (GUIDE §1, §4).
 lookout_add_library(NAME lookout_gui ALIAS lookout::gui
   SRCS
     application.cc
     demo_recording.cc
+    display_colors.cc
+    display_format.cc
+    event_loop_probe.cc
     image_convert.cc
+    main_window.cc
+    main_window_menus.cc
+    media_icons.cc
+    overlay_geometry.cc
     palette.cc
-    player_window.cc
-    recording_player.cc
-    stereo_view.cc
-  PUBLIC_LINK lookout::core Qt5::Core Qt5::Gui Qt5::Widgets)
+    plan_batch.cc
+    plan_symbols.cc
+    plan_view.cc
+    playback_bar.cc
+    playback_session.cc
+    recent_recordings.cc
+    screenshot_mode.cc
+    status_readout.cc
+    target_table.cc
+    target_selection.h
+    target_table_model.cc
+    video_overlays.cc
+    video_view.cc
+  PUBLIC_LINK lookout::core Qt5::Core Qt5::Gui Qt5::Widgets ${VTK_LIBRARIES})
 set_target_properties(lookout_gui PROPERTIES AUTOMOC ON)
 target_compile_definitions(lookout_gui PRIVATE LOOKOUT_VERSION="${PROJECT_VERSION}")
+# VTK's object factories (OpenGL2 rendering, FreeType text) register through autoinit.
+vtk_module_autoinit(TARGETS lookout_gui MODULES ${VTK_LIBRARIES})

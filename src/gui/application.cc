@@ -1,28 +1,25 @@
 #include "gui/application.h"
 
 #include "gui/demo_recording.h"
+#include "gui/main_window.h"
 #include "gui/palette.h"
-#include "gui/player_window.h"
+#include "gui/screenshot_mode.h"
 #include "gui/settings.h"
+
+#include <cstdio>
+#include <optional>
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
-#include <QImage>
-#include <QPixmap>
 #include <QSettings>
 #include <QStatusBar>
-#include <QTimer>
-#include <cstdio>
-#include <memory>
-#include <optional>
+#include <QSurfaceFormat>
+#include <QVTKOpenGLNativeWidget.h>
 
 namespace lookout::gui {
 namespace {
-
-// Screenshot mode gives up when the frames have not arrived by then.
-constexpr int kScreenshotTimeoutMs = 120 * 1000;
 
 void PrintError(const QString& message) {
   std::fprintf(stderr, "lookout-gui: %s\n", qPrintable(message));
@@ -97,77 +94,11 @@ std::optional<CommandLine> ParseCommandLine(const QApplication& app) {
   return line;
 }
 
-// Drives the window in screenshot mode: play N frames fast, grab, quit with a code.
-void SetUpScreenshot(PlayerWindow* window, const QString& file, int after_frames) {
-  window->SetErrorDialogsEnabled(false);
-  window->SetFastPlayback(true);
-  auto finish = [window, file](const QString& why) {
-    if (!why.isEmpty()) {
-      PrintError(why);
-      QCoreApplication::exit(1);
-      return;
-    }
-    const QPixmap shot = window->grab();
-    if (shot.isNull() || !shot.save(file, "PNG")) {
-      PrintError(QStringLiteral("cannot write the screenshot %1").arg(file));
-      QCoreApplication::exit(1);
-      return;
-    }
-    std::fprintf(stdout, "lookout-gui: saved %s (frame %lld of %lld)\n", qPrintable(file),
-                 static_cast<long long>(window->current_frame_index() + 1),
-                 static_cast<long long>(window->frame_count()));
-    QCoreApplication::exit(0);
-  };
-  auto frames_shown = std::make_shared<int>(0);
-  auto done = std::make_shared<bool>(false);
-  // Grab once the reader has confirmed the pause (so the controls show "paused"), from a
-  // zero-length timer so the layout settles first. Errors finish at once.
-  auto finish_once = [window, finish, done](const QString& why) {
-    if (*done) return;
-    *done = true;
-    if (!why.isEmpty() || !window->playing()) {
-      QTimer::singleShot(0, [finish, why] { finish(why); });
-      return;
-    }
-    auto connection = std::make_shared<QMetaObject::Connection>();
-    *connection = QObject::connect(window, &PlayerWindow::PlayingChanged, window,
-                                   [finish, connection](bool playing) {
-                                     if (playing) return;
-                                     QObject::disconnect(*connection);
-                                     QTimer::singleShot(0, [finish] { finish({}); });
-                                   });
-  };
-  QObject::connect(window, &PlayerWindow::RecordingOpened, window, [window] { window->Play(); });
-  QObject::connect(window, &PlayerWindow::FrameShown, window,
-                   [window, frames_shown, after_frames, finish_once](qint64) {
-                     if (++*frames_shown < after_frames) return;
-                     // Queued before the window acknowledges this frame, so the reader
-                     // pauses before it would read the next one: the grab shows frame N.
-                     window->Pause();
-                     finish_once({});
-                   });
-  QObject::connect(
-      window, &PlayerWindow::EndReached, window, [window, after_frames, done, finish_once] {
-        if (*done) return;
-        PrintError(
-            QStringLiteral("the recording ended after %1 frames (asked for %2); grabbing the "
-                           "last one")
-                .arg(window->frame_count())
-                .arg(after_frames));
-        finish_once({});
-      });
-  QObject::connect(window, &PlayerWindow::ErrorReported, window,
-                   [finish_once](const QString& message) { finish_once(message); });
-  QTimer::singleShot(kScreenshotTimeoutMs, window, [finish_once, after_frames] {
-    finish_once(QStringLiteral("timed out waiting for %1 frames").arg(after_frames));
-  });
-}
-
 }  // namespace
 
 int RunApplication(int argc, char** argv) {
-  // When the VTK views land: QSurfaceFormat::setDefaultFormat(
-  // QVTKOpenGLNativeWidget::defaultFormat()) goes here, before the QApplication (GUIDE §4).
+  // Before the QApplication exists, or the VTK view gets a context it cannot use (GUIDE §4).
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName(QStringLiteral("Lookout"));
   QCoreApplication::setOrganizationDomain(QStringLiteral("lookout.github.io"));
@@ -190,14 +121,13 @@ int RunApplication(int argc, char** argv) {
   }
   ApplyPalette(palette);
 
-  PlayerWindow window;
+  MainWindow window;
   if (screenshot_mode) {
     SetUpScreenshot(&window, line->screenshot, line->after_frames);
   } else {
-    window.restoreGeometry(QSettings().value(settings::kWindowGeometry).toByteArray());
-    QObject::connect(&app, &QCoreApplication::aboutToQuit, &window, [&window] {
-      QSettings().setValue(settings::kWindowGeometry, window.saveGeometry());
-    });
+    window.RestoreLayout();
+    QObject::connect(&app, &QCoreApplication::aboutToQuit, &window,
+                     [&window] { window.SaveLayout(); });
   }
   window.show();
 

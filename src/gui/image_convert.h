@@ -1,7 +1,6 @@
 #pragma once
 
 #include <QImage>
-
 #include <opencv2/core.hpp>
 
 namespace lookout::gui {

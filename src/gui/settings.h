@@ -6,10 +6,41 @@ namespace lookout::gui::settings {
 
 // Folder the "Open recording" dialog starts in; default: the user's home folder.
 inline constexpr const char* kLastRecordingParent = "player/last_recording_parent";
+// Recently opened recordings, newest first (a string list).
+inline constexpr const char* kRecentRecordings = "player/recent_recordings";
+inline constexpr int kRecentRecordingsMax = 8;
+// Playback rate (0.25 to 8) and loop.
+inline constexpr const char* kPlaybackRate = "player/rate";
+inline constexpr double kPlaybackRateDefault = 1.0;
+inline constexpr const char* kPlaybackLoop = "player/loop";
+inline constexpr bool kPlaybackLoopDefault = false;
+
 // Colour palette: "day", "dusk" or "night" (gui/palette.h).
 inline constexpr const char* kPalette = "view/palette";
 inline constexpr const char* kPaletteDefault = "day";
-// Main window geometry (QWidget::saveGeometry); restored except in screenshot mode.
+
+// Main window geometry (QWidget::saveGeometry) and dock layout (QMainWindow::saveState);
+// restored except in screenshot mode.
 inline constexpr const char* kWindowGeometry = "window/geometry";
+inline constexpr const char* kWindowState = "window/state";
+
+// Video view: "both", "left" or "right", and each overlay switch.
+inline constexpr const char* kVideoLayout = "video/layout";
+inline constexpr const char* kVideoLayoutDefault = "both";
+inline constexpr const char* kOverlayHorizon = "video/overlay_horizon";
+inline constexpr const char* kOverlaySalient = "video/overlay_salient";
+inline constexpr const char* kOverlayMatches = "video/overlay_matches";
+inline constexpr const char* kOverlayClusters = "video/overlay_clusters";
+inline constexpr const char* kOverlayTargets = "video/overlay_targets";
+// (defaults: gui/video_overlays.h OverlaySwitches)
+
+// Plan view: range scale in NM (one of 0.25, 0.5, 1, 2, 3), vector time in minutes (1-12),
+// true (over ground) or relative vectors.
+inline constexpr const char* kPlanRangeNm = "plan/range_nm";
+inline constexpr double kPlanRangeNmDefault = 1.0;
+inline constexpr const char* kPlanVectorMinutes = "plan/vector_minutes";
+inline constexpr int kPlanVectorMinutesDefault = 6;
+inline constexpr const char* kPlanTrueVectors = "plan/true_vectors";
+inline constexpr bool kPlanTrueVectorsDefault = true;
 
 }  // namespace lookout::gui::settings

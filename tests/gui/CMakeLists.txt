@@ -21,5 +21,4 @@ function(lookout_add_gui_test)
     TIMEOUT 300 LABELS gui)
 endfunction()
 
-lookout_add_gui_test(NAME gui_player_window_test SRCS player_window_test.cc LINK lookout::gui)
 lookout_add_gui_test(NAME gui_demo_recording_test SRCS demo_recording_test.cc LINK lookout::gui)

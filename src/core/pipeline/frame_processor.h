@@ -1,0 +1,35 @@
+#pragma once
+
+#include "core/io/stereo_frame.h"
+#include "core/pipeline/frame_result.h"
+
+#include <Eigen/Core>
+
+namespace lookout {
+
+class StereoRectification;
+
+// The processing a worker thread runs on each frame: the Pipeline for a recording or camera
+// pair, a stand-in in tests. The worker owns it and calls it from its thread only; commands
+// from the display are applied between frames (GUIDE §3).
+class FrameProcessor {
+ public:
+  virtual ~FrameProcessor() = default;
+
+  // Everything the display draws for one frame. Throws lookout::Error on bad input.
+  virtual FrameResult Process(const StereoFrame& frame) = 0;
+  // Frames stop being consecutive (seek, step back, loop): forget state across frames.
+  virtual void Reset() {}
+  // Manual acquisition at a pixel of the last processed left image (ch. 3.4); returns the new
+  // target's number, or 0 when nothing there can be followed.
+  virtual int AcquireManualTarget(const Eigen::Vector2d& left_px) {
+    (void)left_px;
+    return 0;
+  }
+  virtual void CancelTarget(int id) { (void)id; }
+  virtual void CancelAllTargets() {}
+  // The rectification FrameResult's salient points and matches refer to; null when none.
+  virtual const StereoRectification* rectification() const { return nullptr; }
+};
+
+}  // namespace lookout

@@ -1,0 +1,64 @@
+#include "core/pipeline/recording_processor.h"
+
+#include "core/geometry/rig_io.h"
+#include "core/image/rectification.h"
+#include "core/io/recording.h"
+#include "core/io/truth_file.h"
+#include "core/pipeline/pipeline.h"
+
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace lookout {
+namespace {
+
+// The Pipeline for one recording, with own ship's state per frame.
+class PipelineProcessor : public FrameProcessor {
+ public:
+  PipelineProcessor(const StereoRig& rig, std::vector<OwnShipState> own_ship)
+      : pipeline_(rig),
+        rectification_(rig),
+        options_(std::make_shared<const PipelineOptions>()),
+        own_ship_(std::move(own_ship)) {}
+
+  FrameResult Process(const StereoFrame& frame) override {
+    const auto index = static_cast<size_t>(frame.index);
+    const OwnShipState own =
+        frame.index >= 0 && index < own_ship_.size() ? own_ship_[index] : OwnShipState{};
+    return pipeline_.ProcessFrame(frame, own, *options_);
+  }
+  void Reset() override { pipeline_.Reset(); }
+  int AcquireManualTarget(const Eigen::Vector2d& left_px) override {
+    return pipeline_.AcquireManualTarget(left_px);
+  }
+  void CancelTarget(int id) override { pipeline_.CancelTarget(id); }
+  void CancelAllTargets() override { pipeline_.CancelAllTargets(); }
+  // The Pipeline keeps its rectification to itself; the overlays need one to map salient
+  // points back into the original images.
+  const StereoRectification* rectification() const override { return &rectification_; }
+
+ private:
+  Pipeline pipeline_;
+  StereoRectification rectification_;
+  // Swapped whole, never edited in place (GUIDE §3), when an options editor arrives.
+  std::shared_ptr<const PipelineOptions> options_;
+  std::vector<OwnShipState> own_ship_;  // per frame index; missing: level and stopped
+};
+
+}  // namespace
+
+std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& recording) {
+  const StereoRig rig = LoadRig(recording.CalibrationPath());
+  std::vector<OwnShipState> own_ship;
+  if (recording.HasTruth()) {
+    const std::vector<Attitude> attitudes = ReadTruthAttitudes(recording.TruthPath());
+    const std::vector<TruthFrame> frames = ReadTruthFrames(recording.TruthPath());
+    for (size_t i = 0; i < attitudes.size(); ++i) {
+      own_ship.push_back({attitudes[i], i < frames.size() ? frames[i].own_speed_kn : 0.0});
+    }
+  }
+  return std::make_unique<PipelineProcessor>(rig, std::move(own_ship));
+}
+
+}  // namespace lookout

@@ -1,0 +1,340 @@
+#include "gui/main_window.h"
+
+#include "core/pipeline/frame_processor.h"
+#include "core/pipeline/recording_processor.h"
+#include "gui/event_loop_probe.h"
+#include "gui/plan_view.h"
+#include "gui/playback_bar.h"
+#include "gui/recent_recordings.h"
+#include "gui/settings.h"
+#include "gui/status_readout.h"
+#include "gui/target_selection.h"
+#include "gui/target_table.h"
+#include "gui/video_view.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGuiApplication>
+#include <QMessageBox>
+#include <QScreen>
+#include <QSettings>
+#include <QStatusBar>
+#include <QVBoxLayout>
+
+namespace lookout::gui {
+
+MainWindow::MainWindow(PlaybackSession::ProcessorFactory factory, QWidget* parent)
+    : QMainWindow(parent), factory_(std::move(factory)) {
+  if (!factory_) factory_ = [](const RecordingReader& r) { return MakeRecordingProcessor(r); };
+  setWindowTitle(tr("Lookout"));
+  selection_ = new TargetSelection(this);
+  probe_ = new EventLoopProbe(10, this);
+  CreateWidgets();
+  CreateMenus();
+  ConnectViews();
+  present_timer_.setSingleShot(true);
+  connect(&present_timer_, &QTimer::timeout, this, &MainWindow::Present);
+  probe_->Start();
+
+  QSize size(1600, 900);
+  if (const QScreen* screen = QGuiApplication::primaryScreen()) {
+    size = size.boundedTo(screen->availableGeometry().size() * 0.92);
+  }
+  resize(size);
+}
+
+MainWindow::~MainWindow() {
+  // Join the worker threads while the window they report to is still whole.
+  for (PlaybackSession* session : findChildren<PlaybackSession*>()) session->RequestStop();
+  for (PlaybackSession* session : findChildren<PlaybackSession*>()) delete session;
+}
+
+void MainWindow::CreateWidgets() {
+  auto* central = new QWidget(this);
+  auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(6, 6, 6, 4);
+  layout->setSpacing(4);
+  video_ = new VideoView(central);
+  video_->SetPlaceholder(tr("No recording open.\nFile ▸ Open recording… (Ctrl+O)"));
+  bar_ = new PlaybackBar(central);
+  layout->addWidget(video_, 1);
+  layout->addWidget(bar_);
+  setCentralWidget(central);
+
+  plan_ = new PlanView(this);
+  auto* plan_dock = new QDockWidget(tr("Plan"), this);
+  plan_dock->setObjectName(QStringLiteral("plan_dock"));  // saveState() needs names
+  plan_dock->setWidget(plan_);
+  addDockWidget(Qt::RightDockWidgetArea, plan_dock);
+
+  table_ = new TargetTable(selection_, this);
+  auto* table_dock = new QDockWidget(tr("Targets"), this);
+  table_dock->setObjectName(QStringLiteral("targets_dock"));
+  table_dock->setWidget(table_);
+  addDockWidget(Qt::BottomDockWidgetArea, table_dock);
+  // The plan takes the whole right side; the table sits under the video, whose side-by-side
+  // pair is wide and low.
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
+  resizeDocks({plan_dock}, {620}, Qt::Horizontal);
+  resizeDocks({table_dock}, {300}, Qt::Vertical);
+
+  status_ = new StatusReadout(statusBar(), probe_);
+}
+
+void MainWindow::ConnectViews() {
+  connect(selection_, &TargetSelection::Changed, video_, &VideoView::SetSelectedTarget);
+  connect(selection_, &TargetSelection::Changed, this, [this](int id) {
+    plan_->SetSelectedTarget(id);
+    plan_->Render();
+  });
+  connect(video_, &VideoView::TargetClicked, selection_, &TargetSelection::Select);
+  connect(plan_, &PlanView::TargetClicked, selection_, &TargetSelection::Select);
+  connect(video_, &VideoView::AcquireRequested, this, [this](const QPointF& px) {
+    acquire_action_->setChecked(false);
+    if (!current_) return;
+    current_->AcquireTarget(px);
+    statusBar()->showMessage(
+        tr("Acquiring a target at (%1, %2)…").arg(px.x(), 0, 'f', 0).arg(px.y(), 0, 'f', 0), 4000);
+  });
+  connect(table_, &TargetTable::CancelRequested, this, [this](int id) {
+    if (current_) current_->CancelTarget(id);
+  });
+  connect(table_, &TargetTable::CancelAllRequested, this, [this] {
+    if (current_) current_->CancelAllTargets();
+  });
+  connect(bar_, &PlaybackBar::PlayPauseClicked, this, &MainWindow::TogglePlay);
+  connect(bar_, &PlaybackBar::StepClicked, this, &MainWindow::Step);
+  connect(bar_, &PlaybackBar::SeekRequested, this, [this](qint64 index) {
+    if (current_) current_->Seek(index);
+  });
+  connect(bar_, &PlaybackBar::RateChanged, this, [this](double rate) {
+    if (current_) current_->SetRate(rate);
+    QSettings().setValue(settings::kPlaybackRate, rate);
+  });
+  connect(bar_, &PlaybackBar::LoopChanged, this, [this](bool loop) {
+    if (current_) current_->SetLoop(loop);
+    QSettings().setValue(settings::kPlaybackLoop, loop);
+  });
+}
+
+void MainWindow::OpenRecording(const QString& dir) {
+  statusBar()->showMessage(tr("Opening %1…").arg(QDir::toNativeSeparators(dir)));
+  if (pending_) Retire(pending_);
+  pending_ = new PlaybackSession(dir, factory_, this);
+  Attach(pending_);
+  pending_->SetPaced(!fast_);
+  pending_->SetRate(bar_->rate());
+  pending_->SetLoop(bar_->loop());
+  pending_->Start();
+}
+
+void MainWindow::Attach(PlaybackSession* s) {
+  // Every signal comes from a worker thread: queued, and ignored once `s` is not current.
+  const auto queued = Qt::QueuedConnection;
+  connect(
+      s, &PlaybackSession::Opened, this,
+      [this, s](const RecordingSummary& summary) { OnOpened(s, summary); }, queued);
+  connect(
+      s, &PlaybackSession::OpenFailed, this,
+      [this, s](const QString& message) {
+        if (s == pending_) pending_ = nullptr;
+        Retire(s);
+        ReportError(message);
+      },
+      queued);
+  connect(
+      s, &PlaybackSession::FrameReady, this,
+      [this, s](std::shared_ptr<const DisplayFrame> frame) { OnFrame(s, std::move(frame)); },
+      queued);
+  connect(
+      s, &PlaybackSession::PlayingChanged, this,
+      [this, s](bool playing) {
+        if (s != current_) return;
+        playing_ = playing;
+        bar_->SetPlaying(playing);
+        play_action_->setText(playing ? tr("&Pause") : tr("&Play"));
+        emit PlayingChanged(playing);
+      },
+      queued);
+  connect(
+      s, &PlaybackSession::EndReached, this,
+      [this, s] {
+        if (s != current_) return;
+        statusBar()->showMessage(tr("End of recording"), 3000);
+        emit EndReached();
+      },
+      queued);
+  connect(
+      s, &PlaybackSession::ErrorOccurred, this,
+      [this, s](const QString& message) {
+        if (s == current_) ReportError(message);
+      },
+      queued);
+  connect(
+      s, &PlaybackSession::TargetAcquired, this,
+      [this, s](int id, const QPointF& px) {
+        if (s == current_) OnTargetAcquired(id, px);
+      },
+      queued);
+  connect(
+      s, &PlaybackSession::Finished, this,
+      [this, s] {
+        s->setProperty("finished", true);
+        if (s != current_ && s != pending_) s->deleteLater();
+      },
+      queued);
+}
+
+void MainWindow::Retire(PlaybackSession* session) {
+  if (!session) return;
+  if (session == current_) current_ = nullptr;
+  if (session == pending_) pending_ = nullptr;
+  session->RequestStop();
+  if (session->property("finished").toBool()) session->deleteLater();
+}
+
+void MainWindow::OnOpened(PlaybackSession* session, const RecordingSummary& summary) {
+  if (session != pending_) return;
+  Retire(current_);
+  current_ = session;
+  pending_ = nullptr;
+  summary_ = summary;
+  playing_ = false;
+  newest_.reset();
+  shown_.reset();
+  video_->Clear();
+  video_->ResetZoom();
+  plan_->SetTargets({});
+  plan_->Render();
+  table_->SetTargets({});
+  selection_->Select(0);
+  status_->Clear();
+  probe_->Reset();  // the figures are about playing, not about starting up
+  statusBar()->clearMessage();
+  if (!summary.warnings.isEmpty())
+    statusBar()->showMessage(summary.warnings.join(QStringLiteral("; ")));
+  const QString name = QFileInfo(summary.dir).fileName();
+  setWindowTitle(tr("%1 — Lookout").arg(name.isEmpty() ? summary.dir : name));
+  status_->SetRecording(summary.dir, tr("%1\nsource: %2\n%3×%4 px at %5 fps")
+                                         .arg(QDir::toNativeSeparators(summary.dir), summary.source)
+                                         .arg(summary.width_px)
+                                         .arg(summary.height_px)
+                                         .arg(summary.fps));
+  const double duration_s = summary.fps > 0.0 ? summary.frame_count / summary.fps : 0.0;
+  bar_->SetRecording(summary.frame_count, duration_s);
+  bar_->SetPlaying(false);
+  if (summary.frame_count == 0) video_->SetPlaceholder(tr("%1 holds no frames.").arg(summary.dir));
+  recent_->Add(summary.dir);
+  emit RecordingOpened(summary.dir);
+}
+
+void MainWindow::OnFrame(PlaybackSession* session, std::shared_ptr<const DisplayFrame> frame) {
+  if (session != current_) return;  // a late frame of a recording being closed
+  newest_ = std::move(frame);
+  status_->CountFrame(*newest_);
+  emit FrameProcessed(newest_->index);
+  // Coalesce: one presentation per interval however many frames arrive meanwhile.
+  if (!present_timer_.isActive()) present_timer_.start(kPresentIntervalMs);
+}
+
+void MainWindow::Present() {
+  if (!newest_ || newest_ == shown_) return;
+  shown_ = newest_;
+  static const std::vector<Target> kNone;
+  const std::vector<Target>& targets = shown_->result ? shown_->result->targets : kNone;
+  video_->SetFrame(shown_);
+  plan_->SetTargets(targets);
+  plan_->Render();
+  table_->SetTargets(targets);
+  bar_->SetPosition(shown_->index, shown_->time_s);
+  status_->ShowFrame(*shown_);
+  emit FrameShown(shown_->index);
+}
+
+void MainWindow::PresentNow() {
+  present_timer_.stop();
+  Present();
+  plan_->Render();
+}
+
+void MainWindow::OnTargetAcquired(int id, const QPointF& left_px) {
+  if (id > 0) {
+    selection_->Select(id);
+    statusBar()->showMessage(tr("Manual target %1 acquired").arg(id), 4000);
+  } else {
+    statusBar()->showMessage(tr("Nothing to follow at (%1, %2): pick an edge of the target")
+                                 .arg(left_px.x(), 0, 'f', 0)
+                                 .arg(left_px.y(), 0, 'f', 0),
+                             6000);
+  }
+  emit TargetAcquired(id);
+}
+
+void MainWindow::SetFastPlayback(bool fast) {
+  fast_ = fast;
+  if (current_) current_->SetPaced(!fast);
+  if (pending_) pending_->SetPaced(!fast);
+}
+
+void MainWindow::PauseAfter(qint64 index) {
+  if (current_) current_->PauseAfter(index);
+}
+
+void MainWindow::Play() {
+  if (current_) current_->Play();
+}
+
+void MainWindow::Pause() {
+  if (current_) current_->Pause();
+}
+
+void MainWindow::TogglePlay() { playing_ ? Pause() : Play(); }
+
+void MainWindow::Step(int delta) {
+  if (current_) current_->Step(delta);
+}
+
+void MainWindow::ChooseRecording() {
+  QSettings settings;
+  const QString start = settings.value(settings::kLastRecordingParent, QDir::homePath()).toString();
+  const QString dir = QFileDialog::getExistingDirectory(
+      this, tr("Open a stereo recording (a folder with recording.yaml)"), start);
+  if (dir.isEmpty()) return;
+  settings.setValue(settings::kLastRecordingParent, QFileInfo(dir).absolutePath());
+  OpenRecording(dir);
+}
+
+void MainWindow::SetPalette(Palette palette) {
+  ApplyPalette(palette);  // every widget gets a PaletteChange event and redraws
+  QSettings().setValue(settings::kPalette, PaletteName(palette));
+  for (QAction* action : palette_group_->actions()) {
+    if (action->data().toString() == PaletteName(palette)) action->setChecked(true);
+  }
+}
+
+void MainWindow::ReportError(const QString& message) {
+  last_error_ = message;
+  statusBar()->showMessage(message);
+  emit ErrorReported(message);
+  if (!error_dialogs_) return;
+  // Not modal: the window stays usable while the message is up.
+  auto* box = new QMessageBox(QMessageBox::Warning, tr("Lookout"), message, QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setModal(false);
+  box->show();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  // Ask the threads to stop now; the destructor joins them (at most one frame's work).
+  for (PlaybackSession* session : findChildren<PlaybackSession*>()) session->RequestStop();
+  present_timer_.stop();
+  QMainWindow::closeEvent(event);
+}
+
+}  // namespace lookout::gui

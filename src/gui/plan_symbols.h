@@ -1,0 +1,47 @@
+#pragma once
+
+#include "core/track/target.h"
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace lookout::gui {
+
+// Plan coordinates: metres, x = world X (starboard), y = world Z (ahead), so with own ship at
+// the origin and +y up the picture is head-up.
+using Polyline = std::vector<Eigen::Vector2d>;
+
+// Symbol outlines in the IEC 62288 / 62388 manner, sized in metres (callers convert from
+// screen pixels at the current scale so symbols keep their size on screen).
+Polyline Circle(const Eigen::Vector2d& centre, double radius_m, int segments = 32);
+// Acquiring: a broken circle, four arcs with gaps between them.
+std::vector<Polyline> BrokenCircle(const Eigen::Vector2d& centre, double radius_m);
+// Lost: two crossed lines through the symbol.
+std::vector<Polyline> Cross(const Eigen::Vector2d& centre, double half_size_m);
+// Selected: the four corners of a square around the symbol.
+std::vector<Polyline> SquareCorners(const Eigen::Vector2d& centre, double half_size_m);
+// A dashed line from `a` to `b`.
+std::vector<Polyline> Dashes(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double dash_m,
+                             double gap_m);
+
+// The decimal digits of `number` as strokes, `height_m` tall, from the bottom-left corner
+// `origin`: target numbers drawn with the symbols in one batch instead of one VTK text actor
+// each (text actors cost half the plan view's draw time with 40 targets).
+std::vector<Polyline> StrokeNumber(int number, const Eigen::Vector2d& origin, double height_m);
+
+// The part of segment a-b inside the disc of `radius_m` about own ship; nullopt when none.
+std::optional<Polyline> ClipToDisc(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                   double radius_m);
+
+// Where the target is in plan coordinates.
+Eigen::Vector2d PlanPosition(const Target& target);
+// Tip of the course/speed vector after `vector_time_s`: true (over ground) or relative motion;
+// nullopt while course and speed are unknown.
+std::optional<Eigen::Vector2d> VectorTip(const Target& target, double vector_time_s,
+                                         bool true_motion);
+// The closest point of approach, from the relative motion; nullopt when unknown or passed.
+std::optional<Eigen::Vector2d> CpaPoint(const Target& target);
+
+}  // namespace lookout::gui

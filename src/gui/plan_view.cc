@@ -1,0 +1,375 @@
+#include "gui/plan_view.h"
+
+#include "gui/display_format.h"
+#include "gui/mouse_position.h"
+#include "gui/plan_batch.h"
+#include "gui/plan_symbols.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include <QEvent>
+#include <QMouseEvent>
+#include <QWheelEvent>
+#include <vtkCamera.h>
+#include <vtkCoordinate.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkInteractorStyleUser.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+namespace lookout::gui {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Screen sizes in pixels: symbols stay this big at every range scale.
+constexpr double kSymbolRadiusPx = 7.0;
+constexpr double kPickRadiusPx = 14.0;
+constexpr double kBearingMarginPx = 34.0;  // room outside the outer ring for the bearing ring
+constexpr int kRingTextPx = 12;
+constexpr int kBearingTextPx = 12;
+constexpr double kNumberHeightPx = 11.0;
+constexpr int kCaptionTextPx = 13;
+
+Eigen::Vector2d AtBearing(double bearing_deg, double radius_m) {
+  const double a = bearing_deg * kPi / 180.0;
+  return radius_m * Eigen::Vector2d(std::sin(a), std::cos(a));
+}
+
+void SetColor(vtkTextActor* actor, const QColor& color) {
+  actor->GetTextProperty()->SetColor(color.redF(), color.greenF(), color.blueF());
+}
+
+void PlaceWorld(vtkTextActor* actor, const Eigen::Vector2d& at) {
+  actor->GetPositionCoordinate()->SetValue(at.x(), at.y(), 0.5);
+}
+
+QString NmText(double nm) { return QString::number(nm, 'g', 3); }
+
+}  // namespace
+
+const std::vector<double>& PlanRangesNm() {
+  static const std::vector<double> ranges = {0.25, 0.5, 1.0, 2.0, 3.0};
+  return ranges;
+}
+
+double RingIntervalNm(double range_nm) {
+  if (range_nm <= 0.25) return 0.05;
+  if (range_nm <= 0.5) return 0.1;
+  if (range_nm <= 1.0) return 0.25;
+  return 0.5;
+}
+
+PlanView::PlanView(QWidget* parent)
+    : QVTKOpenGLNativeWidget(parent),
+      renderer_(vtkSmartPointer<vtkRenderer>::New()),
+      frame_lines_(std::make_unique<PlanBatch>(PlanBatch::Kind::kLines, 0.0, 1.0f)),
+      trails_(std::make_unique<PlanBatch>(PlanBatch::Kind::kDots, 0.1, 3.0f)),
+      vectors_(std::make_unique<PlanBatch>(PlanBatch::Kind::kLines, 0.2, 1.6f)),
+      symbols_(std::make_unique<PlanBatch>(PlanBatch::Kind::kLines, 0.3, 2.0f)),
+      highlight_(std::make_unique<PlanBatch>(PlanBatch::Kind::kLines, 0.4, 2.0f)),
+      colors_(ColorsFor(CurrentPalette())) {
+  auto window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  setRenderWindow(window);
+  // No multisampling and no FXAA: on software OpenGL (Xvfb, bridge PCs without a GPU driver)
+  // 8x MSAA doubles the draw time and FXAA triples it (bench/plan_view_bench.cc).
+  window->SetMultiSamples(0);
+  window->AddRenderer(renderer_);
+  // The view handles mouse and wheel itself: VTK's camera interaction stays off.
+  if (vtkRenderWindowInteractor* interactor = window->GetInteractor()) {
+    interactor->SetInteractorStyle(vtkSmartPointer<vtkInteractorStyleUser>::New());
+  }
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetPosition(0.0, 0.0, 100.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  for (PlanBatch* batch :
+       {frame_lines_.get(), trails_.get(), vectors_.get(), symbols_.get(), highlight_.get()}) {
+    renderer_->AddActor(batch->actor());
+  }
+  caption_ = AddText(kCaptionTextPx, false);
+  caption_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  caption_->GetPositionCoordinate()->SetValue(0.01, 0.99);
+  caption_->GetTextProperty()->SetVerticalJustificationToTop();
+  setMinimumSize(240, 240);
+}
+
+PlanView::~PlanView() = default;
+
+vtkTextActor* PlanView::AddText(int size_px, bool world) {
+  auto actor = vtkSmartPointer<vtkTextActor>::New();
+  vtkTextProperty* text = actor->GetTextProperty();
+  text->SetFontSize(size_px);
+  text->SetFontFamilyToArial();
+  if (world) actor->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+  renderer_->AddActor2D(actor);
+  return actor;  // the renderer holds a reference
+}
+
+void PlanView::AddOrUpdateTarget(int id, const Target& target) {
+  targets_[id] = target;
+  targets_dirty_ = true;
+}
+
+void PlanView::RemoveTarget(int id) {
+  if (targets_.erase(id) == 0) return;
+  targets_dirty_ = true;
+}
+
+void PlanView::SetTargets(const std::vector<Target>& targets) {
+  std::set<int> present;
+  for (const Target& t : targets) {
+    present.insert(t.id);
+    AddOrUpdateTarget(t.id, t);
+  }
+  std::vector<int> gone;
+  for (const auto& [id, target] : targets_) {
+    if (!present.count(id)) gone.push_back(id);
+  }
+  for (const int id : gone) RemoveTarget(id);
+  targets_dirty_ = true;
+}
+
+void PlanView::SetSelectedTarget(int id) {
+  if (id == selected_id_) return;
+  selected_id_ = id;
+  targets_dirty_ = true;
+}
+
+void PlanView::SetRangeNm(double range_nm) {
+  const std::vector<double>& ranges = PlanRangesNm();
+  const double snapped = *std::min_element(ranges.begin(), ranges.end(), [&](double a, double b) {
+    return std::fabs(a - range_nm) < std::fabs(b - range_nm);
+  });
+  if (snapped == range_nm_) return;
+  range_nm_ = snapped;
+  frame_dirty_ = targets_dirty_ = true;
+  emit RangeChanged(range_nm_);
+}
+
+void PlanView::SetVectorMinutes(int minutes) {
+  vector_min_ = std::clamp(minutes, 1, 12);
+  frame_dirty_ = targets_dirty_ = true;
+}
+
+void PlanView::SetTrueVectors(bool true_vectors) {
+  true_vectors_ = true_vectors;
+  frame_dirty_ = targets_dirty_ = true;
+}
+
+double PlanView::MetresPerPixel() const {
+  const double half_min_px = std::max(60.0, std::min(width(), height()) / 2.0);
+  return range_nm_ * kMetresPerNauticalMile / (half_min_px - kBearingMarginPx);
+}
+
+QPointF PlanView::PlanToWidget(const Eigen::Vector2d& plan_m) const {
+  const double m_per_px = MetresPerPixel();
+  return {width() / 2.0 + plan_m.x() / m_per_px, height() / 2.0 - plan_m.y() / m_per_px};
+}
+
+int PlanView::TargetAt(const QPointF& pos) const {
+  int best = 0;
+  double best_px = kPickRadiusPx;
+  for (const auto& [id, target] : targets_) {
+    if (PlanPosition(target).norm() > range_nm_ * kMetresPerNauticalMile) continue;  // not shown
+    const QPointF at = PlanToWidget(PlanPosition(target));
+    const double d = std::hypot(at.x() - pos.x(), at.y() - pos.y());
+    if (d <= best_px) {
+      best_px = d;
+      best = id;
+    }
+  }
+  return best;
+}
+
+void PlanView::UpdateCamera() {
+  renderer_->GetActiveCamera()->SetParallelScale(std::max(1, height()) / 2.0 * MetresPerPixel());
+}
+
+void PlanView::RebuildFrame() {
+  const double m_per_px = MetresPerPixel();
+  const double range_m = range_nm_ * kMetresPerNauticalMile;
+  const double ring_m = RingIntervalNm(range_nm_) * kMetresPerNauticalMile;
+  for (const auto& label : frame_labels_) renderer_->RemoveActor2D(label);
+  frame_labels_.clear();
+  const auto add_label = [this](const QString& text, const Eigen::Vector2d& at, int size_px,
+                                const QColor& color, bool centred) {
+    vtkTextActor* label = AddText(size_px, true);
+    label->SetInput(text.toUtf8().constData());
+    if (centred) {
+      label->GetTextProperty()->SetJustificationToCentered();
+      label->GetTextProperty()->SetVerticalJustificationToCentered();
+    }
+    SetColor(label, color);
+    PlaceWorld(label, at);
+    frame_labels_.emplace_back(label);
+  };
+
+  frame_lines_->Clear();
+  // Range rings, numbered just right of the heading line.
+  const int rings = static_cast<int>(std::lround(range_m / ring_m));
+  for (int i = 1; i <= rings; ++i) {
+    const double r = ring_m * i;
+    frame_lines_->Add(Circle({0.0, 0.0}, r, 96), colors_.range_ring);
+    add_label(NmText(RingIntervalNm(range_nm_) * i),
+              AtBearing(4.0, r) + Eigen::Vector2d(3 * m_per_px, 3 * m_per_px), kRingTextPx,
+              colors_.plan_text, false);
+  }
+  // Bearing ring: ticks every 5 degrees, longer every 10, numbers every 30 (relative bearings:
+  // the display is head-up).
+  const double bearing_r = range_m + 4.0 * m_per_px;
+  frame_lines_->Add(Circle({0.0, 0.0}, bearing_r, 144), colors_.bearing_ring);
+  for (int deg = 0; deg < 360; deg += 5) {
+    const double tick_px = deg % 10 == 0 ? 8.0 : 4.0;
+    frame_lines_->Add({AtBearing(deg, bearing_r), AtBearing(deg, bearing_r + tick_px * m_per_px)},
+                      colors_.bearing_ring);
+    if (deg % 30 == 0) {
+      add_label(QStringLiteral("%1").arg(deg, 3, 10, QLatin1Char('0')),
+                AtBearing(deg, bearing_r + 20.0 * m_per_px), kBearingTextPx, colors_.plan_text,
+                true);
+    }
+  }
+  // Own ship: a hull outline of fixed screen size and the heading line to the bearing ring.
+  const double s = m_per_px;
+  frame_lines_->Add({{-5 * s, -9 * s},
+                     {-5 * s, 3 * s},
+                     {0, 11 * s},
+                     {5 * s, 3 * s},
+                     {5 * s, -9 * s},
+                     {-5 * s, -9 * s}},
+                    colors_.own_ship);
+  frame_lines_->Add({{0.0, 11 * s}, {0.0, bearing_r}}, colors_.own_ship);
+  frame_lines_->Commit();
+
+  caption_->SetInput(tr("HEAD UP   %1 NM   rings %2 NM\nvectors %3 min %4")
+                         .arg(NmText(range_nm_), NmText(RingIntervalNm(range_nm_)))
+                         .arg(vector_min_)
+                         .arg(true_vectors_ ? tr("true") : tr("relative"))
+                         .toUtf8()
+                         .constData());
+  SetColor(caption_, colors_.plan_text);
+  renderer_->SetBackground(colors_.plan_background.redF(), colors_.plan_background.greenF(),
+                           colors_.plan_background.blueF());
+  frame_dirty_ = false;
+}
+
+void PlanView::RebuildTargets() {
+  const double m_per_px = MetresPerPixel();
+  const double radius_m = kSymbolRadiusPx * m_per_px;
+  // Nothing is drawn past the outer ring, as on a radar: the table lists the farther targets.
+  const double range_m = range_nm_ * kMetresPerNauticalMile;
+  const auto add_clipped = [range_m](PlanBatch* batch, const Eigen::Vector2d& a,
+                                     const Eigen::Vector2d& b, const QColor& color) {
+    if (const auto inside = ClipToDisc(a, b, range_m)) batch->Add(*inside, color);
+  };
+  trails_->Clear();
+  vectors_->Clear();
+  symbols_->Clear();
+  highlight_->Clear();
+  for (const auto& [id, target] : targets_) {
+    const Eigen::Vector2d at = PlanPosition(target);
+    if (at.norm() > range_m) continue;
+    const QColor color = target.state == TrackState::kAcquiring ? colors_.target_acquiring
+                         : target.state == TrackState::kLost    ? colors_.target_lost
+                                                                : colors_.target;
+    for (const TrailPoint& past : target.trail) {
+      if (past.xz_m.norm() <= range_m) trails_->AddDot(past.xz_m, colors_.trail);
+    }
+    switch (target.state) {
+      case TrackState::kAcquiring:
+        symbols_->Add(BrokenCircle(at, radius_m), color);
+        break;
+      case TrackState::kTracking:
+        symbols_->Add(Circle(at, radius_m, 24), color);
+        break;
+      case TrackState::kLost:
+        symbols_->Add(Circle(at, radius_m, 24), color);
+        symbols_->Add(Cross(at, radius_m * 1.3), color);
+        break;
+    }
+    // A lost target has no vector: its motion is no longer measured.
+    if (target.state != TrackState::kLost) {
+      if (const auto tip = VectorTip(target, vector_min_ * 60.0, true_vectors_)) {
+        const Eigen::Vector2d dir = *tip - at;
+        if (dir.norm() > radius_m)
+          add_clipped(vectors_.get(), at + dir.normalized() * radius_m, *tip, color);
+      }
+    }
+    symbols_->Add(StrokeNumber(id, at + Eigen::Vector2d(radius_m + 3 * m_per_px, radius_m * 0.4),
+                               kNumberHeightPx * m_per_px),
+                  id == selected_id_ ? colors_.selected : color);
+
+    if (id != selected_id_) continue;
+    highlight_->Add(SquareCorners(at, radius_m * 1.8), colors_.selected);
+    if (const auto cpa = CpaPoint(target)) {
+      // Relative track to the CPA point, dashed; the CPA point; and own ship to it.
+      for (const Polyline& dash : Dashes(at, *cpa, 6 * m_per_px, 4 * m_per_px)) {
+        add_clipped(highlight_.get(), dash.front(), dash.back(), colors_.cpa);
+      }
+      if (cpa->norm() <= range_m) highlight_->Add(Circle(*cpa, 3.5 * m_per_px, 12), colors_.cpa);
+      add_clipped(highlight_.get(), {0.0, 0.0}, *cpa, colors_.cpa);
+    }
+  }
+  trails_->Commit();
+  vectors_->Commit();
+  symbols_->Commit();
+  highlight_->Commit();
+  targets_dirty_ = false;
+}
+
+void PlanView::Render() {
+  const auto start = std::chrono::steady_clock::now();
+  UpdateCamera();
+  if (frame_dirty_) RebuildFrame();
+  if (targets_dirty_) RebuildTargets();
+  renderWindow()->Render();
+  last_render_ms_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void PlanView::mousePressEvent(QMouseEvent* event) {
+  if (event->button() == Qt::LeftButton) emit TargetClicked(TargetAt(MousePosition(event)));
+  event->accept();
+}
+
+// Mouse moves, releases and double-clicks are swallowed: VTK's camera must not move.
+void PlanView::mouseMoveEvent(QMouseEvent* event) { event->accept(); }
+void PlanView::mouseReleaseEvent(QMouseEvent* event) { event->accept(); }
+void PlanView::mouseDoubleClickEvent(QMouseEvent* event) { event->accept(); }
+
+void PlanView::wheelEvent(QWheelEvent* event) {
+  const std::vector<double>& ranges = PlanRangesNm();
+  const auto it = std::find(ranges.begin(), ranges.end(), range_nm_);
+  const long index = it - ranges.begin();
+  const int steps = event->angleDelta().y() / 120;
+  // Wheel away from the officer zooms in (smaller range), as on a map.
+  const long next = std::clamp<long>(index - steps, 0, static_cast<long>(ranges.size()) - 1);
+  if (steps != 0 && next != index) {
+    SetRangeNm(ranges[static_cast<size_t>(next)]);
+    Render();
+  }
+  event->accept();
+}
+
+void PlanView::resizeEvent(QResizeEvent* event) {
+  QVTKOpenGLNativeWidget::resizeEvent(event);
+  frame_dirty_ = targets_dirty_ = true;
+  UpdateCamera();
+  RebuildFrame();
+  RebuildTargets();
+}
+
+void PlanView::changeEvent(QEvent* event) {
+  QVTKOpenGLNativeWidget::changeEvent(event);
+  if (event->type() != QEvent::PaletteChange) return;
+  colors_ = ColorsFor(CurrentPalette());
+  frame_dirty_ = targets_dirty_ = true;
+  if (isVisible()) Render();
+}
+
+}  // namespace lookout::gui

@@ -1,0 +1,102 @@
+#pragma once
+
+#include "core/track/target.h"
+#include "gui/display_colors.h"
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include <QPointF>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkSmartPointer.h>
+
+class vtkRenderer;
+class vtkTextActor;
+
+namespace lookout::gui {
+
+class PlanBatch;
+
+// Range scales offered (NM, the radius of the outermost ring) and their ring spacing.
+const std::vector<double>& PlanRangesNm();
+double RingIntervalNm(double range_nm);
+
+// The plan (radar-like) view in VTK: own ship at the centre, head-up; range rings, a bearing
+// ring, ARPA symbols for the targets (IEC 62288 / 62388: circle while tracked, broken circle
+// while acquiring, crossed when lost, square corners when selected), past-position dots,
+// course/speed vectors (true or relative), CPA point and line of the selected target.
+// Symbols keep their size on screen at every scale. Id-keyed like RTAB-Map's CloudViewer:
+// AddOrUpdateTarget(id, ...), RemoveTarget(id). Changes are drawn by the next Render().
+class PlanView : public QVTKOpenGLNativeWidget {
+  Q_OBJECT
+
+ public:
+  explicit PlanView(QWidget* parent = nullptr);
+  ~PlanView() override;
+
+  void AddOrUpdateTarget(int id, const Target& target);
+  void RemoveTarget(int id);
+  // AddOrUpdateTarget() for each of `targets`, RemoveTarget() for every other number.
+  void SetTargets(const std::vector<Target>& targets);
+  void SetSelectedTarget(int id);
+  int selected_target() const { return selected_id_; }
+  size_t target_count() const { return targets_.size(); }
+
+  void SetRangeNm(double range_nm);  // snapped to the nearest of PlanRangesNm()
+  double range_nm() const { return range_nm_; }
+  void SetVectorMinutes(int minutes);  // 1..12
+  int vector_minutes() const { return vector_min_; }
+  void SetTrueVectors(bool true_vectors);
+  bool true_vectors() const { return true_vectors_; }
+
+  // Rebuilds what changed and renders at once; call it before grabbing the widget.
+  void Render();
+  double last_render_ms() const { return last_render_ms_; }
+
+  // The target whose symbol is within reach of widget position `pos`, or 0.
+  int TargetAt(const QPointF& pos) const;
+  // Widget position of plan coordinates (x starboard, y ahead, metres).
+  QPointF PlanToWidget(const Eigen::Vector2d& plan_m) const;
+
+ signals:
+  void TargetClicked(int id);  // 0: clicked where there is none
+  void RangeChanged(double range_nm);
+
+ protected:
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void changeEvent(QEvent* event) override;
+
+ private:
+  double MetresPerPixel() const;
+  void UpdateCamera();
+  void RebuildFrame();    // rings, bearing ring, own ship, captions
+  void RebuildTargets();  // symbols, vectors, trails, labels, CPA
+  vtkTextActor* AddText(int size_px, bool world);
+
+  vtkSmartPointer<vtkRenderer> renderer_;
+  std::unique_ptr<PlanBatch> frame_lines_;
+  std::unique_ptr<PlanBatch> trails_;
+  std::unique_ptr<PlanBatch> vectors_;
+  std::unique_ptr<PlanBatch> symbols_;
+  std::unique_ptr<PlanBatch> highlight_;
+  std::vector<vtkSmartPointer<vtkTextActor>> frame_labels_;  // ring and bearing numbers
+  vtkSmartPointer<vtkTextActor> caption_;
+
+  std::map<int, Target> targets_;
+  int selected_id_ = 0;
+  double range_nm_ = 1.0;
+  int vector_min_ = 6;
+  bool true_vectors_ = true;
+  DisplayColors colors_;
+  bool frame_dirty_ = true;
+  bool targets_dirty_ = true;
+  double last_render_ms_ = 0.0;
+};
+
+}  // namespace lookout::gui

@@ -1,0 +1,169 @@
+#include "gui/video_overlays.h"
+
+#include "gui/display_format.h"
+
+#include <vector>
+
+#include <QFontMetrics>
+#include <QPolygonF>
+
+namespace lookout::gui {
+namespace {
+
+QPolygonF Mapped(const QTransform& t, const std::vector<QPointF>& points) {
+  QPolygonF out;
+  out.reserve(static_cast<int>(points.size()));
+  for (const QPointF& p : points) out << t.map(p);
+  return out;
+}
+
+// Pixel-edge box [u_min, u_max] x [v_min, v_max] (centres at integers) on screen.
+QRectF BoxOnScreen(const QTransform& t, double u_min, double v_min, double u_max, double v_max) {
+  return t.mapRect(QRectF(QPointF(u_min - 0.5, v_min - 0.5), QPointF(u_max + 0.5, v_max + 0.5)));
+}
+
+void PaintPoints(QPainter& painter, const QTransform& t, const std::vector<QPointF>& points,
+                 const QColor& color, double size_px) {
+  if (points.empty()) return;
+  QPen pen(color, size_px);
+  pen.setCapStyle(Qt::SquareCap);
+  painter.setPen(pen);
+  painter.drawPoints(Mapped(t, points));
+}
+
+void PaintMatches(QPainter& painter, const QTransform& t, const std::vector<QPointF>& points,
+                  const QColor& color) {
+  painter.setPen(QPen(color, 1.5));
+  painter.setBrush(Qt::NoBrush);
+  for (const QPointF& p : points) {
+    const QPointF s = t.map(p);
+    painter.drawRect(QRectF(s.x() - 2.5, s.y() - 2.5, 5.0, 5.0));
+  }
+}
+
+void PaintClusters(QPainter& painter, const QTransform& t, const std::vector<Cluster>& clusters,
+                   const QColor& color) {
+  QPen pen(color, 1.2, Qt::DashLine);
+  painter.setPen(pen);
+  painter.setBrush(Qt::NoBrush);
+  for (const Cluster& c : clusters) {
+    painter.drawRect(BoxOnScreen(t, c.u_min_px, c.v_min_px, c.u_max_px, c.v_max_px));
+  }
+}
+
+// Where a label of `size` goes near `box`: above it, else below, else stacked above the
+// labels in the way; inside `clip` and clear of `taken` where possible.
+QRectF PlaceLabel(const QRectF& box, const QSizeF& size, const QRectF& clip,
+                  const std::vector<QRectF>& taken) {
+  const auto fit = [&clip](QRectF r) {
+    if (r.right() > clip.right()) r.moveRight(clip.right() - 2);
+    if (r.left() < clip.left()) r.moveLeft(clip.left() + 2);
+    if (r.top() < clip.top()) r.moveTop(clip.top() + 2);
+    if (r.bottom() > clip.bottom()) r.moveBottom(clip.bottom() - 2);
+    return r;
+  };
+  const auto collides = [&taken](const QRectF& r) {
+    for (const QRectF& t : taken) {
+      if (t.intersects(r)) return true;
+    }
+    return false;
+  };
+  QRectF above(QPointF(0, 0), size);
+  above.moveBottomLeft(QPointF(box.left(), box.top() - 3));
+  QRectF below(QPointF(0, 0), size);
+  below.moveTopLeft(QPointF(box.left(), box.bottom() + 3));
+  for (const QRectF& candidate : {fit(above), fit(below)}) {
+    if (!collides(candidate)) return candidate;
+  }
+  QRectF stacked = fit(above);
+  for (int tries = 0; tries < 8 && collides(stacked); ++tries) {
+    stacked = fit(stacked.translated(0, -(size.height() + 2)));
+  }
+  return stacked;
+}
+
+void PaintLabel(QPainter& painter, const QRectF& box, const QString& text, const QRectF& clip,
+                const DisplayColors& colors, bool selected, std::vector<QRectF>* taken) {
+  const QFontMetrics metrics(painter.font());
+  const QRectF text_rect =
+      metrics.boundingRect(QRect(0, 0, 1000, 1000), Qt::AlignLeft | Qt::AlignTop, text);
+  const QRectF label =
+      PlaceLabel(box, QSizeF(text_rect.width() + 10, text_rect.height() + 6), clip, *taken);
+  taken->push_back(label);
+  // A leader line when the label had to move away from its box.
+  if (!label.adjusted(-4, -4, 4, 4).intersects(box)) {
+    painter.setPen(QPen(colors.label_text, 1.0));
+    painter.drawLine(
+        QPointF(box.left() + 2, label.bottom() < box.top() ? box.top() : box.bottom()),
+        QPointF(box.left() + 2, label.bottom() < box.top() ? label.bottom() : label.top()));
+  }
+  painter.setPen(selected ? QPen(colors.selected, 2.0) : Qt::NoPen);
+  painter.setBrush(colors.label_background);
+  painter.drawRoundedRect(label, 3, 3);
+  painter.setPen(colors.label_text);
+  painter.drawText(label.adjusted(5, 3, -5, -3), Qt::AlignLeft | Qt::AlignTop, text);
+}
+
+void PaintTargets(QPainter& painter, const OverlayPane& pane, const std::vector<Target>& targets,
+                  int selected_id, const DisplayColors& colors) {
+  const auto box_of = [&pane](const Target& t) {
+    return BoxOnScreen(pane.image_to_widget, t.u_min_px, t.v_min_px, t.u_max_px, t.v_max_px)
+        .adjusted(-3, -3, 3, 3);
+  };
+  // Boxes first, then the labels over them; the selected target's label is placed first so
+  // it keeps the place next to its box.
+  const Target* selected = nullptr;
+  for (const Target& target : targets) {
+    if (target.id == selected_id) selected = &target;
+    QPen pen(target.id == selected_id ? colors.selected : colors.target_box,
+             target.id == selected_id ? 3.0 : 1.8);
+    if (target.state == TrackState::kAcquiring) pen.setStyle(Qt::DashLine);
+    if (target.state == TrackState::kLost) pen.setStyle(Qt::DotLine);
+    painter.setPen(pen);
+    painter.setBrush(Qt::NoBrush);
+    painter.drawRect(box_of(target));
+  }
+  std::vector<QRectF> taken;
+  if (selected)
+    PaintLabel(painter, box_of(*selected), TargetLabel(*selected), pane.clip, colors, true, &taken);
+  for (const Target& target : targets) {
+    if (&target == selected) continue;
+    PaintLabel(painter, box_of(target), TargetLabel(target), pane.clip, colors, false, &taken);
+  }
+}
+
+}  // namespace
+
+QString TargetLabel(const Target& target) {
+  return QStringLiteral("%1  %2  %3\n%4  %5")
+      .arg(target.id)
+      .arg(FormatRangeNm(target.range_m), FormatAngle(target.bearing_deg),
+           FormatSpeed(target.speed_kn), FormatAngle(target.course_deg));
+}
+
+void PaintOverlays(QPainter& painter, const OverlayPane& pane, const DisplayFrame& frame,
+                   const OverlaySwitches& switches, int selected_id, const DisplayColors& colors) {
+  painter.save();
+  painter.setClipRect(pane.clip);
+  painter.setRenderHint(QPainter::Antialiasing);
+  const QTransform& t = pane.image_to_widget;
+  const OverlayGeometry& overlay = frame.overlay;
+  if (switches.horizon && pane.left && overlay.horizon_left) {
+    painter.setPen(QPen(colors.horizon, 1.5, Qt::DashLine));
+    painter.drawLine(t.map(*overlay.horizon_left));
+  }
+  if (switches.salient && pane.left) {
+    PaintPoints(painter, t, overlay.salient_rising, colors.salient_rising, 2.5);
+    PaintPoints(painter, t, overlay.salient_falling, colors.salient_falling, 2.5);
+  }
+  if (switches.matches) {
+    PaintMatches(painter, t, pane.left ? overlay.match_left : overlay.match_right, colors.match);
+  }
+  if (frame.result && pane.left) {
+    if (switches.clusters) PaintClusters(painter, t, frame.result->clusters, colors.cluster);
+    if (switches.targets) PaintTargets(painter, pane, frame.result->targets, selected_id, colors);
+  }
+  painter.restore();
+}
+
+}  // namespace lookout::gui

@@ -1,0 +1,36 @@
+#pragma once
+
+#include "gui/display_colors.h"
+#include "gui/display_frame.h"
+
+#include <QPainter>
+#include <QRectF>
+#include <QTransform>
+
+namespace lookout::gui {
+
+// Which overlays the video view draws; each can be switched on and off.
+struct OverlaySwitches {
+  bool horizon = true;
+  bool salient = false;  // many points: off unless looking into the detection
+  bool matches = true;
+  bool clusters = false;
+  bool targets = true;
+};
+
+// What one pane of the video view shows: which image, where it lies on screen.
+struct OverlayPane {
+  bool left = true;            // the left image (targets and clusters live there)
+  QTransform image_to_widget;  // original image pixels -> widget coordinates
+  QRectF clip;                 // the pane, in widget coordinates
+};
+
+// Draws the switched-on overlays of `frame` over one pane, in widget coordinates so markers and
+// labels keep their size at any zoom.
+void PaintOverlays(QPainter& painter, const OverlayPane& pane, const DisplayFrame& frame,
+                   const OverlaySwitches& switches, int selected_id, const DisplayColors& colors);
+
+// The label of a target box: number, range, bearing, speed and course.
+QString TargetLabel(const Target& target);
+
+}  // namespace lookout::gui

@@ -1,0 +1,113 @@
+#include "core/pipeline/processing_loop.h"
+
+#include "core/util/check.h"
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace lookout {
+namespace {
+
+// Logs what it was asked to do, in order.
+class LoggingProcessor : public FrameProcessor {
+ public:
+  explicit LoggingProcessor(std::vector<std::string>* log) : log_(log) {}
+  FrameResult Process(const StereoFrame& frame) override {
+    if (frame.index == 3) throw Error("frame 3 is bad");
+    log_->push_back("process " + std::to_string(frame.index));
+    FrameResult result;
+    result.frame_index = frame.index;
+    return result;
+  }
+  void Reset() override { log_->push_back("reset"); }
+  int AcquireManualTarget(const Eigen::Vector2d& px) override {
+    log_->push_back("acquire " + std::to_string(static_cast<int>(px.x())));
+    return 7;
+  }
+
+ private:
+  std::vector<std::string>* log_;  // written on the loop's thread only
+};
+
+PlaybackFrame Frame(int64_t index, bool restart = false) {
+  PlaybackFrame f;
+  f.frame.index = index;
+  f.restart = restart;
+  return f;
+}
+
+TEST(ProcessingLoop, ProcessesFramesAndRunsCommandsBetweenThem) {
+  std::vector<std::string> log;
+  LatestSlot<PlaybackFrame> slot;
+  ProcessingLoop loop(std::make_unique<LoggingProcessor>(&log), &slot);
+  std::mutex mutex;
+  std::vector<int64_t> results;
+  std::vector<std::string> errors;
+  std::atomic<bool> stop{false};
+  std::thread thread([&] {
+    loop.Run([&] { return stop.load(); },
+             [&](PlaybackFrame&&, FrameResult&& r) {
+               std::lock_guard<std::mutex> lock(mutex);
+               results.push_back(r.frame_index);
+             },
+             [&](const std::string& message) {
+               std::lock_guard<std::mutex> lock(mutex);
+               errors.push_back(message);
+             });
+  });
+  const auto wait_results = [&](size_t n) {
+    for (int i = 0; i < 2000; ++i) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (results.size() + errors.size() >= n) return true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  };
+  ASSERT_TRUE(slot.PutWhenEmpty(Frame(0, true)));
+  ASSERT_TRUE(wait_results(1));
+  int acquired = 0;
+  loop.Post([&](FrameProcessor& p) { acquired = p.AcquireManualTarget({42.0, 1.0}); });
+  ASSERT_TRUE(slot.PutWhenEmpty(Frame(1)));
+  ASSERT_TRUE(wait_results(2));
+  ASSERT_TRUE(slot.PutWhenEmpty(Frame(3)));  // fails, reported, the loop goes on
+  ASSERT_TRUE(wait_results(3));
+  ASSERT_TRUE(slot.PutWhenEmpty(Frame(4, true)));
+  ASSERT_TRUE(wait_results(4));
+  stop = true;
+  slot.Close();
+  thread.join();
+  EXPECT_EQ(results, (std::vector<int64_t>{0, 1, 4}));
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("frame 3"), std::string::npos);
+  EXPECT_EQ(acquired, 7);
+  EXPECT_EQ(log, (std::vector<std::string>{"reset", "process 0", "acquire 42", "process 1", "reset",
+                                           "process 4"}));
+}
+
+TEST(ProcessingLoop, ACommandPostedWhileIdleRunsWithoutAFrame) {
+  std::vector<std::string> log;
+  LatestSlot<PlaybackFrame> slot;
+  ProcessingLoop loop(std::make_unique<LoggingProcessor>(&log), &slot);
+  std::atomic<int> acquired{0};
+  std::thread thread([&] {
+    loop.Run([] { return false; }, [](PlaybackFrame&&, FrameResult&&) {},
+             [](const std::string&) {});
+  });
+  loop.Post([&](FrameProcessor& p) { acquired = p.AcquireManualTarget({1.0, 1.0}); });
+  for (int i = 0; i < 2000 && acquired == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  slot.Close();  // ends Run(): the input is closed
+  thread.join();
+  EXPECT_EQ(acquired, 7);
+}
+
+}  // namespace
+}  // namespace lookout
