@@ -11,6 +11,9 @@ namespace {
 
 // Rates are smoothed, as one frame's mean moves with the points that happen to be found.
 constexpr double kRateGain = 0.3;
+// Largest mean squared normalised residual of a candidate's hits: points spread evenly over
+// the gate give 1 (1/3 per axis); a target's cluster means stay well inside.
+constexpr double kMaxCandidateCost = 0.5;
 
 }  // namespace
 
@@ -61,7 +64,11 @@ void ClusterTracks::Update(std::vector<FrameCluster>* clusters, double time_s,
     track.misses = 0;
     ++track.hits;
     track.last_hit_s = time_s;
-    track.confirmed = track.confirmed || track.hits >= options.confirm_hits;
+    if (!track.confirmed) {
+      track.candidate_cost += cost;
+      track.confirmed = track.hits >= options.confirm_hits &&
+                        track.candidate_cost <= kMaxCandidateCost * (track.hits - 1);
+    }
     fc.cluster.track_id = track.id;
     track.last = fc.cluster;
     track.half_width = 0.5 * (fc.u_max - fc.u_min);

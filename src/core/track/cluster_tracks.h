@@ -25,6 +25,7 @@ struct ClusterTrack {
   double last_hit_s = 0.0;
   bool hit = false;               // in the current frame
   bool confirmed = false;         // hit at least confirm_hits times (feedback, ch. 6.3)
+  double candidate_cost = 0.0;    // sum of squared normalised residuals while a candidate
   int target_id = 0;              // target it belongs to (0: none yet)
 };
 
@@ -32,7 +33,8 @@ struct ClusterTrack {
 // join the nearest compatible one on its predicted place; unassigned ones start candidates;
 // a track not hit for max_misses frames is removed; a candidate counts only once it has been
 // hit confirm_hits times, which removes glitter that never repeats. Until then it has tighter
-// gates and fewer misses allowed.
+// gates and fewer misses allowed, and its hits must fall near its predictions on average:
+// chance alignments of glitter spread evenly over the gate, a real target's stay near centre.
 class ClusterTracks {
  public:
   // Associates the frame's clusters, sets each one's cluster.track_id.

@@ -21,6 +21,9 @@ class ConstantVelocityKalman {
   // Squared Mahalanobis distance of a measurement from the prediction (innovation).
   double Mahalanobis2(const Eigen::Vector2d& xz_m, const Eigen::Matrix2d& covariance) const;
 
+  // Moves the position estimate (re-centring a target on its ship), velocity and P kept.
+  void ShiftPosition(const Eigen::Vector2d& by_m) { x_.head<2>() += by_m; }
+
   Eigen::Vector2d position() const { return x_.head<2>(); }
   Eigen::Vector2d velocity() const { return x_.tail<2>(); }
   const Vector4& state() const { return x_; }

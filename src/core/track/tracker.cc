@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "core/geometry/rotation.h"
 #include "core/track/cluster_tracks.h"
@@ -100,8 +101,16 @@ const ParameterTable<TrackerOptions>& TrackerParameters() {
               [](O& o) -> double& { return o.disparity_sd_px; })
       .Double("bearing_sd_deg", "Expected bearing error of one frame", "deg", 0.0001, 10,
               [](O& o) -> double& { return o.bearing_sd_deg; })
+      .Double("centre_sd_m", "How much a ship's measured middle moves about on it between frames", "m", 0, 1000,
+              [](O& o) -> double& { return o.centre_sd_m; })
       .Double("acceleration_sd_mps2", "Targets' manoeuvring (Kalman process noise)", "m/s2", 0.0001, 10,
               [](O& o) -> double& { return o.acceleration_sd_mps2; })
+      .Double("merge_after_s", "Targets moving as one merge once both are this old", "s", 0, 600,
+              [](O& o) -> double& { return o.merge_after_s; })
+      .Double("max_ship_length_m", "Largest distance between two targets that may be one ship", "m", 0, 1000,
+              [](O& o) -> double& { return o.max_ship_length_m; })
+      .Double("merge_speed_mps", "Largest velocity difference of two targets that are one ship", "m/s", 0, 20,
+              [](O& o) -> double& { return o.merge_speed_mps; })
       .Double("confirm_s", "Acquiring until seen this long", "s", 0, 600,
               [](O& o) -> double& { return o.confirm_s; })
       .Double("lost_after_s", "Lost after this long without measurements", "s", 0.1, 600,
@@ -134,9 +143,27 @@ struct Tracker::State {
     const Eigen::Vector2d along = xz / range;
     const Eigen::Vector2d across(along.y(), -along.x());
     const double sd_along = StereoRangeSd(range, focal_px, baseline_m, o.disparity_sd_px);
-    const double sd_across = range * DegToRad(o.bearing_sd_deg);
+    const double sd_across = std::hypot(range * DegToRad(o.bearing_sd_deg), o.centre_sd_m);
     return sd_along * sd_along * along * along.transpose() +
            sd_across * sd_across * across * across.transpose();
+  }
+
+  // Covariance sd² along the across-line-of-sight direction at xz.
+  static Eigen::Matrix2d Across(const Eigen::Vector2d& xz, double sd_m) {
+    const Eigen::Vector2d along = xz.normalized();
+    const Eigen::Vector2d across(along.y(), -along.x());
+    return sd_m * sd_m * across * across.transpose();
+  }
+
+  // Width of a group across the line of sight, in metres at its range.
+  double AcrossExtentM(const std::vector<int>& members, double range_m) const {
+    const auto& tracks = clusters.tracks();
+    double u_min = 1e300, u_max = -1e300;
+    for (int m : members) {
+      u_min = std::min(u_min, tracks[m].position.u - tracks[m].half_width);
+      u_max = std::max(u_max, tracks[m].position.u + tracks[m].half_width);
+    }
+    return (u_max - u_min) / focal_px * range_m;
   }
 
   // The ship's centre seen by a group that no target knows: midway between its outermost
@@ -156,18 +183,44 @@ struct Tracker::State {
     return range * Eigen::Vector2d(std::sin(bearing), std::cos(bearing));
   }
 
-  // The centre as the members that the target already knows place it; fresh otherwise.
-  Eigen::Vector2d Centre(const TargetTrack& target, const std::vector<int>& members) const {
+  // The centre as the members that the target already knows place it, each at its learnt
+  // place on the ship: their plain mean, so that learning the places against it (below)
+  // leaves their common part unchanged. Members that disagree with the others' median by
+  // more than group_range_sigmas of the stereo error (a mismatch that joined the group) are
+  // left out and marked in `inlier`. Fresh, and flagged so, when the target knows none.
+  Eigen::Vector2d Centre(const TargetTrack& target, const std::vector<int>& members,
+                         const TrackerOptions& o, bool* known, std::vector<char>* inlier) const {
     const auto& tracks = clusters.tracks();
-    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-    double weight = 0.0;
-    for (int m : members) {
-      const auto it = target.offsets.find(tracks[m].id);
+    inlier->assign(members.size(), 0);
+    std::vector<Eigen::Vector2d> estimates(members.size());
+    std::vector<double> xs, zs;
+    for (size_t i = 0; i < members.size(); ++i) {
+      const auto it = target.offsets.find(tracks[members[i]].id);
       if (it == target.offsets.end()) continue;
-      sum += tracks[m].last.points * (tracks[m].xz_m - it->second);
-      weight += tracks[m].last.points;
+      estimates[i] = tracks[members[i]].xz_m - it->second;
+      (*inlier)[i] = 1;
+      xs.push_back(estimates[i].x());
+      zs.push_back(estimates[i].y());
     }
-    return weight > 0.0 ? Eigen::Vector2d(sum / weight) : FreshCentre(members);
+    *known = !xs.empty();
+    if (!*known) return FreshCentre(members);
+    std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
+    std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
+    const Eigen::Vector2d median(xs[xs.size() / 2], zs[zs.size() / 2]);
+    const double limit = o.group_range_sigmas *
+                         StereoRangeSd(median.norm(), focal_px, baseline_m, o.disparity_sd_px);
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int count = 0;
+    for (size_t i = 0; i < members.size(); ++i) {
+      if (!(*inlier)[i]) continue;
+      if ((estimates[i] - median).norm() > limit) {
+        (*inlier)[i] = 0;
+        continue;
+      }
+      sum += estimates[i];
+      ++count;
+    }
+    return count > 0 ? Eigen::Vector2d(sum / count) : median;
   }
 
   int NewTarget(double time_s, const Eigen::Vector2d& xz, TargetOrigin origin,
@@ -185,8 +238,9 @@ struct Tracker::State {
     return static_cast<int>(targets.size()) - 1;
   }
 
-  void Measure(TargetTrack& target, const Eigen::Vector2d& xz, double time_s, const TrackerOptions& o) {
-    target.filter.Update(xz, MeasurementCovariance(xz, o));
+  void Measure(TargetTrack& target, const Eigen::Vector2d& xz, double time_s, const TrackerOptions& o,
+               const Eigen::Matrix2d& extra = Eigen::Matrix2d::Zero()) {
+    target.filter.Update(xz, MeasurementCovariance(xz, o) + extra);
     target.last_update_s = time_s;
     if (!target.updated) {
       target.updated = true;
@@ -196,6 +250,9 @@ struct Tracker::State {
 
   void AssignShips(std::vector<ShipMeasurement>* ships, const TrackerOptions& o);
   void UpdateTargets(std::vector<ShipMeasurement>& ships, const TrackerOptions& o);
+  void DescribeExtent(TargetTrack& target, const std::vector<int>& members);
+  void ForgetGoneClusters();
+  void MergeMovingAsOne(const TrackerOptions& o);
   void ApplyManual(const std::vector<ManualMeasurement>& manual, const TrackerOptions& o);
   void Publish(const TrackerInput& input, const TrackerOptions& o);
 };
@@ -234,13 +291,14 @@ void Tracker::State::AssignShips(std::vector<ShipMeasurement>* ships, const Trac
     if (ship.target >= 0) continue;
     const Eigen::Vector2d centre = FreshCentre(ship.members);
     const Eigen::Matrix2d r = MeasurementCovariance(centre, o);
+    const double extent_m = AcrossExtentM(ship.members, centre.norm());
     double best = kGate2;
     for (int i = 0; i < static_cast<int>(targets.size()); ++i) {
       if (std::find(absorbed.begin(), absorbed.end(), i) != absorbed.end()) continue;
-      // A ship is an extent, not a point: its half length widens the gate.
-      const double half_length = 0.5 * targets[i].out.length_m;
-      const Eigen::Matrix2d extent = Eigen::Matrix2d::Identity() * half_length * half_length;
-      const double d2 = targets[i].filter.Mahalanobis2(centre, r + extent);
+      // A ship is an extent, not a point: the group may be any part of it, so its place
+      // across the line of sight is uncertain by half the ship and the gap allowed in it.
+      const double half = 0.5 * std::max(targets[i].out.length_m, extent_m) + o.group_gap_m;
+      const double d2 = targets[i].filter.Mahalanobis2(centre, r + Across(centre, half));
       if (d2 < best) {
         best = d2;
         ship.target = i;
@@ -270,54 +328,118 @@ void Tracker::State::UpdateTargets(std::vector<ShipMeasurement>& ships, const Tr
   for (auto& [index, members] : members_of) {
     TargetTrack& target = targets[index];
     const bool fresh = target.updates == 0 && target.last_update_s == time_s;
-    const Eigen::Vector2d centre = Centre(target, members);
+    bool known = false;
+    std::vector<char> inlier;
+    const Eigen::Vector2d centre = Centre(target, members, o, &known, &inlier);
     if (fresh) {
       target.updated = true;
       target.updates = 1;
-    } else {
+    } else if (known) {
       Measure(target, centre, time_s, o);
+    } else {
+      const double half = 0.5 * std::max(target.out.length_m, AcrossExtentM(members, centre.norm()));
+      Measure(target, centre, time_s, o, Across(centre, half));
     }
-    // Each member's place on the hull relative to the filtered centre.
-    const Eigen::Vector2d estimate = target.filter.position();
-    double u_min = 1e300, u_max = -1e300, v_min = 1e300, v_max = -1e300;
-    double lev_min = 1e300, lev_max = -1e300;
-    for (int m : members) {
-      ClusterTrack& t = tracks[m];
+    // Each member's place on the ship, learnt against this frame's measured centre (never
+    // against the filter's estimate: that feedback would let the estimate confirm itself).
+    // Inliers move by equal shares of their disagreement with the plain mean, which sums to
+    // zero: the reference point stays where it is. New members are placed as they are seen.
+    for (size_t i = 0; i < members.size(); ++i) {
+      ClusterTrack& t = tracks[members[i]];
       t.target_id = target.out.id;
-      const Eigen::Vector2d offset = t.xz_m - estimate;
+      const Eigen::Vector2d offset = t.xz_m - centre;
       auto [it, inserted] = target.offsets.emplace(t.id, offset);
-      if (!inserted) it->second += kOffsetGain * (offset - it->second);
-      u_min = std::min(u_min, t.last.u_min_px);
-      u_max = std::max(u_max, t.last.u_max_px);
-      v_min = std::min(v_min, t.last.v_min_px);
-      v_max = std::max(v_max, t.last.v_max_px);
-      lev_min = std::min(lev_min, t.position.u - t.half_width);
-      lev_max = std::max(lev_max, t.position.u + t.half_width);
+      if (!inserted && inlier[i]) it->second += kOffsetGain * (offset - it->second);
     }
-    target.out.u_min_px = u_min;
-    target.out.u_max_px = u_max;
-    target.out.v_min_px = v_min;
-    target.out.v_max_px = v_max;
-    // Length from the extent across the line of sight, corrected for the aspect once the
-    // course is known (a ship end-on shows only its beam).
-    const double across_m = (lev_max - lev_min) / focal_px * estimate.norm();
-    double length = across_m;
-    if (target.out.state == TrackState::kTracking && std::isfinite(target.out.course_deg) &&
-        target.out.speed_kn > 1.0) {
-      const double aspect = DegToRad(target.out.course_deg - target.out.bearing_deg);
-      length = across_m / std::max(0.3, std::abs(std::sin(aspect)));
-    }
-    target.out.length_m = target.out.length_m > 0.0
-                              ? target.out.length_m + kLengthGain * (length - target.out.length_m)
-                              : length;
+    DescribeExtent(target, members);
   }
-  // Offsets of cluster tracks that are gone.
+  ForgetGoneClusters();
+}
+
+void Tracker::State::DescribeExtent(TargetTrack& target, const std::vector<int>& members) {
+  const auto& tracks = clusters.tracks();
+  double u_min = 1e300, u_max = -1e300, v_min = 1e300, v_max = -1e300;
+  double lev_min = 1e300, lev_max = -1e300;
+  for (int m : members) {
+    const ClusterTrack& t = tracks[m];
+    u_min = std::min(u_min, t.last.u_min_px);
+    u_max = std::max(u_max, t.last.u_max_px);
+    v_min = std::min(v_min, t.last.v_min_px);
+    v_max = std::max(v_max, t.last.v_max_px);
+    lev_min = std::min(lev_min, t.position.u - t.half_width);
+    lev_max = std::max(lev_max, t.position.u + t.half_width);
+  }
+  target.out.u_min_px = u_min;
+  target.out.u_max_px = u_max;
+  target.out.v_min_px = v_min;
+  target.out.v_max_px = v_max;
+  // Length from the extent across the line of sight, corrected for the aspect once the
+  // course is known (a ship end-on shows only its beam).
+  const double across_m = (lev_max - lev_min) / focal_px * target.filter.position().norm();
+  double length = across_m;
+  if (target.out.state == TrackState::kTracking && std::isfinite(target.out.course_deg) &&
+      target.out.speed_kn > 1.0) {
+    const double aspect = DegToRad(target.out.course_deg - target.out.bearing_deg);
+    length = across_m / std::max(0.3, std::abs(std::sin(aspect)));
+  }
+  target.out.length_m = target.out.length_m > 0.0
+                            ? target.out.length_m + kLengthGain * (length - target.out.length_m)
+                            : length;
+}
+
+// Places of clusters that are gone are forgotten.
+void Tracker::State::ForgetGoneClusters() {
+  std::set<int> alive;
+  for (const ClusterTrack& t : clusters.tracks()) alive.insert(t.id);
   for (TargetTrack& target : targets) {
     for (auto it = target.offsets.begin(); it != target.offsets.end();) {
-      const bool alive = std::any_of(tracks.begin(), tracks.end(), [&](const ClusterTrack& t) {
-        return t.id == it->first && t.target_id == target.out.id;
-      });
-      it = alive ? std::next(it) : target.offsets.erase(it);
+      it = alive.count(it->first) ? std::next(it) : target.offsets.erase(it);
+    }
+  }
+}
+
+// Bow and stern of a long hull with nothing between them start as two targets; once their
+// velocities agree they are one: the younger's clusters go to the older, whose centre moves to
+// the middle of both.
+void Tracker::State::MergeMovingAsOne(const TrackerOptions& o) {
+  for (TargetTrack& older : targets) {
+    for (TargetTrack& younger : targets) {
+      if (&older == &younger || older.out.id <= 0 || younger.out.id <= 0) continue;
+      if (younger.out.first_seen_s < older.out.first_seen_s ||
+          (younger.out.first_seen_s == older.out.first_seen_s && younger.out.id < older.out.id)) {
+        continue;
+      }
+      if (!older.updated || !younger.updated || younger.out.origin == TargetOrigin::kManual ||
+          time_s - younger.out.first_seen_s < o.merge_after_s) {
+        continue;
+      }
+      const Eigen::Vector2d a = older.filter.position(), b = younger.filter.position();
+      const double range = 0.5 * (a.norm() + b.norm());
+      const Eigen::Vector2d along = (a + b).normalized();
+      const double range_gap = std::abs(along.dot(a - b));
+      const double across_gap = std::abs(along.x() * (a - b).y() - along.y() * (a - b).x());
+      const double range_tolerance = o.group_range_sigmas * std::sqrt(2.0) *
+                                         StereoRangeSd(range, focal_px, baseline_m, o.disparity_sd_px) +
+                                     o.group_gap_m;
+      if (across_gap > o.max_ship_length_m || range_gap > range_tolerance) continue;
+      // Both velocities must be known well enough to say they agree.
+      const auto velocity_sd = [](const TargetTrack& t) {
+        return std::sqrt(t.filter.covariance().bottomRightCorner<2, 2>().trace());
+      };
+      if (velocity_sd(older) > o.merge_speed_mps || velocity_sd(younger) > o.merge_speed_mps) continue;
+      if ((older.filter.velocity() - younger.filter.velocity()).norm() > o.merge_speed_mps) continue;
+      // Weighted by how many clusters each holds: the middle of the ship seen so far.
+      const double wa = std::max<size_t>(1, older.offsets.size()), wb = std::max<size_t>(1, younger.offsets.size());
+      older.filter.ShiftPosition((wa * a + wb * b) / (wa + wb) - a);
+      for (ClusterTrack& c : clusters.tracks()) {
+        if (c.target_id == younger.out.id) c.target_id = older.out.id;
+      }
+      older.offsets.clear();  // relearned against the new centre next frame
+      older.out.u_min_px = std::min(older.out.u_min_px, younger.out.u_min_px);
+      older.out.u_max_px = std::max(older.out.u_max_px, younger.out.u_max_px);
+      older.out.v_min_px = std::min(older.out.v_min_px, younger.out.v_min_px);
+      older.out.v_max_px = std::max(older.out.v_max_px, younger.out.v_max_px);
+      younger.out.id = -younger.out.id;
     }
   }
 }
@@ -429,6 +551,7 @@ TrackerOutput Tracker::Update(const TrackerInput& input, const TrackerOptions& o
   }
   s.AssignShips(&ships, options);
   s.UpdateTargets(ships, options);
+  s.MergeMovingAsOne(options);
   if (input.manual) s.ApplyManual(*input.manual, options);
   s.Publish(input, options);
 

@@ -32,8 +32,11 @@ struct TrackerOptions {
   // Association of a frame's clusters to the tracked clusters, on their predicted place.
   double gate_du_px = 16.0;     // 0.5..500
   double gate_dv_px = 12.0;     // 0.5..500
-  double gate_dd_px = 0.8;      // 0.01..50
-  double gate_dd_share = 0.1;   // 0..1
+  // A few times the frame-to-frame disparity noise of a cluster mean, which the cameras'
+  // vibration makes common to the whole frame (~0.15 px on the demo rig until hull points
+  // correct it, ch. 7.2.2).
+  double gate_dd_px = 0.6;      // 0.01..50
+  double gate_dd_share = 0.05;  // 0..1: ships closing fast at short range
   int confirm_hits = 5;         // M: hits before a cluster counts (feedback against glitter), 1..100
   int max_misses = 5;           // K: frames without a hit before a cluster is removed, 1..1000
   // Candidates (not yet confirmed) go sooner and must hit closer to their prediction: chance
@@ -44,12 +47,20 @@ struct TrackerOptions {
   double disparity_cutoff_hz = 0.0;  // 0..100
   // Clusters whose ranges agree and whose gap across the line of sight is below this are one
   // ship (bow and stern edges, superstructure between).
-  double group_gap_m = 30.0;    // 0..1000
+  double group_gap_m = 50.0;    // 0..1000
   double group_range_sigmas = 3.0;  // range agreement in standard deviations, 0.1..100
   // Kalman filter on position (constant velocity): measurement and process noise.
-  double disparity_sd_px = 0.1;    // 0.001..10
+  double disparity_sd_px = 0.15;   // 0.001..10
   double bearing_sd_deg = 0.03;    // 0.0001..10
+  // How much a ship's measured middle moves about on it from frame to frame, as edges come
+  // and go: it dominates across the line of sight, where the bearing itself is precise.
+  double centre_sd_m = 20.0;       // 0..1000
   double acceleration_sd_mps2 = 0.05;  // 0.0001..10
+  // Two targets that move as one, side by side within a ship's length, are one ship whose
+  // middle showed no edges: the younger merges into the older once both are this old.
+  double merge_after_s = 2.0;       // 0..600
+  double max_ship_length_m = 400.0;  // 0..1000
+  double merge_speed_mps = 1.0;     // largest difference of their velocities, 0..20
   double confirm_s = 2.0;       // acquiring -> tracking after this long with hits, 0..600
   double lost_after_s = 3.0;    // tracking -> lost without measurements, 0.1..600
   double drop_after_s = 30.0;   // lost -> dropped, number freed, 0.1..3600

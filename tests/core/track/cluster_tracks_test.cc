@@ -39,14 +39,25 @@ TEST(ClusterTracks, ConfirmedAfterMHitsAndFollowsMotion) {
 TEST(ClusterTracks, RemovedAfterKMisses) {
   TrackerOptions options;
   options.max_misses = 3;
+  options.candidate_max_misses = 1;
   ClusterTracks tracks;
+  std::vector<FrameCluster> none;
+  // A candidate goes after candidate_max_misses.
   auto clusters = Clusters(Blob(0.0, 1000.0));
   tracks.Update(&clusters, 0.0, options);
-  std::vector<FrameCluster> none;
   tracks.Update(&none, 0.1, options);
-  tracks.Update(&none, 0.2, options);
+  EXPECT_TRUE(tracks.tracks().empty());
+  // A confirmed cluster after max_misses.
+  double t = 1.0;
+  for (int i = 0; i < options.confirm_hits; ++i, t += 0.1) {
+    clusters = Clusters(Blob(0.0, 1000.0));
+    tracks.Update(&clusters, t, options);
+  }
+  ASSERT_TRUE(tracks.tracks().at(0).confirmed);
+  tracks.Update(&none, t, options);
+  tracks.Update(&none, t + 0.1, options);
   EXPECT_EQ(tracks.tracks().size(), 1u);  // two misses: kept
-  tracks.Update(&none, 0.3, options);
+  tracks.Update(&none, t + 0.2, options);
   EXPECT_TRUE(tracks.tracks().empty());   // the third removes it
 }
 
@@ -66,16 +77,16 @@ TEST(ClusterTracks, ButterworthSmoothsTheDisparity) {
   TrackerOptions options;
   options.disparity_cutoff_hz = 0.5;
   ClusterTracks tracks;
-  // Disparity alternating +-0.1 px around 7.44 px: the filtered value stays near the mean.
+  // Disparity alternating +-0.05 px around 7.44 px: the filtered value stays near the mean.
   double worst = 0.0;
   for (int frame = 0; frame < 50; ++frame) {
     auto points = Blob(0.0, 1000.0);
-    for (auto& p : points) p.match.disparity_px += frame % 2 ? 0.1f : -0.1f;
+    for (auto& p : points) p.match.disparity_px += frame % 2 ? 0.05f : -0.05f;
     auto clusters = Clusters(points);
     tracks.Update(&clusters, 0.1 * frame, options);
     if (frame > 20) worst = std::max(worst, std::abs(tracks.tracks()[0].disparity_filtered - 7.4399));
   }
-  EXPECT_LT(worst, 0.01);  // a 5 Hz alternation through a 0.5 Hz cut-off: -40 dB
+  EXPECT_LT(worst, 0.005);  // a 5 Hz alternation through a 0.5 Hz cut-off: -40 dB
 }
 
 }  // namespace

@@ -24,14 +24,13 @@ TrackerOutput Step(Tracker& tracker, const std::vector<MeasuredPoint>& points, d
 }
 
 TEST(Tracker, CrossingShipBecomesOneTargetWithItsMotion) {
-  // A 100 m ship at 1200 m ahead crossing to starboard at 5 m/s (9.7 kn relative); own ship
-  // makes 10 kn, so its true course is up and to starboard.
+  // A 100 m ship at 1200 m ahead crossing to starboard at 5 m/s (9.7 kn), own ship stopped.
   Tracker tracker(kFocalPx, kBaselineM);
   TrackerOutput out;
   int id = 0;
   for (int frame = 0; frame <= 600; ++frame) {
     const double t = 0.1 * frame;
-    out = Step(tracker, ShipPoints(-150.0 + 5.0 * t, 1200.0, 100.0), t, 10.0);
+    out = Step(tracker, ShipPoints(-150.0 + 5.0 * t, 1200.0, 100.0), t);
     // It appears once its clusters are confirmed (confirm_hits frames), then keeps its number.
     if (frame < TrackerOptions{}.confirm_hits - 1) continue;
     ASSERT_EQ(out.targets.size(), 1u) << "frame " << frame;
@@ -44,14 +43,26 @@ TEST(Tracker, CrossingShipBecomesOneTargetWithItsMotion) {
   EXPECT_NEAR(target.xz_m.y(), 1200.0, 2.0);
   EXPECT_NEAR(target.velocity_rel_mps.x(), 5.0, 0.05);
   EXPECT_NEAR(target.velocity_rel_mps.y(), 0.0, 0.05);
-  const double own = 10.0 * kKnotMps;
-  EXPECT_NEAR(target.speed_kn, std::hypot(5.0, own) / kKnotMps, 0.1);
-  EXPECT_NEAR(target.course_deg, std::atan2(5.0, own) * 180.0 / M_PI, 0.5);
+  EXPECT_NEAR(target.speed_kn, 5.0 / kKnotMps, 0.1);
+  EXPECT_NEAR(target.course_deg, 90.0, 0.5);
   EXPECT_NEAR(target.cpa_m, 1200.0, 5.0);   // passing ahead, moving across: CPA = its range ahead
   EXPECT_NEAR(target.tcpa_s, -30.0, 1.0);   // it was dead ahead 30 s ago
   EXPECT_NEAR(target.length_m, 100.0, 20.0);
   EXPECT_GT(target.confidence, 0.9);
   EXPECT_FALSE(target.trail.empty());
+}
+
+TEST(Tracker, TrueVectorAddsOwnSpeed) {
+  // A small boat 800 m ahead keeping station beside us: relative speed 0, true course and
+  // speed ours (000, 10 kn); CPA is its range, as it never comes closer.
+  Tracker tracker(kFocalPx, kBaselineM);
+  TrackerOutput out;
+  for (int frame = 0; frame <= 300; ++frame) out = Step(tracker, ShipPoints(100.0, 800.0, 20.0), 0.1 * frame, 10.0);
+  ASSERT_EQ(out.targets.size(), 1u);
+  EXPECT_NEAR(out.targets[0].speed_kn, 10.0, 0.1);
+  EXPECT_NEAR(std::remainder(out.targets[0].course_deg, 360.0), 0.0, 1.0);
+  EXPECT_NEAR(out.targets[0].rel_speed_kn, 0.0, 0.1);
+  EXPECT_NEAR(out.targets[0].cpa_m, std::hypot(100.0, 800.0), 2.0);
 }
 
 TEST(Tracker, GlitterThatNeverRepeatsMakesNoTarget) {
@@ -66,7 +77,8 @@ TEST(Tracker, GlitterThatNeverRepeatsMakesNoTarget) {
       glints.push_back(testing::PointAt(gx + 0.3, 2.5, gz, 1));
     }
     const TrackerOutput out = Step(tracker, glints, 0.1 * frame);
-    ASSERT_TRUE(out.targets.empty()) << "frame " << frame;
+    ASSERT_TRUE(out.targets.empty()) << "frame " << frame << ": target at " << out.targets[0].range_m
+                                     << " m, " << out.targets[0].bearing_deg << " deg";
   }
 }
 
@@ -180,6 +192,43 @@ TEST(TrackerOptions, CheckNamesTheBadField) {
   options = TrackerOptions{};
   options.cluster.max_du_px = -1;
   EXPECT_THROW(options.Check(), std::exception);
+}
+
+}  // namespace
+}  // namespace lookout
+
+namespace lookout {
+namespace {
+
+// The demo's worst case for the tracker: the whole frame's disparity jitters together
+// (camera vibration, ~0.15 px), and each frame sees a random part of the ship's edges.
+TEST(Tracker, VelocityUnbiasedUnderCommonJitterAndChangingEdges) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> jitter(0.0, 0.15);
+  std::bernoulli_distribution seen(0.6);
+  Tracker tracker(kFocalPx, kBaselineM);
+  const Eigen::Vector2d start(-450.0, 1500.0), velocity(7.2, -6.2);
+  TrackerOutput out;
+  for (int frame = 0; frame <= 600; ++frame) {
+    const double t = 0.1 * frame;
+    const Eigen::Vector2d at = start + t * velocity;
+    const double shift = jitter(rng);
+    std::vector<MeasuredPoint> points;
+    for (MeasuredPoint p : ShipPoints(at.x(), at.y(), 120.0)) {
+      if (!seen(rng)) continue;
+      // Disparity shifted: the point moves along its line of sight.
+      const double d = p.match.disparity_px;
+      p.match.disparity_px = static_cast<float>(d + shift);
+      p.world_m *= d / (d + shift);
+      points.push_back(p);
+    }
+    out = Step(tracker, points, t, 12.0);
+  }
+  ASSERT_EQ(out.targets.size(), 1u);
+  const Target& target = out.targets[0];
+  EXPECT_NEAR(target.velocity_rel_mps.x(), velocity.x(), 0.3);
+  EXPECT_NEAR(target.velocity_rel_mps.y(), velocity.y(), 0.3);
+  EXPECT_NEAR((target.xz_m - (start + 60.0 * velocity)).norm(), 0.0, 25.0);
 }
 
 }  // namespace

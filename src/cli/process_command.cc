@@ -1,0 +1,167 @@
+// lookout process: the whole pipeline over a recording, one CSV row per target per frame.
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "cli/command.h"
+#include "core/geometry/rig_io.h"
+#include "core/io/recording.h"
+#include "core/io/track_csv.h"
+#include "core/io/truth_file.h"
+#include "core/pipeline/options_io.h"
+#include "core/pipeline/pipeline.h"
+#include "core/util/check.h"
+
+namespace lookout::cli {
+namespace {
+
+struct ProcessArgs {
+  std::string recording;
+  std::string output;
+  std::string options_file;
+  std::string attitude = "auto";
+  double own_speed_kn = -1.0;  // < 0: from the recording's truth when it has one, else 0
+  int64_t frames = -1;
+};
+
+TrackRow RowOf(const FrameResult& r, const Target& t) {
+  TrackRow row;
+  row.frame = r.frame_index;
+  row.time_s = r.time_s;
+  row.id = t.id;
+  row.state = TrackStateName(t.state);
+  row.range_m = t.range_m;
+  row.bearing_deg = t.bearing_deg;
+  row.x_m = t.xz_m.x();
+  row.z_m = t.xz_m.y();
+  row.course_deg = t.course_deg;
+  row.speed_kn = t.speed_kn;
+  row.cpa_m = t.cpa_m;
+  row.tcpa_s = t.tcpa_s;
+  row.length_m = t.length_m;
+  row.confidence = t.confidence;
+  return row;
+}
+
+// Own ship per frame: attitude and speed from the simulator's truth where asked and present.
+std::vector<OwnShipState> OwnShipPerFrame(const RecordingReader& reader, const ProcessArgs& args,
+                                          std::string* described) {
+  const bool truth = reader.HasTruth();
+  if (args.attitude == "truth" && !truth) {
+    throw Error(args.recording + ": --attitude truth needs truth.jsonl, which this recording lacks");
+  }
+  std::vector<OwnShipState> states;
+  if (truth) {
+    const std::vector<TruthFrame> frames = ReadTruthFrames(reader.TruthPath());
+    const std::vector<Attitude> attitudes = ReadTruthAttitudes(reader.TruthPath());
+    states.resize(frames.size());
+    for (size_t i = 0; i < frames.size(); ++i) {
+      states[i].speed_kn = frames[i].own_speed_kn;
+      if (args.attitude != "level" && i < attitudes.size()) states[i].attitude = attitudes[i];
+    }
+  }
+  const bool level = args.attitude == "level" || !truth;
+  if (args.own_speed_kn >= 0.0) {
+    for (OwnShipState& s : states) s.speed_kn = args.own_speed_kn;
+  }
+  std::ostringstream d;
+  d << "attitude " << (level ? "level (no roll or pitch)" : "from truth.jsonl") << ", own speed "
+    << (args.own_speed_kn >= 0.0 ? std::to_string(args.own_speed_kn) + " kn (--own-speed-kn)"
+                                 : truth ? std::string("from truth.jsonl")
+                                         : std::string("0 kn (no truth; give --own-speed-kn)"));
+  *described = d.str();
+  return states;
+}
+
+void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
+  RecordingReader reader(args.recording);
+  const StereoRig rig = LoadRig(reader.CalibrationPath());
+  const PipelineOptions options =
+      args.options_file.empty() ? PipelineOptions{} : LoadPipelineOptions(args.options_file);
+  std::string own_ship_text;
+  const std::vector<OwnShipState> own_ship = OwnShipPerFrame(reader, args, &own_ship_text);
+  OwnShipState fallback;
+  if (args.own_speed_kn >= 0.0) fallback.speed_kn = args.own_speed_kn;
+
+  std::ofstream csv(args.output);
+  if (!csv) throw Error(args.output + ": cannot write the tracks file");
+  WriteTrackCsvHeader(csv);
+  Pipeline pipeline(rig);
+  const int64_t total =
+      args.frames >= 0 ? std::min(args.frames, reader.frame_count()) : reader.frame_count();
+  ProgressBar bar(global, "processing");
+  int64_t frames = 0, rows = 0;
+  double measure_ms = 0.0, track_ms = 0.0;
+  std::map<int, Target> last_of;  // by number, the last report of each target seen
+  std::map<int, int> lives;       // how many targets carried each number
+  StereoFrame frame;
+  while (frames < total && reader.ReadNext(&frame)) {
+    const size_t i = static_cast<size_t>(frame.index);
+    const FrameResult r = pipeline.ProcessFrame(frame, i < own_ship.size() ? own_ship[i] : fallback, options);
+    measure_ms += r.times.total_ms - r.times.track_ms;
+    track_ms += r.times.track_ms;
+    for (const Target& t : r.targets) {
+      WriteTrackCsvRow(csv, RowOf(r, t));
+      ++rows;
+      if (last_of.count(t.id) == 0 || last_of[t.id].first_seen_s != t.first_seen_s) ++lives[t.id];
+      last_of[t.id] = t;
+    }
+    ++frames;
+    bar.Update(frames, total);
+  }
+  csv.flush();
+  if (!csv) throw Error(args.output + ": write failed (disk full?)");
+
+  std::ostringstream text;
+  text << "processed " << frames << " frames of " << args.recording << " -> " << args.output << " ("
+       << rows << " rows)\n"
+       << "  " << own_ship_text << "\n"
+       << "  per frame: measurement " << (frames ? measure_ms / frames : 0.0) << " ms, tracking "
+       << (frames ? track_ms / frames : 0.0) << " ms\n"
+       << "  targets (last report):\n";
+  nlohmann::json targets = nlohmann::json::array();
+  char line[200];
+  for (const auto& [id, t] : last_of) {
+    std::snprintf(line, sizeof(line),
+                  "    %2d  %-9s  first %6.1f s  range %7.0f m  bearing %5.1f  course %5.1f  "
+                  "speed %5.1f kn  CPA %6.0f m  TCPA %6.0f s\n",
+                  id, TrackStateName(t.state), t.first_seen_s, t.range_m, t.bearing_deg,
+                  t.course_deg, t.speed_kn, t.cpa_m, t.tcpa_s);
+    text << line;
+    const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+    targets.push_back({{"id", id}, {"state", TrackStateName(t.state)}, {"first_seen_s", t.first_seen_s},
+                       {"range_m", number(t.range_m)}, {"bearing_deg", number(t.bearing_deg)},
+                       {"course_deg", number(t.course_deg)}, {"speed_kn", number(t.speed_kn)},
+                       {"cpa_m", number(t.cpa_m)}, {"tcpa_s", number(t.tcpa_s)},
+                       {"numbered_targets", lives[id]}});
+  }
+  Emit(global,
+       {{"recording", args.recording}, {"output", args.output}, {"frames", frames}, {"rows", rows},
+        {"measure_ms_per_frame", frames ? measure_ms / frames : 0.0},
+        {"track_ms_per_frame", frames ? track_ms / frames : 0.0}, {"own_ship", own_ship_text},
+        {"targets", targets}},
+       text.str());
+}
+
+}  // namespace
+
+void AddProcessCommand(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<ProcessArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "process", "Measure and track every frame: one CSV row per target per frame");
+  sub->add_option("recording", args->recording, "Recording directory")->required();
+  sub->add_option("-o,--output", args->output, "Tracks CSV to write")->required();
+  sub->add_option("--options", args->options_file,
+                  "Pipeline options (YAML: measurement keys, and tracking: {...})");
+  sub->add_option("--attitude", args->attitude,
+                  "Own-ship attitude: auto (truth when the recording has it), level, truth")
+      ->check(CLI::IsMember({"auto", "level", "truth"}));
+  sub->add_option("--own-speed-kn", args->own_speed_kn,
+                  "Own speed over ground for true vectors (default: from truth, else 0)")
+      ->check(CLI::Range(0.0, 60.0));
+  sub->add_option("--frames", args->frames, "Process only the first N frames")->check(CLI::NonNegativeNumber);
+  sub->callback([args, &global] { RunProcess(*args, global); });
+}
+
+}  // namespace lookout::cli
