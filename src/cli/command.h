@@ -39,5 +39,6 @@ void AddInfoCommand(CLI::App& app, const GlobalOptions& global);
 void AddRigErrorCommand(CLI::App& app, const GlobalOptions& global);
 void AddMeasureCommand(CLI::App& app, const GlobalOptions& global);
 void AddEvaluateCommand(CLI::App& app, const GlobalOptions& global);
+void AddProcessCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace lookout::cli

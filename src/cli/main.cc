@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   lookout::cli::AddRigErrorCommand(app, global);
   lookout::cli::AddMeasureCommand(app, global);
   lookout::cli::AddEvaluateCommand(app, global);
+  lookout::cli::AddProcessCommand(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
