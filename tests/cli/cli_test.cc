@@ -224,3 +224,45 @@ TEST(Cli, RigErrorBadValuesNameTheOption) {
 }
 
 }  // namespace
+
+namespace {
+
+// Render a short encounter, track it, score it: one ship, found and ranged.
+TEST(Cli, ProcessTracksASimulatedShip) {
+  const fs::path dir = TempDir("process");
+  std::ofstream(dir / "s.yaml")
+      << "duration_s: 4\nfps: 10\nrig: {camera: {width_px: 480, height_px: 320, hfov_deg: 30}}\n"
+         "own_ship: {speed_kn: 8}\n"
+         "targets: [{name: crosser, type: cargo, length_m: 100, start: {x_m: -100, z_m: 900},"
+         " course_deg: 90, speed_kn: 12}]\n";
+  ASSERT_EQ(Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string()).exit_code, 0);
+  const CliRun run = Lookout("process " + (dir / "rec").string() + " -o " + (dir / "tracks.csv").string() + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json result = nlohmann::json::parse(run.out);
+  EXPECT_EQ(result["frames"], 40);
+  ASSERT_EQ(result["targets"].size(), 1u) << run.out;
+  const nlohmann::json& target = result["targets"][0];
+  EXPECT_EQ(target["state"], "tracking");
+  // At 4 s the ship is at (-75, 900): range 903 m.
+  EXPECT_NEAR(target["range_m"].get<double>(), 903.0, 0.05 * 903.0);
+
+  const CliRun scored = Lookout("evaluate " + (dir / "rec").string() + " " + (dir / "tracks.csv").string() + " --json");
+  ASSERT_EQ(scored.exit_code, 0) << scored.err;
+  const nlohmann::json score = nlohmann::json::parse(scored.out);
+  EXPECT_EQ(score["missed_targets"], 0);
+  EXPECT_EQ(score["false_tracks"], 0);
+  EXPECT_LE(score["targets"][0]["time_to_track_s"].get<double>(), 3.0);
+}
+
+TEST(Cli, ProcessBadOptionsNamesTheKey) {
+  const fs::path dir = TempDir("process_bad");
+  std::ofstream(dir / "o.yaml") << "tracking:\n  confirm_hits: 0\n";
+  std::ofstream(dir / "s.yaml") << "duration_s: 0.2\nfps: 10\nrig: {camera: {width_px: 160, height_px: 120}}\n";
+  ASSERT_EQ(Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string()).exit_code, 0);
+  const CliRun run = Lookout("process " + (dir / "rec").string() + " -o " + (dir / "t.csv").string() +
+                             " --options " + (dir / "o.yaml").string());
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("o.yaml:2: tracking.confirm_hits must be in [1, 100], got 0"), std::string::npos) << run.err;
+}
+
+}  // namespace
