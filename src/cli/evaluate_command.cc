@@ -43,6 +43,7 @@ nlohmann::json TargetJson(const TargetEvaluation& t) {
   return {{"name", t.name},
           {"type", t.type},
           {"visible_s", t.visible_s},
+          {"tracked_s", t.tracked_s},
           {"first_visible_s", Value(t.first_visible_s)},
           {"first_track_s", Value(t.first_track_s)},
           {"time_to_track_s", Value(t.time_to_track_s)},
@@ -64,9 +65,9 @@ std::string IdList(const std::vector<int>& ids) {
 std::string Table(const TrackEvaluation& e) {
   std::ostringstream text;
   char row[256];
-  std::snprintf(row, sizeof(row), "  %-16s %-9s %8s %9s %-8s %3s %9s %7s %9s %8s %7s\n", "target",
-                "type", "visible_s", "to_track_s", "ids", "sw", "pos_rms_m", "range_%",
-                "course_deg", "speed_kn", "cpa_m");
+  std::snprintf(row, sizeof(row), "  %-16s %-9s %8s %9s %6s %-8s %3s %9s %7s %9s %8s %7s\n",
+                "target", "type", "visible_s", "to_track_s", "trk_%", "ids", "sw", "pos_rms_m",
+                "range_%", "course_deg", "speed_kn", "cpa_m");
   text << row;
   for (const TargetEvaluation& t : e.targets) {
     if (t.visible_s <= 0.0) {
@@ -76,9 +77,10 @@ std::string Table(const TrackEvaluation& e) {
       continue;
     }
     const std::string to_track = t.missed ? "missed" : Cell("%.1f", t.time_to_track_s);
-    std::snprintf(row, sizeof(row), "  %-16s %-9s %8.1f %9s %-8s %3d %9s %7s %9s %8s %7s\n",
+    std::snprintf(row, sizeof(row), "  %-16s %-9s %8.1f %9s %6.0f %-8s %3d %9s %7s %9s %8s %7s\n",
                   t.name.substr(0, 16).c_str(), t.type.c_str(), t.visible_s, to_track.c_str(),
-                  IdList(t.ids).c_str(), t.id_switches, Cell("%.1f", t.all.position_rmse_m).c_str(),
+                  100.0 * t.tracked_s / t.visible_s, IdList(t.ids).c_str(), t.id_switches,
+                  Cell("%.1f", t.all.position_rmse_m).c_str(),
                   Cell("%.2f", t.all.range_error_rms_percent).c_str(),
                   Cell("%.2f", t.settled.course_error_rms_deg).c_str(),
                   Cell("%.2f", t.settled.speed_error_rms_kn).c_str(),
@@ -103,7 +105,8 @@ void RunEvaluate(const EvaluateArgs& args, const GlobalOptions& global) {
   text << "evaluated " << args.tracks << " against " << args.recording << ": " << truth.size()
        << " frames (" << Cell("%.1f", e.duration_s) << " s), " << e.tracks << " tracks\n"
        << "  scored within " << args.options.max_range_m << " m; course, speed and CPA errors "
-       << "are RMS from " << args.options.settle_s << " s after the first track (-: too short)\n\n"
+       << "are RMS from " << args.options.settle_s
+       << " s after the first track (-: no frame that late was tracked)\n\n"
        << Table(e) << "\n"
        << "overall: " << Cell("%.2f", e.false_tracks_per_min) << " false tracks per minute ("
        << e.false_track_ids.size() << ": ids " << IdList(e.false_track_ids) << "), "

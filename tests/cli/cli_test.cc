@@ -146,6 +146,7 @@ TEST(Cli, EvaluateScoresHandcraftedTracks) {
   EXPECT_EQ(crosser["name"], "crosser");
   EXPECT_NEAR(crosser["time_to_track_s"].get<double>(), 0.5, 1e-9);
   EXPECT_EQ(crosser["all"]["frames"], 15);
+  EXPECT_NEAR(crosser["tracked_s"].get<double>(), 1.5, 1e-9);
   EXPECT_NEAR(crosser["all"]["position_rmse_m"].get<double>(), 30.0, 1e-3);
   EXPECT_NEAR(crosser["all"]["range_error_rms_percent"].get<double>(), 2.0, 1e-3);
   EXPECT_NEAR(crosser["all"]["course_error_rms_deg"].get<double>(), 3.0, 1e-9);

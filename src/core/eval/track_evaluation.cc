@@ -138,6 +138,7 @@ TargetEvaluation EvaluateTarget(size_t t, const std::vector<TruthFrame>& truth,
     out.visible_s += interval_s;
     if (std::isnan(out.first_visible_s)) out.first_visible_s = truth[f].time_s;
     if (followers[f] < 0) continue;
+    out.tracked_s += interval_s;
     const TrackRow& row = rows[followers[f]];
     if (last_id >= 0 && row.id != last_id) ++out.id_switches;
     last_id = row.id;

@@ -43,6 +43,7 @@ struct TargetEvaluation {
   std::string name;
   std::string type;
   double visible_s = 0.0;        // scored time: visible and within max_range_m
+  double tracked_s = 0.0;        // of that, with a track on it in state tracking
   double first_visible_s = 0.0;  // NaN when never visible
   double first_track_s = 0.0;    // first frame a track on it was in state tracking; NaN: never
   double time_to_track_s = 0.0;  // first_track_s - first_visible_s, at least 0; NaN: never

@@ -254,6 +254,7 @@ TEST(EvaluateTracks, TimeToFirstTrackCountsFromVisibility) {
   EXPECT_NEAR(t.first_track_s, 4.5, 1e-9);
   EXPECT_NEAR(t.time_to_track_s, 2.5, 1e-9);
   EXPECT_NEAR(t.visible_s, 18.0, 1e-9);
+  EXPECT_NEAR(t.tracked_s, 15.5, 1e-9);
   EXPECT_EQ(t.all.frames, 155);  // tracking frames only
 }
 
