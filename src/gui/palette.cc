@@ -74,6 +74,8 @@ void ApplyPalette(Palette palette) {
       QApplication::setStyle(fusion);  // the application takes ownership
     }
   }
+  // Before setPalette(): widgets read CurrentPalette() in the PaletteChange it sends.
+  current_palette = palette;
   switch (palette) {
     case Palette::kDay:
       QApplication::setPalette(QApplication::style()->standardPalette());
@@ -89,7 +91,6 @@ void ApplyPalette(Palette palette) {
                                            QColor(0x60, 0x18, 0x18), QColor(0xe0, 0x60, 0x60)));
       break;
   }
-  current_palette = palette;
 }
 
 Palette CurrentPalette() { return current_palette; }

@@ -6,7 +6,6 @@
 #include <QContextMenuEvent>
 #include <QHeaderView>
 #include <QItemSelectionModel>
-#include <QKeyEvent>
 #include <QMenu>
 #include <QSignalBlocker>
 #include <QSortFilterProxyModel>
@@ -36,9 +35,10 @@ TargetTable::TargetTable(TargetSelection* selection, QWidget* parent)
   setMinimumHeight(fontMetrics().height() * 6);
 
   connect(selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {
+    // Rows removed by an update move the table's selection by themselves: only the
+    // officer's choices count.
+    if (updating_) return;
     const QModelIndexList rows = selectionModel()->selectedRows();
-    // An update that removes the selected row clears the table's selection; keep the shared
-    // one (the target may be back next frame) unless the officer cleared it.
     if (rows.isEmpty()) return;
     selection_->Select(IdAt(rows.front()));
   });
@@ -46,7 +46,10 @@ TargetTable::TargetTable(TargetSelection* selection, QWidget* parent)
 }
 
 void TargetTable::SetTargets(const std::vector<Target>& targets) {
+  updating_ = true;
   model_->SetTargets(targets);
+  updating_ = false;
+  // The shared selection stays while its target is away (it may be back next frame).
   ShowSelection(selection_->selected_id());
 }
 
@@ -68,15 +71,6 @@ void TargetTable::ShowSelection(int id) {
     selectionModel()->setCurrentIndex(index, QItemSelectionModel::NoUpdate);
   }
   viewport()->update();
-}
-
-void TargetTable::keyPressEvent(QKeyEvent* event) {
-  if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) &&
-      selection_->selected_id() > 0) {
-    emit CancelRequested(selection_->selected_id());
-    return;
-  }
-  QTableView::keyPressEvent(event);
 }
 
 void TargetTable::contextMenuEvent(QContextMenuEvent* event) {

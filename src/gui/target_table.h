@@ -14,7 +14,7 @@ class TargetSelection;
 class TargetTableModel;
 
 // The target list: sortable by any column, its selection tied to the shared TargetSelection;
-// Del or the context menu cancels the selected target, the menu also all targets.
+// the context menu cancels one target or all (the window's Del does the selected one).
 class TargetTable : public QTableView {
   Q_OBJECT
 
@@ -29,7 +29,6 @@ class TargetTable : public QTableView {
   void CancelAllRequested();
 
  protected:
-  void keyPressEvent(QKeyEvent* event) override;
   void contextMenuEvent(QContextMenuEvent* event) override;
 
  private:
@@ -39,6 +38,7 @@ class TargetTable : public QTableView {
   TargetSelection* selection_;
   TargetTableModel* model_;
   QSortFilterProxyModel* proxy_;
+  bool updating_ = false;
 };
 
 }  // namespace lookout::gui

@@ -149,7 +149,10 @@ void VideoView::paintEvent(QPaintEvent* /*event*/) {
     font.setBold(true);
     painter.setFont(font);
     const QRect box = painter.fontMetrics().boundingRect(caption).adjusted(-6, -3, 6, 3);
-    const QRect placed(pane.area.topLeft().toPoint() + QPoint(6, 6), box.size());
+    // At the image's top-left corner, or the pane's when zoomed past it.
+    const QRectF shown =
+        pane.to_widget.mapRect(QRectF(QPointF(-0.5, -0.5), image.size())) & pane.area;
+    const QRect placed(shown.topLeft().toPoint() + QPoint(6, 6), box.size());
     painter.fillRect(placed, colors.label_background);
     painter.setPen(colors.label_text);
     painter.drawText(placed, Qt::AlignCenter, caption);
