@@ -11,6 +11,7 @@
 #include "core/io/truth_file.h"
 #include "core/pipeline/options_io.h"
 #include "core/pipeline/pipeline.h"
+#include "core/pipeline/track_rows.h"
 #include "core/util/check.h"
 
 namespace lookout::cli {
@@ -24,25 +25,6 @@ struct ProcessArgs {
   double own_speed_kn = -1.0;  // < 0: from the recording's truth when it has one, else 0
   int64_t frames = -1;
 };
-
-TrackRow RowOf(const FrameResult& r, const Target& t) {
-  TrackRow row;
-  row.frame = r.frame_index;
-  row.time_s = r.time_s;
-  row.id = t.id;
-  row.state = TrackStateName(t.state);
-  row.range_m = t.range_m;
-  row.bearing_deg = t.bearing_deg;
-  row.x_m = t.xz_m.x();
-  row.z_m = t.xz_m.y();
-  row.course_deg = t.course_deg;
-  row.speed_kn = t.speed_kn;
-  row.cpa_m = t.cpa_m;
-  row.tcpa_s = t.tcpa_s;
-  row.length_m = t.length_m;
-  row.confidence = t.confidence;
-  return row;
-}
 
 // Own ship per frame: attitude and speed from the simulator's truth where asked and present.
 std::vector<OwnShipState> OwnShipPerFrame(const RecordingReader& reader, const ProcessArgs& args,
@@ -102,7 +84,7 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
     measure_ms += r.times.total_ms - r.times.track_ms;
     track_ms += r.times.track_ms;
     for (const Target& t : r.targets) {
-      WriteTrackCsvRow(csv, RowOf(r, t));
+      WriteTrackCsvRow(csv, ToTrackRow(r, t));
       ++rows;
       if (last_of.count(t.id) == 0 || last_of[t.id].first_seen_s != t.first_seen_s) ++lives[t.id];
       last_of[t.id] = t;

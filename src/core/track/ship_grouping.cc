@@ -27,7 +27,7 @@ std::vector<std::vector<int>> GroupIntoShips(const std::vector<ClusterTrack>& tr
   std::vector<double> range(n), sd(n);
   for (int i = 0; i < n; ++i) {
     range[i] = tracks[candidates[i]].xz_m.norm();
-    sd[i] = StereoRangeSd(range[i], focal_px, baseline_m, options.disparity_sd_px);
+    sd[i] = StereoRangeSd(range[i], focal_px, baseline_m, options.group_disparity_sd_px);
   }
   // Sorted by levelled column, so only neighbours within reach need a look.
   std::vector<int> order(n);

@@ -14,7 +14,8 @@ double StereoRangeSd(double range_m, double focal_px, double baseline_m, double 
 
 // Groups the given cluster tracks into ships (ch. 6.4 and the dissertation's future work on 3D
 // proximity): two clusters are one ship when their ranges agree within group_range_sigmas of
-// the stereo range error (plus group_gap_m, for ships seen at an angle) and the gap between
+// the stereo range error between two points of one frame (group_disparity_sd_px; plus
+// group_gap_m, for ships seen at an angle) and the gap between
 // them across the line of sight is at most group_gap_m. Chains join: bow (+) and stern (-)
 // edges of a long hull are linked through the superstructure between them. Returns groups of
 // indices into `tracks`, each sorted.

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "core/geometry/rotation.h"
 #include "core/track/cluster_tracks.h"
@@ -32,7 +34,12 @@ struct TargetTrack {
   int updates = 0;
   double next_trail_s = 0.0;
   bool updated = false;                    // in the current frame
+  // Levelled columns the target's clusters spanned in recent frames, relative to its centre's
+  // column: a group seen anywhere on that span belongs to it even if those clusters are gone.
+  std::deque<std::tuple<double, double, double>> spans;  // time, from, to
 };
+
+constexpr double kSpanMemoryS = 5.0;
 
 // A frame's measurement of one ship: the cluster tracks that saw it.
 struct ShipMeasurement {
@@ -97,6 +104,8 @@ const ParameterTable<TrackerOptions>& TrackerParameters() {
               [](O& o) -> double& { return o.group_gap_m; })
       .Double("group_range_sigmas", "Range agreement of one ship's clusters, in standard deviations", "", 0.1, 100,
               [](O& o) -> double& { return o.group_range_sigmas; })
+      .Double("group_disparity_sd_px", "Disparity error between two clusters of one frame (matching only)", "px", 0.001, 10,
+              [](O& o) -> double& { return o.group_disparity_sd_px; })
       .Double("disparity_sd_px", "Expected disparity error of one frame (Kalman measurement noise)", "px", 0.001, 10,
               [](O& o) -> double& { return o.disparity_sd_px; })
       .Double("bearing_sd_deg", "Expected bearing error of one frame", "deg", 0.0001, 10,
@@ -107,8 +116,8 @@ const ParameterTable<TrackerOptions>& TrackerParameters() {
               [](O& o) -> double& { return o.acceleration_sd_mps2; })
       .Double("merge_after_s", "Targets moving as one merge once both are this old", "s", 0, 600,
               [](O& o) -> double& { return o.merge_after_s; })
-      .Double("max_ship_length_m", "Largest distance between two targets that may be one ship", "m", 0, 1000,
-              [](O& o) -> double& { return o.max_ship_length_m; })
+      .Double("merge_gap_m", "Largest gap between the ends of two targets that may be one ship", "m", 0, 1000,
+              [](O& o) -> double& { return o.merge_gap_m; })
       .Double("merge_speed_mps", "Largest velocity difference of two targets that are one ship", "m/s", 0, 20,
               [](O& o) -> double& { return o.merge_speed_mps; })
       .Double("confirm_s", "Acquiring until seen this long", "s", 0, 600,
@@ -223,6 +232,23 @@ struct Tracker::State {
     return count > 0 ? Eigen::Vector2d(sum / count) : median;
   }
 
+  // Levelled column of a target's estimated centre.
+  double CentreColumn(const TargetTrack& t) const {
+    const Eigen::Vector2d p = t.filter.position();
+    return focal_px * std::atan2(p.x(), p.y());
+  }
+
+  // Levelled columns a target spanned in recent frames, placed at its predicted centre.
+  std::pair<double, double> RecentSpan(const TargetTrack& t) const {
+    double from = 0.0, to = 0.0;
+    for (const auto& [time, a, b] : t.spans) {
+      from = std::min(from, a);
+      to = std::max(to, b);
+    }
+    const double c = CentreColumn(t);
+    return {c + from, c + to};
+  }
+
   int NewTarget(double time_s, const Eigen::Vector2d& xz, TargetOrigin origin,
                 const TrackerOptions& o) {
     const int id = numbers.Take();
@@ -290,15 +316,24 @@ void Tracker::State::AssignShips(std::vector<ShipMeasurement>* ships, const Trac
   for (ShipMeasurement& ship : *ships) {
     if (ship.target >= 0) continue;
     const Eigen::Vector2d centre = FreshCentre(ship.members);
-    const Eigen::Matrix2d r = MeasurementCovariance(centre, o);
-    const double extent_m = AcrossExtentM(ship.members, centre.norm());
+    const double range = centre.norm();
+    double g_min = 1e300, g_max = -1e300;
+    for (int m : ship.members) {
+      g_min = std::min(g_min, tracks[m].position.u - tracks[m].half_width);
+      g_max = std::max(g_max, tracks[m].position.u + tracks[m].half_width);
+    }
+    // Across the line of sight the group must lie on or beside the target's last extent (within
+    // the gap allowed inside a ship); along it the ranges must agree (Mahalanobis, with the
+    // across part left to the extent test).
+    const Eigen::Matrix2d r = MeasurementCovariance(centre, o) + Across(centre, 1e4);
     double best = kGate2;
     for (int i = 0; i < static_cast<int>(targets.size()); ++i) {
       if (std::find(absorbed.begin(), absorbed.end(), i) != absorbed.end()) continue;
-      // A ship is an extent, not a point: the group may be any part of it, so its place
-      // across the line of sight is uncertain by half the ship and the gap allowed in it.
-      const double half = 0.5 * std::max(targets[i].out.length_m, extent_m) + o.group_gap_m;
-      const double d2 = targets[i].filter.Mahalanobis2(centre, r + Across(centre, half));
+      const TargetTrack& t = targets[i];
+      const auto [t_min, t_max] = RecentSpan(t);
+      const double gap_px = std::max(g_min - t_max, t_min - g_max);
+      if (gap_px / focal_px * range > o.group_gap_m) continue;
+      const double d2 = t.filter.Mahalanobis2(centre, r);
       if (d2 < best) {
         best = d2;
         ship.target = i;
@@ -369,6 +404,11 @@ void Tracker::State::DescribeExtent(TargetTrack& target, const std::vector<int>&
     lev_min = std::min(lev_min, t.position.u - t.half_width);
     lev_max = std::max(lev_max, t.position.u + t.half_width);
   }
+  const double centre_u = CentreColumn(target);
+  target.spans.emplace_back(time_s, lev_min - centre_u, lev_max - centre_u);
+  while (!target.spans.empty() && std::get<0>(target.spans.front()) < time_s - kSpanMemoryS) {
+    target.spans.pop_front();
+  }
   target.out.u_min_px = u_min;
   target.out.u_max_px = u_max;
   target.out.v_min_px = v_min;
@@ -417,11 +457,13 @@ void Tracker::State::MergeMovingAsOne(const TrackerOptions& o) {
       const double range = 0.5 * (a.norm() + b.norm());
       const Eigen::Vector2d along = (a + b).normalized();
       const double range_gap = std::abs(along.dot(a - b));
-      const double across_gap = std::abs(along.x() * (a - b).y() - along.y() * (a - b).x());
+      const auto [o_min, o_max] = RecentSpan(older);
+      const auto [y_min, y_max] = RecentSpan(younger);
+      const double gap_px = std::max(y_min - o_max, o_min - y_max);
       const double range_tolerance = o.group_range_sigmas * std::sqrt(2.0) *
                                          StereoRangeSd(range, focal_px, baseline_m, o.disparity_sd_px) +
                                      o.group_gap_m;
-      if (across_gap > o.max_ship_length_m || range_gap > range_tolerance) continue;
+      if (gap_px / focal_px * range > o.merge_gap_m || range_gap > range_tolerance) continue;
       // Both velocities must be known well enough to say they agree.
       const auto velocity_sd = [](const TargetTrack& t) {
         return std::sqrt(t.filter.covariance().bottomRightCorner<2, 2>().trace());

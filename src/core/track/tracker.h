@@ -49,6 +49,9 @@ struct TrackerOptions {
   // ship (bow and stern edges, superstructure between).
   double group_gap_m = 50.0;    // 0..1000
   double group_range_sigmas = 3.0;  // range agreement in standard deviations, 0.1..100
+  // Disparity error between two clusters of one frame: matching alone, as the cameras'
+  // vibration shifts both alike (so it is well below disparity_sd_px).
+  double group_disparity_sd_px = 0.05;  // 0.001..10
   // Kalman filter on position (constant velocity): measurement and process noise.
   double disparity_sd_px = 0.15;   // 0.001..10
   double bearing_sd_deg = 0.03;    // 0.0001..10
@@ -56,10 +59,10 @@ struct TrackerOptions {
   // and go: it dominates across the line of sight, where the bearing itself is precise.
   double centre_sd_m = 20.0;       // 0..1000
   double acceleration_sd_mps2 = 0.05;  // 0.0001..10
-  // Two targets that move as one, side by side within a ship's length, are one ship whose
-  // middle showed no edges: the younger merges into the older once both are this old.
+  // Two targets that move as one with at most merge_gap_m between their ends are one ship
+  // whose middle showed no edges: the younger merges into the older once both are this old.
   double merge_after_s = 2.0;       // 0..600
-  double max_ship_length_m = 400.0;  // 0..1000
+  double merge_gap_m = 100.0;       // 0..1000
   double merge_speed_mps = 1.0;     // largest difference of their velocities, 0..20
   double confirm_s = 2.0;       // acquiring -> tracking after this long with hits, 0..600
   double lost_after_s = 3.0;    // tracking -> lost without measurements, 0.1..600
