@@ -17,9 +17,11 @@ target_compile_definitions(measurement_accuracy PRIVATE
   LOOKOUT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 lookout_target_defaults(measurement_accuracy)
 
-# Plan view render time: needs the GUI and an X server (run it under xvfb-run).
+# Plan view render time and the display while playing: need the GUI and an X server (xvfb-run).
 if(LOOKOUT_BUILD_GUI)
-  add_executable(plan_view_bench plan_view_bench.cc)
-  target_link_libraries(plan_view_bench PRIVATE lookout::gui)
-  lookout_target_defaults(plan_view_bench)
+  foreach(name plan_view_bench display_bench)
+    add_executable(${name} ${name}.cc)
+    target_link_libraries(${name} PRIVATE lookout::gui)
+    lookout_target_defaults(${name})
+  endforeach()
 endif()

@@ -237,7 +237,7 @@ void MainWindow::OnOpened(PlaybackSession* session, const RecordingSummary& summ
 void MainWindow::OnFrame(PlaybackSession* session, std::shared_ptr<const DisplayFrame> frame) {
   if (session != current_) return;  // a late frame of a recording being closed
   newest_ = std::move(frame);
-  status_->CountFrame(*newest_);
+  status_->CountFrame();
   emit FrameProcessed(newest_->index);
   // Coalesce: one presentation per interval however many frames arrive meanwhile.
   if (!present_timer_.isActive()) present_timer_.start(kPresentIntervalMs);

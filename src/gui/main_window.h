@@ -60,7 +60,7 @@ class MainWindow : public QMainWindow {
   PlanView* plan_view() const { return plan_; }
   TargetTable* target_table() const { return table_; }
   TargetSelection* selection() const { return selection_; }
-  const EventLoopProbe* event_loop_probe() const { return probe_; }
+  EventLoopProbe* event_loop_probe() const { return probe_; }
   // The frame on screen, and the newest one received (may be newer, until presented).
   const DisplayFrame* shown_frame() const { return shown_.get(); }
   const RecordingSummary& summary() const { return summary_; }

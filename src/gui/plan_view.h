@@ -90,7 +90,7 @@ class PlanView : public QVTKOpenGLNativeWidget {
 
   std::map<int, Target> targets_;
   int selected_id_ = 0;
-  double range_nm_ = 1.0;
+  double range_nm_ = 2.0;  // the rig sees ships to about 2 NM
   int vector_min_ = 6;
   bool true_vectors_ = true;
   DisplayColors colors_;

@@ -37,7 +37,7 @@ inline constexpr const char* kOverlayTargets = "video/overlay_targets";
 // Plan view: range scale in NM (one of 0.25, 0.5, 1, 2, 3), vector time in minutes (1-12),
 // true (over ground) or relative vectors.
 inline constexpr const char* kPlanRangeNm = "plan/range_nm";
-inline constexpr double kPlanRangeNmDefault = 1.0;
+inline constexpr double kPlanRangeNmDefault = 2.0;
 inline constexpr const char* kPlanVectorMinutes = "plan/vector_minutes";
 inline constexpr int kPlanVectorMinutesDefault = 6;
 inline constexpr const char* kPlanTrueVectors = "plan/true_vectors";

@@ -52,7 +52,7 @@ void StatusReadout::SetRecording(const QString& dir, const QString& details) {
   file_->setToolTip(details);
 }
 
-void StatusReadout::CountFrame(const DisplayFrame& frame) {
+void StatusReadout::CountFrame() {
   const Clock::time_point now = Clock::now();
   arrivals_.push_back(now);
   while (!arrivals_.empty() && now - arrivals_.front() > kRateWindow) arrivals_.pop_front();
@@ -60,11 +60,13 @@ void StatusReadout::CountFrame(const DisplayFrame& frame) {
     const double span_s = std::chrono::duration<double>(now - arrivals_.front()).count();
     frames_per_s_ = span_s > 0.0 ? static_cast<double>(arrivals_.size() - 1) / span_s : 0.0;
   }
-  rate_->setText(tr("%1 fps").arg(frames_per_s_, 0, 'f', 1));
-  dropped_->setText(tr("dropped %1").arg(frame.dropped_frames));
 }
 
 void StatusReadout::ShowFrame(const DisplayFrame& frame) {
+  // Labels change only here, with the rest of the window: with an OpenGL view inside, every
+  // repaint composes the whole window, so one per presented frame.
+  rate_->setText(tr("%1 fps").arg(frames_per_s_, 0, 'f', 1));
+  dropped_->setText(tr("dropped %1").arg(frame.dropped_frames));
   latency_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - frame.read_at).count();
   latency_->setText(tr("latency %1 ms").arg(latency_ms_, 0, 'f', 0));
   if (!frame.result) {

@@ -23,8 +23,8 @@ class StatusReadout : public QObject {
   StatusReadout(QStatusBar* bar, const EventLoopProbe* probe);
 
   void SetRecording(const QString& dir, const QString& details);
-  // A processed frame arrived (call for each, also those not painted).
-  void CountFrame(const DisplayFrame& frame);
+  // A processed frame arrived (call for each, also those not presented).
+  void CountFrame();
   // `frame` is now on screen.
   void ShowFrame(const DisplayFrame& frame);
   void Clear();
