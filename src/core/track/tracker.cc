@@ -316,24 +316,16 @@ void Tracker::State::AssignShips(std::vector<ShipMeasurement>* ships, const Trac
   for (ShipMeasurement& ship : *ships) {
     if (ship.target >= 0) continue;
     const Eigen::Vector2d centre = FreshCentre(ship.members);
-    const double range = centre.norm();
-    double g_min = 1e300, g_max = -1e300;
-    for (int m : ship.members) {
-      g_min = std::min(g_min, tracks[m].position.u - tracks[m].half_width);
-      g_max = std::max(g_max, tracks[m].position.u + tracks[m].half_width);
-    }
-    // Across the line of sight the group must lie on or beside the target's last extent (within
-    // the gap allowed inside a ship); along it the ranges must agree (Mahalanobis, with the
-    // across part left to the extent test).
-    const Eigen::Matrix2d r = MeasurementCovariance(centre, o) + Across(centre, 1e4);
+    const Eigen::Matrix2d r = MeasurementCovariance(centre, o);
+    const double extent_m = AcrossExtentM(ship.members, centre.norm());
     double best = kGate2;
     for (int i = 0; i < static_cast<int>(targets.size()); ++i) {
       if (std::find(absorbed.begin(), absorbed.end(), i) != absorbed.end()) continue;
-      const TargetTrack& t = targets[i];
-      const auto [t_min, t_max] = RecentSpan(t);
-      const double gap_px = std::max(g_min - t_max, t_min - g_max);
-      if (gap_px / focal_px * range > o.group_gap_m) continue;
-      const double d2 = t.filter.Mahalanobis2(centre, r);
+      // A ship is an extent, not a point: the group may be any part of it, so its place
+      // across the line of sight is uncertain by half the ship and the gap allowed in it.
+      // (Ships abreast closer than that at one range may be taken for one.)
+      const double half = 0.5 * std::max(targets[i].out.length_m, extent_m) + o.group_gap_m;
+      const double d2 = targets[i].filter.Mahalanobis2(centre, r + Across(centre, half));
       if (d2 < best) {
         best = d2;
         ship.target = i;
