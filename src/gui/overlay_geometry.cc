@@ -27,6 +27,7 @@ OverlayGeometry MakeOverlayGeometry(const FrameResult& result,
     overlay.match_right.push_back(ToOriginal(
         rectification, Side::kRight, point.match.u - point.match.disparity_px, point.match.v));
   }
+  // overlay.horizon_left stays empty until FrameResult carries the sea-sky line (issue 5).
   return overlay;
 }
 

@@ -46,11 +46,12 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setFocusPolicy(Qt::NoFocus);
   slider_->setRange(0, 0);
+  slider_->setMinimumWidth(160);
   connect(slider_, &QSlider::valueChanged, this, [this](int value) { emit SeekRequested(value); });
 
   position_ = new QLabel(this);
   position_->setMinimumWidth(position_->fontMetrics().horizontalAdvance(
-      QStringLiteral("Frame 000000/000000   00:00.0 / 00:00.0")));
+      QStringLiteral("Frame 0000/0000   00:00.0 / 00:00.0")));
   position_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
 
   rate_ = new QComboBox(this);

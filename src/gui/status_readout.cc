@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include <QDir>
+#include <QFileInfo>
 #include <QLabel>
 #include <QStatusBar>
 #include <QTimer>
@@ -48,7 +49,9 @@ StatusReadout::StatusReadout(QStatusBar* bar, const EventLoopProbe* probe)
 }
 
 void StatusReadout::SetRecording(const QString& dir, const QString& details) {
-  file_->setText(QDir::toNativeSeparators(dir));
+  // The folder's name only: the whole path (in the tooltip) would crowd out the figures.
+  const QString name = QFileInfo(dir).fileName();
+  file_->setText(name.isEmpty() ? QDir::toNativeSeparators(dir) : name);
   file_->setToolTip(details);
 }
 

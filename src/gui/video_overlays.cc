@@ -2,6 +2,7 @@
 
 #include "gui/display_format.h"
 
+#include <algorithm>
 #include <vector>
 
 #include <QFontMetrics>
@@ -72,7 +73,11 @@ QRectF PlaceLabel(const QRectF& box, const QSizeF& size, const QRectF& clip,
   above.moveBottomLeft(QPointF(box.left(), box.top() - 3));
   QRectF below(QPointF(0, 0), size);
   below.moveTopLeft(QPointF(box.left(), box.bottom() + 3));
-  for (const QRectF& candidate : {fit(above), fit(below)}) {
+  QRectF right(QPointF(0, 0), size);
+  right.moveCenter(QPointF(box.right() + 4 + size.width() / 2, box.center().y()));
+  QRectF left(QPointF(0, 0), size);
+  left.moveCenter(QPointF(box.left() - 4 - size.width() / 2, box.center().y()));
+  for (const QRectF& candidate : {fit(above), fit(below), fit(right), fit(left)}) {
     if (!collides(candidate)) return candidate;
   }
   QRectF stacked = fit(above);
@@ -93,9 +98,11 @@ void PaintLabel(QPainter& painter, const QRectF& box, const QString& text, const
   // A leader line when the label had to move away from its box.
   if (!label.adjusted(-4, -4, 4, 4).intersects(box)) {
     painter.setPen(QPen(colors.label_text, 1.0));
-    painter.drawLine(
-        QPointF(box.left() + 2, label.bottom() < box.top() ? box.top() : box.bottom()),
-        QPointF(box.left() + 2, label.bottom() < box.top() ? label.bottom() : label.top()));
+    const bool label_above = label.center().y() < box.center().y();
+    const QPointF from(box.center().x(), label_above ? box.top() : box.bottom());
+    const QPointF to(std::clamp(from.x(), label.left(), label.right()),
+                     label_above ? label.bottom() : label.top());
+    painter.drawLine(from, to);
   }
   painter.setPen(selected ? QPen(colors.selected, 2.0) : Qt::NoPen);
   painter.setBrush(colors.label_background);

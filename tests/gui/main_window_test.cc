@@ -19,6 +19,7 @@
 #include <cmath>
 
 #include "gui_test_support.h"
+#include <QAction>
 #include <QMessageBox>
 #include <QSettings>
 #include <QSignalSpy>
@@ -69,6 +70,7 @@ class MainWindowTest : public QObject {
   void CorruptRecordingShowsAnErrorAndStaysResponsive();
   void UndecodableFrameShowsAnErrorAndStaysResponsive();
   void ClosesCleanlyWhilePlaying();
+  void RemembersLayoutAndViewSettings();
   void cleanupTestCase() { window_.reset(); }
 
  private:
@@ -301,6 +303,36 @@ void MainWindowTest::ClosesCleanlyWhilePlaying() {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   qInfo("closed while playing in %.0f ms", ms);
   QVERIFY(ms < kShortMs);
+}
+
+void MainWindowTest::RemembersLayoutAndViewSettings() {
+  {
+    MainWindow first;
+    first.resize(1200, 700);
+    first.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&first));
+    first.RestoreLayout();
+    // The officer's choices, through the plan view and the menus' actions.
+    first.plan_view()->SetRangeNm(0.5);  // emits RangeChanged: stored like a wheel turn
+    for (QAction* action : first.findChildren<QAction*>()) {
+      if (action->text() == QStringLiteral("&Salient points")) action->setChecked(true);
+      if (action->text() == QStringLiteral("&Right camera")) action->trigger();
+    }
+    first.SetPalette(Palette::kDusk);
+    first.resize(1300, 760);
+    QTRY_COMPARE_WITH_TIMEOUT(first.size(), QSize(1300, 760), kShortMs);
+    first.SaveLayout();
+  }
+  MainWindow second;
+  second.RestoreLayout();
+  second.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&second));
+  QCOMPARE(second.size(), QSize(1300, 760));
+  QCOMPARE(second.plan_view()->range_nm(), 0.5);
+  QVERIFY(second.video_view()->overlays().salient);
+  QCOMPARE(second.video_view()->video_layout(), VideoLayout::kRight);
+  QCOMPARE(QSettings().value(settings::kPalette).toString(), QStringLiteral("dusk"));
+  ApplyPalette(Palette::kDay);
 }
 
 }  // namespace lookout::gui
