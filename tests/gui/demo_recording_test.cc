@@ -7,6 +7,9 @@
 
 #include "core/io/recording.h"
 
+#include <fstream>
+#include <string>
+
 #include <QApplication>
 #include <QDateTime>
 #include <QDir>
@@ -16,8 +19,6 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
-#include <fstream>
-#include <string>
 
 namespace lookout::gui {
 namespace {

@@ -12,10 +12,12 @@
 #include "core/util/resources.h"
 
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 
 #include <QApplication>
+#include <QColor>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -36,6 +38,12 @@ inline QString OutputDir() {
                                     : QString::fromLocal8Bit(env);
   QDir().mkpath(dir);
   return dir;
+}
+
+// Sum of the absolute differences of red, green and blue: 0 for the same colour.
+inline int ColorDistance(const QColor& a, const QColor& b) {
+  return std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) +
+         std::abs(a.blue() - b.blue());
 }
 
 // The bundled demo scenario's first `frames` frames, rendered once into the output folder and

@@ -204,9 +204,7 @@ void MainWindowTest::SwitchesPalettesAndSavesScreenshots() {
     const QPoint corner = plan->mapTo(window_.get(), QPoint(8, plan->height() - 8));
     const QColor expected = ColorsFor(palette).plan_background;
     const QColor got = shot.pixelColor(corner);
-    QVERIFY2(std::abs(got.red() - expected.red()) + std::abs(got.green() - expected.green()) +
-                     std::abs(got.blue() - expected.blue()) <
-                 12,
+    QVERIFY2(testing::ColorDistance(got, expected) < 12,
              qPrintable(got.name() + QStringLiteral(" instead of ") + expected.name()));
     QCOMPARE(window_->palette().color(QPalette::Window),
              QApplication::palette().color(QPalette::Window));

@@ -40,9 +40,7 @@ int PixelsNear(const QImage& image, const QPointF& at, int radius, const QColor&
     for (int x = int(at.x()) - radius; x <= int(at.x()) + radius; ++x) {
       if (!image.rect().contains(x, y)) continue;
       const QColor c = image.pixelColor(x, y);
-      if (std::abs(c.red() - color.red()) + std::abs(c.green() - color.green()) +
-              std::abs(c.blue() - color.blue()) <
-          24) {
+      if (testing::ColorDistance(c, color) < 24) {
         ++count;
       }
     }

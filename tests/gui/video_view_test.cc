@@ -111,9 +111,7 @@ void VideoViewTest::DrawsTheTargetBoxAndMatches() {
     for (int dy = -4; dy <= 4; ++dy) {
       for (int dx = -4; dx <= 4; ++dx) {
         const QColor c = shot.pixelColor(int(at.x()) + dx, int(at.y()) + dy);
-        if (std::abs(c.red() - color.red()) + std::abs(c.green() - color.green()) +
-                std::abs(c.blue() - color.blue()) <
-            40) {
+        if (testing::ColorDistance(c, color) < 40) {
           return true;
         }
       }
