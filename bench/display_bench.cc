@@ -1,8 +1,10 @@
 // The display while it plays a recording (issue 6's speed figures): `display_bench RECORDING
-// [SECONDS]` under a real X server (xvfb-run) opens the recording in the MainWindow, plays it
-// at its own rate for SECONDS (default 10) and prints the frames processed
-// and presented per second, frames dropped, latency from decoding to the screen, and how late
+// [SECONDS] [--no-plan]` under a real X server (xvfb-run) opens the recording in the
+// MainWindow, plays it at its own rate for SECONDS (default 10) and prints the frames processed
+// and presented per second, frames dropped, latency from the source to the screen, and how late
 // the GUI thread's event loop ran (99th percentile and maximum). Measured, never asserted.
+// --no-plan hides the plan view's dock: with an OpenGL widget inside, Qt composes the whole
+// window through OpenGL on every repaint, which is what software OpenGL makes slow.
 #include "gui/event_loop_probe.h"
 #include "gui/main_window.h"
 #include "gui/palette.h"
@@ -11,9 +13,11 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
@@ -22,7 +26,7 @@ int main(int argc, char** argv) {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   if (argc < 2) {
-    std::fprintf(stderr, "usage: display_bench RECORDING [SECONDS]\n");
+    std::fprintf(stderr, "usage: display_bench RECORDING [SECONDS] [--no-plan]\n");
     return 2;
   }
   const double seconds = argc > 2 ? std::atof(argv[2]) : 10.0;
@@ -30,6 +34,8 @@ int main(int argc, char** argv) {
   lookout::gui::MainWindow window;
   window.SetErrorDialogsEnabled(false);
   window.resize(1600, 900);
+  const bool no_plan = argc > 3 && std::string(argv[3]) == "--no-plan";
+  if (no_plan) window.findChild<QDockWidget*>(QStringLiteral("plan_dock"))->hide();
   window.show();
 
   int processed = 0, presented = 0;
@@ -62,14 +68,14 @@ int main(int argc, char** argv) {
   const lookout::gui::EventLoopProbe* probe = window.event_loop_probe();
   std::sort(latency_ms.begin(), latency_ms.end());
   const auto& summary = window.summary();
-  std::printf("%s: %dx%d at %.0f fps, played %.0f s\n", qPrintable(summary.dir), summary.width_px,
-              summary.height_px, summary.fps, seconds);
+  std::printf("%s: %dx%d at %.0f fps, played %.0f s%s\n", qPrintable(summary.dir), summary.width_px,
+              summary.height_px, summary.fps, seconds, no_plan ? ", plan view hidden" : "");
   std::printf(
       "  processed %.1f fps, presented %.1f fps, dropped %lld\n", processed / seconds,
       presented / seconds,
       static_cast<long long>(window.shown_frame() ? window.shown_frame()->dropped_frames : 0));
   if (!latency_ms.empty()) {
-    std::printf("  latency decode->screen: median %.0f ms, p95 %.0f ms\n",
+    std::printf("  latency source->screen: median %.0f ms, p95 %.0f ms\n",
                 latency_ms[latency_ms.size() / 2], latency_ms[latency_ms.size() * 95 / 100]);
   }
   if (window.shown_frame() && window.shown_frame()->result) {

@@ -34,7 +34,7 @@ struct DisplayFrame {
   QImage right;
   std::shared_ptr<const FrameResult> result;
   OverlayGeometry overlay;
-  std::chrono::steady_clock::time_point read_at;  // decoded by the playback thread
+  std::chrono::steady_clock::time_point read_at;  // left the playback thread
   int64_t dropped_frames = 0;                     // by the processing slot, so far
 };
 

@@ -30,7 +30,7 @@ StatusReadout::StatusReadout(QStatusBar* bar, const EventLoopProbe* probe)
       file_(new QLabel(bar)) {
   rate_->setToolTip(tr("Frames processed per second"));
   dropped_->setToolTip(tr("Frames the processing could not keep up with (skipped to stay live)"));
-  latency_->setToolTip(tr("From decoding a frame to showing its result"));
+  latency_->setToolTip(tr("From a frame leaving the source to its result on screen"));
   times_->setToolTip(
       tr("Pipeline stage times of the frame shown: rectification, "
          "pre-processing, detection, matching, triangulation, tracking"));

@@ -15,7 +15,7 @@ struct DisplayFrame;
 class EventLoopProbe;
 
 // The status bar's permanent figures: processed frame rate, dropped frames, latency from
-// decoding to the screen, the pipeline's stage times, how late the GUI thread runs, the file.
+// the source to the screen, the pipeline's stage times, how late the GUI thread runs, the file.
 class StatusReadout : public QObject {
   Q_OBJECT
 

@@ -150,7 +150,6 @@ void PacedPlayback::Run(const FrameSink& deliver) {
         lock.lock();
         continue;
       }
-      frame.read_at = Clock::now();
       lock.lock();
       if (end) {
         if (loop_ && frame_count_ != 0) {
@@ -209,7 +208,6 @@ bool PacedPlayback::ReadAndDeliver(std::optional<int64_t> seek_to, bool restart)
     if (events_.error) events_.error(e.what());
     return true;
   }
-  frame.read_at = Clock::now();
   return Deliver(std::move(frame));
 }
 
@@ -219,6 +217,9 @@ bool PacedPlayback::Deliver(PlaybackFrame&& frame) {
     current_index_ = frame.frame.index;
     current_time_s_ = frame.frame.left_time_s;
   }
+  // Latency counts from here, when the frame is due, as a live camera's would from capture;
+  // the time a read-ahead frame waited for its turn is not the display's.
+  frame.read_at = Clock::now();
   const bool ok = (*deliver_)(std::move(frame));
   ReportPlaying();  // PauseAfter() may have stopped playback on this frame
   return ok;

@@ -20,7 +20,7 @@ struct PlaybackFrame {
   // Not the successor of the frame delivered before (first frame, seek, step back, loop):
   // whoever keeps state across frames (the tracker) starts over.
   bool restart = false;
-  std::chrono::steady_clock::time_point read_at;  // when it was decoded, for latency figures
+  std::chrono::steady_clock::time_point read_at;  // when it left the source, for latency
 };
 
 // What the playback thread reports, called on that thread (keep them short and thread-safe).
