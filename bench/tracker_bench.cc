@@ -24,12 +24,13 @@ MeasuredPoint PointAt(double x, double h, double z, int polarity) {
   return p;
 }
 
-// 40 ships of 15 m on 10 bearings 4 deg apart and 4 ranges (1-3.1 km), 75 points each, all
+// 40 ships of 15 m on 10 bearings 4.6 deg apart, each at its own range (0.8-3.1 km; ships
+// abreast at one range closer than the gap allowed in a hull count as one), 75 points each, all
 // each on its own course; one frame's points at time t.
 std::vector<MeasuredPoint> Frame(double t) {
   std::vector<MeasuredPoint> points;
   for (int ship = 0; ship < 40; ++ship) {
-    const double b = (ship % 10 - 4.5) * 0.07, r = 1000.0 + 700.0 * (ship / 10);
+    const double b = (ship % 10 - 4.5) * 0.08, r = 800.0 + 60.0 * ship;
     const double x = r * std::sin(b) + (ship % 7 - 3) * 2.0 * t, z = r * std::cos(b) + (ship % 5 - 2) * 3.0 * t;
     for (int e = 0; e < 15; ++e) {
       for (int k = 0; k < 5; ++k) points.push_back(PointAt(x + 1.0 * e, 3.0 + 2.0 * k, z, e % 2 ? 1 : -1));

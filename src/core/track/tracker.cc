@@ -20,7 +20,7 @@ namespace {
 
 constexpr double kInitialVelocitySdMps = 8.0;  // ~16 kn: anything from a buoy to a ferry
 constexpr double kOffsetGain = 0.05;           // how fast a member's place on the hull adapts
-constexpr double kGate2 = 13.8;                // chi-square, 2 dof, 99.9 %
+constexpr double kGate1D2 = 10.8;              // chi-square, 1 dof, 99.9 %
 constexpr int kConfidenceFrames = 16;
 constexpr double kLengthGain = 0.1;
 constexpr int kSuppressed = -1;                // cluster track of a cancelled target
@@ -34,6 +34,7 @@ struct TargetTrack {
   int updates = 0;
   double next_trail_s = 0.0;
   bool updated = false;                    // in the current frame
+  double width_m = 0.0;                    // apparent width across the line of sight, smoothed
   // Levelled columns the target's clusters spanned in recent frames, relative to its centre's
   // column: a group seen anywhere on that span belongs to it even if those clusters are gone.
   std::deque<std::tuple<double, double, double>> spans;  // time, from, to
@@ -318,14 +319,21 @@ void Tracker::State::AssignShips(std::vector<ShipMeasurement>* ships, const Trac
     const Eigen::Vector2d centre = FreshCentre(ship.members);
     const Eigen::Matrix2d r = MeasurementCovariance(centre, o);
     const double extent_m = AcrossExtentM(ship.members, centre.norm());
-    double best = kGate2;
+    const Eigen::Vector2d along = centre.normalized();
+    const Eigen::Vector2d across(along.y(), -along.x());
+    double best = kGate1D2;
     for (int i = 0; i < static_cast<int>(targets.size()); ++i) {
       if (std::find(absorbed.begin(), absorbed.end(), i) != absorbed.end()) continue;
-      // A ship is an extent, not a point: the group may be any part of it, so its place
-      // across the line of sight is uncertain by half the ship and the gap allowed in it.
-      // (Ships abreast closer than that at one range may be taken for one.)
-      const double half = 0.5 * std::max(targets[i].out.length_m, extent_m) + o.group_gap_m;
-      const double d2 = targets[i].filter.Mahalanobis2(centre, r + Across(centre, half));
+      const TargetTrack& t = targets[i];
+      const Eigen::Vector2d residual = centre - t.filter.position();
+      const Eigen::Matrix2d s = t.filter.covariance().topLeftCorner<2, 2>() + r;
+      // A ship is an extent, not a point: across the line of sight the group may be any part
+      // of it, up to half its width and the gap allowed inside a hull away from its middle
+      // (a hard bound: ships abreast farther apart stay apart); along it the ranges agree.
+      const double reach = 0.5 * std::max(t.width_m, extent_m) + o.group_gap_m +
+                           2.0 * std::sqrt(across.dot(s * across));
+      if (std::abs(across.dot(residual)) > reach) continue;
+      const double d2 = std::pow(along.dot(residual), 2) / along.dot(s * along);
       if (d2 < best) {
         best = d2;
         ship.target = i;
@@ -364,7 +372,7 @@ void Tracker::State::UpdateTargets(std::vector<ShipMeasurement>& ships, const Tr
     } else if (known) {
       Measure(target, centre, time_s, o);
     } else {
-      const double half = 0.5 * std::max(target.out.length_m, AcrossExtentM(members, centre.norm()));
+      const double half = 0.5 * std::max(target.width_m, AcrossExtentM(members, centre.norm()));
       Measure(target, centre, time_s, o, Across(centre, half));
     }
     // Each member's place on the ship, learnt against this frame's measured centre (never
@@ -408,6 +416,7 @@ void Tracker::State::DescribeExtent(TargetTrack& target, const std::vector<int>&
   // Length from the extent across the line of sight, corrected for the aspect once the
   // course is known (a ship end-on shows only its beam).
   const double across_m = (lev_max - lev_min) / focal_px * target.filter.position().norm();
+  target.width_m = target.width_m > 0.0 ? target.width_m + kLengthGain * (across_m - target.width_m) : across_m;
   double length = across_m;
   if (target.out.state == TrackState::kTracking && std::isfinite(target.out.course_deg) &&
       target.out.speed_kn > 1.0) {
