@@ -330,7 +330,9 @@ void Tracker::State::AssignShips(std::vector<ShipMeasurement>* ships, const Trac
       // A ship is an extent, not a point: across the line of sight the group may be any part
       // of it, up to half its width and the gap allowed inside a hull away from its middle
       // (a hard bound: ships abreast farther apart stay apart); along it the ranges agree.
-      const double reach = 0.5 * std::max(t.width_m, extent_m) + o.group_gap_m +
+      const auto [span_from, span_to] = RecentSpan(t);
+      const double recent_width_m = (span_to - span_from) / focal_px * t.filter.position().norm();
+      const double reach = 0.5 * std::max({t.width_m, recent_width_m, extent_m}) + o.group_gap_m +
                            2.0 * std::sqrt(across.dot(s * across));
       if (std::abs(across.dot(residual)) > reach) continue;
       const double d2 = std::pow(along.dot(residual), 2) / along.dot(s * along);

@@ -62,7 +62,7 @@ struct TrackerOptions {
   // Two targets that move as one with at most merge_gap_m between their ends are one ship
   // whose middle showed no edges: the younger merges into the older once both are this old.
   double merge_after_s = 2.0;       // 0..600
-  double merge_gap_m = 100.0;       // 0..1000
+  double merge_gap_m = 250.0;       // 0..1000: a VLCC's flat deck between bow and bridge
   double merge_speed_mps = 1.0;     // largest difference of their velocities, 0..20
   double confirm_s = 2.0;       // acquiring -> tracking after this long with hits, 0..600
   double lost_after_s = 3.0;    // tracking -> lost without measurements, 0.1..600
