@@ -82,27 +82,39 @@ FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipState&
 int Pipeline::AcquireManualTarget(const Eigen::Vector2d& left_px) {
   State& s = *state_;
   if (!s.has_frame) return 0;
-  const Eigen::Vector2d rect = s.measurement.rectification().ToRectified(Side::kLeft, left_px);
-  TemplateFollower follower;
-  const bool followable =
-      follower.Start(s.measurement.left_rectified(), s.measurement.rectified_rows(), rect);
   // A pick on a target already tracked makes that target manual: no duplicate.
   constexpr double kPickMarginPx = 6.0;
+  const Eigen::Vector2d rect = s.measurement.rectification().ToRectified(Side::kLeft, left_px);
   for (const Target& t : s.tracker.targets()) {
     if (left_px.x() >= t.u_min_px - kPickMarginPx && left_px.x() <= t.u_max_px + kPickMarginPx &&
         left_px.y() >= t.v_min_px - kPickMarginPx && left_px.y() <= t.v_max_px + kPickMarginPx) {
       s.tracker.MakeManual(t.id);
-      if (followable) s.manual.insert_or_assign(t.id, follower);
+      TemplateFollower follower;
+      if (follower.Start(s.measurement.left_rectified(), s.measurement.rectified_rows(), rect)) {
+        s.manual.insert_or_assign(t.id, follower);
+      }
       return t.id;
     }
   }
-  if (!followable) return 0;
-  const auto point = s.measurement.MeasurePoint(rect, s.last_options);
-  if (!point) return 0;
-  const int id = s.tracker.StartManualTarget(
-      s.last_time_s, Eigen::Vector2d(point->world_m.x(), point->world_m.z()), point->match.disparity_px);
-  if (id != 0) s.manual.insert_or_assign(id, follower);
-  return id;
+  // A click seldom lands exactly on an edge (a hull is flat inside): take the nearest point
+  // of the row, then of the rows next to it, that can be followed and ranged.
+  constexpr int kSnapPx = 8;
+  for (int distance = 0; distance <= kSnapPx; ++distance) {
+    for (int dv = -distance / 2; dv <= distance / 2; ++dv) {
+      for (int sign : {-1, 1}) {
+        const Eigen::Vector2d at = rect + Eigen::Vector2d(sign * (distance - std::abs(dv)), dv);
+        TemplateFollower follower;
+        if (!follower.Start(s.measurement.left_rectified(), s.measurement.rectified_rows(), at)) continue;
+        const auto point = s.measurement.MeasurePoint(at, s.last_options);
+        if (!point) continue;
+        const int id = s.tracker.StartManualTarget(
+            s.last_time_s, Eigen::Vector2d(point->world_m.x(), point->world_m.z()), point->match.disparity_px);
+        if (id != 0) s.manual.insert_or_assign(id, follower);
+        return id;
+      }
+    }
+  }
+  return 0;
 }
 
 void Pipeline::CancelTarget(int id) {

@@ -34,8 +34,9 @@ class Pipeline {
                            const PipelineOptions& options);
 
   // Manual acquisition (ch. 3.4): follow the point at `left_px` (original left image of the
-  // last processed frame) by template search; returns the new target's number, or 0 when
-  // the point has no texture to follow or no number is free.
+  // last processed frame), or the nearest one within a few pixels that has texture and
+  // matches, by template search; returns the new target's number (a tracked target's own
+  // when the pick is on it), or 0 when nothing there can be followed or no number is free.
   int AcquireManualTarget(const Eigen::Vector2d& left_px);
   void CancelTarget(int id);
   void CancelAllTargets();

@@ -1,0 +1,65 @@
+// The whole chain on simulator frames: manual acquisition (ch. 3.4) follows a ship.
+#include "core/pipeline/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "core/sim/frame_renderer.h"
+#include "core/sim/scenario.h"
+
+namespace lookout {
+namespace {
+
+TEST(Pipeline, ManualTargetFollowsASimulatedShip) {
+  const Scenario scenario = ParseScenario(
+      "duration_s: 3\nfps: 10\nseed: 5\n"
+      "rig: {camera: {width_px: 720, height_px: 480, hfov_deg: 43}}\n"
+      "own_ship: {speed_kn: 8}\n"
+      "targets: [{name: ferry, type: ferry, length_m: 100, start: {x_m: -150, z_m: 900},"
+      " course_deg: 90, speed_kn: 14}]\n",
+      "manual.yaml");
+  const StereoSimulator sim(scenario);
+  Pipeline pipeline(sim.scene().rig());
+  const PipelineOptions options;
+  const auto own_ship = [&](const StereoFrame& f) {
+    return OwnShipState{sim.scene().AttitudeAt(f.left_time_s), scenario.own_ship.speed_kn};
+  };
+  // Frame 0: no automatic target yet; pick the ship's left end, halfway up its box.
+  SimulatedFrame first = sim.Render(0);
+  pipeline.ProcessFrame(first.frame, own_ship(first.frame), options);
+  const auto box = nlohmann::json::parse(first.truth_json)["targets"][0]["views"]["left"]["box_px"];
+  const Eigen::Vector2d pick(box[0].get<double>() + 1.0, 0.5 * (box[1].get<double>() + box[3].get<double>()));
+  const int id = pipeline.AcquireManualTarget(pick);
+  ASSERT_GT(id, 0) << "pick at " << pick.transpose();
+
+  FrameResult last;
+  nlohmann::json truth;
+  for (int f = 1; f < sim.FrameCount(); ++f) {
+    const SimulatedFrame frame = sim.Render(f);
+    last = pipeline.ProcessFrame(frame.frame, own_ship(frame.frame), options);
+    truth = nlohmann::json::parse(frame.truth_json)["targets"][0];
+  }
+  const Target* manual = nullptr;
+  for (const Target& t : last.targets) {
+    if (t.id == id) manual = &t;
+  }
+  ASSERT_NE(manual, nullptr) << "the manual target was dropped";
+  EXPECT_EQ(manual->origin, TargetOrigin::kManual);
+  // It follows the ship's left end: within 5 % of the ship's range and inside its extent.
+  const double range = truth["range_m"].get<double>();
+  EXPECT_NEAR(manual->range_m, range, 0.05 * range);
+  const double x = truth["position_m"][0].get<double>();
+  EXPECT_NEAR(manual->xz_m.x(), x, 0.5 * 100.0 + 0.05 * range);
+
+  pipeline.CancelTarget(id);
+  const SimulatedFrame next = sim.Render(0);
+  for (const Target& t : pipeline.ProcessFrame(next.frame, own_ship(next.frame), options).targets) {
+    EXPECT_NE(t.id, id);
+  }
+}
+
+}  // namespace
+}  // namespace lookout
