@@ -8,9 +8,9 @@
 #include "core/geometry/rig_io.h"
 #include "core/io/recording.h"
 #include "core/io/track_csv.h"
-#include "core/io/truth_file.h"
 #include "core/pipeline/options_io.h"
 #include "core/pipeline/pipeline.h"
+#include "core/pipeline/recording_processor.h"
 #include "core/pipeline/track_rows.h"
 #include "core/util/check.h"
 
@@ -33,17 +33,11 @@ std::vector<OwnShipState> OwnShipPerFrame(const RecordingReader& reader, const P
   if (args.attitude == "truth" && !truth) {
     throw Error(args.recording + ": --attitude truth needs truth.jsonl, which this recording lacks");
   }
-  std::vector<OwnShipState> states;
-  if (truth) {
-    const std::vector<TruthFrame> frames = ReadTruthFrames(reader.TruthPath());
-    const std::vector<Attitude> attitudes = ReadTruthAttitudes(reader.TruthPath());
-    states.resize(frames.size());
-    for (size_t i = 0; i < frames.size(); ++i) {
-      states[i].speed_kn = frames[i].own_speed_kn;
-      if (args.attitude != "level" && i < attitudes.size()) states[i].attitude = attitudes[i];
-    }
-  }
+  std::vector<OwnShipState> states = TruthOwnShip(reader);
   const bool level = args.attitude == "level" || !truth;
+  if (level) {
+    for (OwnShipState& s : states) s.attitude = Attitude{};
+  }
   if (args.own_speed_kn >= 0.0) {
     for (OwnShipState& s : states) s.speed_kn = args.own_speed_kn;
   }

@@ -37,7 +37,6 @@ struct Pipeline::State {
         if (const auto p = measurement.MeasurePoint(*at, options)) {
           m.found = true;
           m.xz_m = Eigen::Vector2d(p->world_m.x(), p->world_m.z());
-          m.disparity_px = p->match.disparity_px;
         }
       }
       out.push_back(m);
@@ -48,6 +47,8 @@ struct Pipeline::State {
 
 Pipeline::Pipeline(const StereoRig& rig) : state_(std::make_unique<State>(rig)) {}
 Pipeline::~Pipeline() = default;
+
+const StereoRectification& Pipeline::rectification() const { return state_->measurement.rectification(); }
 
 FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipState& own_ship,
                                    const PipelineOptions& options) {
@@ -107,8 +108,8 @@ int Pipeline::AcquireManualTarget(const Eigen::Vector2d& left_px) {
         if (!follower.Start(s.measurement.left_rectified(), s.measurement.rectified_rows(), at)) continue;
         const auto point = s.measurement.MeasurePoint(at, s.last_options);
         if (!point) continue;
-        const int id = s.tracker.StartManualTarget(
-            s.last_time_s, Eigen::Vector2d(point->world_m.x(), point->world_m.z()), point->match.disparity_px);
+        const int id =
+            s.tracker.StartManualTarget(s.last_time_s, Eigen::Vector2d(point->world_m.x(), point->world_m.z()));
         if (id != 0) s.manual.insert_or_assign(id, follower);
         return id;
       }

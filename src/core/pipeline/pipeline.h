@@ -33,6 +33,9 @@ class Pipeline {
   FrameResult ProcessFrame(const StereoFrame& frame, const OwnShipState& own_ship,
                            const PipelineOptions& options);
 
+  // The rectification FrameResult's salient points and matches refer to.
+  const StereoRectification& rectification() const;
+
   // Manual acquisition (ch. 3.4): follow the point at `left_px` (original left image of the
   // last processed frame), or the nearest one within a few pixels that has texture and
   // matches, by template search; returns the new target's number (a tracked target's own

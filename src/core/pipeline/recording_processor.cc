@@ -18,7 +18,6 @@ class PipelineProcessor : public FrameProcessor {
  public:
   PipelineProcessor(const StereoRig& rig, std::vector<OwnShipState> own_ship)
       : pipeline_(rig),
-        rectification_(rig),
         options_(std::make_shared<const PipelineOptions>()),
         own_ship_(std::move(own_ship)) {}
 
@@ -34,13 +33,10 @@ class PipelineProcessor : public FrameProcessor {
   }
   void CancelTarget(int id) override { pipeline_.CancelTarget(id); }
   void CancelAllTargets() override { pipeline_.CancelAllTargets(); }
-  // The Pipeline keeps its rectification to itself; the overlays need one to map salient
-  // points back into the original images.
-  const StereoRectification* rectification() const override { return &rectification_; }
+  const StereoRectification* rectification() const override { return &pipeline_.rectification(); }
 
  private:
   Pipeline pipeline_;
-  StereoRectification rectification_;
   // Swapped whole, never edited in place (GUIDE §3), when an options editor arrives.
   std::shared_ptr<const PipelineOptions> options_;
   std::vector<OwnShipState> own_ship_;  // per frame index; missing: level and stopped
@@ -48,17 +44,19 @@ class PipelineProcessor : public FrameProcessor {
 
 }  // namespace
 
-std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& recording) {
-  const StereoRig rig = LoadRig(recording.CalibrationPath());
+std::vector<OwnShipState> TruthOwnShip(const RecordingReader& recording) {
   std::vector<OwnShipState> own_ship;
-  if (recording.HasTruth()) {
-    const std::vector<Attitude> attitudes = ReadTruthAttitudes(recording.TruthPath());
-    const std::vector<TruthFrame> frames = ReadTruthFrames(recording.TruthPath());
-    for (size_t i = 0; i < attitudes.size(); ++i) {
-      own_ship.push_back({attitudes[i], i < frames.size() ? frames[i].own_speed_kn : 0.0});
-    }
+  if (!recording.HasTruth()) return own_ship;
+  const std::vector<Attitude> attitudes = ReadTruthAttitudes(recording.TruthPath());
+  const std::vector<TruthFrame> frames = ReadTruthFrames(recording.TruthPath());
+  for (size_t i = 0; i < attitudes.size(); ++i) {
+    own_ship.push_back({attitudes[i], i < frames.size() ? frames[i].own_speed_kn : 0.0});
   }
-  return std::make_unique<PipelineProcessor>(rig, std::move(own_ship));
+  return own_ship;
+}
+
+std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& recording) {
+  return std::make_unique<PipelineProcessor>(LoadRig(recording.CalibrationPath()), TruthOwnShip(recording));
 }
 
 }  // namespace lookout

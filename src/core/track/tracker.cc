@@ -89,30 +89,34 @@ struct Tracker::State {
     return sd_m * sd_m * across * across.transpose();
   }
 
+  // Levelled columns a group of cluster tracks spans.
+  std::pair<double, double> LevelledSpan(const std::vector<int>& members) const {
+    const auto& tracks = clusters.tracks();
+    double from = 1e300, to = -1e300;
+    for (int m : members) {
+      from = std::min(from, tracks[m].position.u - tracks[m].half_width);
+      to = std::max(to, tracks[m].position.u + tracks[m].half_width);
+    }
+    return {from, to};
+  }
+
   // Width of a group across the line of sight, in metres at its range.
   double AcrossExtentM(const std::vector<int>& members, double range_m) const {
-    const auto& tracks = clusters.tracks();
-    double u_min = 1e300, u_max = -1e300;
-    for (int m : members) {
-      u_min = std::min(u_min, tracks[m].position.u - tracks[m].half_width);
-      u_max = std::max(u_max, tracks[m].position.u + tracks[m].half_width);
-    }
-    return (u_max - u_min) / focal_px * range_m;
+    const auto [from, to] = LevelledSpan(members);
+    return (to - from) / focal_px * range_m;
   }
 
   // The ship's centre seen by a group that no target knows: midway between its outermost
   // clusters across the line of sight, at their mean range weighted by points.
   Eigen::Vector2d FreshCentre(const std::vector<int>& members) const {
     const auto& tracks = clusters.tracks();
-    double u_min = 1e300, u_max = -1e300, range_sum = 0.0, weight = 0.0;
+    double range_sum = 0.0, weight = 0.0;
     for (int m : members) {
-      const ClusterTrack& t = tracks[m];
-      u_min = std::min(u_min, t.position.u - t.half_width);
-      u_max = std::max(u_max, t.position.u + t.half_width);
-      range_sum += t.last.points * t.xz_m.norm();
-      weight += t.last.points;
+      range_sum += tracks[m].last.points * tracks[m].xz_m.norm();
+      weight += tracks[m].last.points;
     }
-    const double bearing = 0.5 * (u_min + u_max) / focal_px;
+    const auto [from, to] = LevelledSpan(members);
+    const double bearing = 0.5 * (from + to) / focal_px;
     const double range = range_sum / weight;
     return range * Eigen::Vector2d(std::sin(bearing), std::cos(bearing));
   }
@@ -320,16 +324,14 @@ void Tracker::State::UpdateTargets(std::vector<ShipMeasurement>& ships, const Tr
 void Tracker::State::DescribeExtent(TargetTrack& target, const std::vector<int>& members) {
   const auto& tracks = clusters.tracks();
   double u_min = 1e300, u_max = -1e300, v_min = 1e300, v_max = -1e300;
-  double lev_min = 1e300, lev_max = -1e300;
   for (int m : members) {
     const ClusterTrack& t = tracks[m];
     u_min = std::min(u_min, t.last.u_min_px);
     u_max = std::max(u_max, t.last.u_max_px);
     v_min = std::min(v_min, t.last.v_min_px);
     v_max = std::max(v_max, t.last.v_max_px);
-    lev_min = std::min(lev_min, t.position.u - t.half_width);
-    lev_max = std::max(lev_max, t.position.u + t.half_width);
   }
+  const auto [lev_min, lev_max] = LevelledSpan(members);
   const double centre_u = CentreColumn(target);
   target.spans.emplace_back(time_s, lev_min - centre_u, lev_max - centre_u);
   while (!target.spans.empty() && std::get<0>(target.spans.front()) < time_s - kSpanMemoryS) {
@@ -531,7 +533,7 @@ TrackerOutput Tracker::Update(const TrackerInput& input, const TrackerOptions& o
   return out;
 }
 
-int Tracker::StartManualTarget(double time_s, const Eigen::Vector2d& xz_m, double /*disparity_px*/) {
+int Tracker::StartManualTarget(double time_s, const Eigen::Vector2d& xz_m) {
   State& s = *state_;
   const int index = s.NewTarget(time_s, xz_m, TargetOrigin::kManual, TrackerOptions{});
   if (index < 0) return 0;

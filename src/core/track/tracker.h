@@ -80,7 +80,6 @@ struct ManualMeasurement {
   int id = 0;
   bool found = false;         // false: the template was lost or the point did not match
   Eigen::Vector2d xz_m = Eigen::Vector2d::Zero();
-  double disparity_px = 0.0;
   Eigen::Vector2d left_px = Eigen::Vector2d::Zero();  // original left image
 };
 
@@ -112,7 +111,7 @@ class Tracker {
   // Manual acquisition: a new target at a measured position; its number, or 0 when all 99
   // are in use. It is then fed by ManualMeasurements with that number (and by clusters that
   // fall on it).
-  int StartManualTarget(double time_s, const Eigen::Vector2d& xz_m, double disparity_px);
+  int StartManualTarget(double time_s, const Eigen::Vector2d& xz_m);
   // An automatic target the officer picked becomes manual: it is kept while its template is
   // followed even if its clusters fade. False when there is no such target.
   bool MakeManual(int id);

@@ -145,7 +145,7 @@ TEST(Tracker, AcquiringUntilConfirmedWithNoMotionFigures) {
 
 TEST(Tracker, ManualTargetFollowsItsMeasurementsAndCancels) {
   Tracker tracker(kFocalPx, kBaselineM);
-  const int id = tracker.StartManualTarget(0.0, Eigen::Vector2d(-200.0, 900.0), 8.3);
+  const int id = tracker.StartManualTarget(0.0, Eigen::Vector2d(-200.0, 900.0));
   ASSERT_GT(id, 0);
   TrackerOutput out;
   for (int frame = 1; frame <= 200; ++frame) {
