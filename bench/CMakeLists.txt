@@ -9,6 +9,7 @@ lookout_add_bench(sim_bench)
 lookout_add_bench(preprocess_bench)
 lookout_add_bench(measurement_bench)
 lookout_add_bench(tracker_bench)
+lookout_add_bench(horizon_bench)
 
 # Accuracy against ground truth: a plain program printing tables (not a timing benchmark).
 add_executable(measurement_accuracy measurement_accuracy.cc)

@@ -40,5 +40,6 @@ void AddRigErrorCommand(CLI::App& app, const GlobalOptions& global);
 void AddMeasureCommand(CLI::App& app, const GlobalOptions& global);
 void AddEvaluateCommand(CLI::App& app, const GlobalOptions& global);
 void AddProcessCommand(CLI::App& app, const GlobalOptions& global);
+void AddHorizonCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace lookout::cli

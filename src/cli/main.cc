@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   lookout::cli::AddMeasureCommand(app, global);
   lookout::cli::AddEvaluateCommand(app, global);
   lookout::cli::AddProcessCommand(app, global);
+  lookout::cli::AddHorizonCommand(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -26,7 +26,8 @@ struct ProcessArgs {
   int64_t frames = -1;
 };
 
-// Own ship per frame: attitude and speed from the simulator's truth where asked and present.
+// Own ship per frame: speed from the simulator's truth where present; attitude measured from
+// the images (auto), or taken from the truth, or level.
 std::vector<OwnShipState> OwnShipPerFrame(const RecordingReader& reader, const ProcessArgs& args,
                                           std::string* described) {
   const bool truth = reader.HasTruth();
@@ -34,15 +35,20 @@ std::vector<OwnShipState> OwnShipPerFrame(const RecordingReader& reader, const P
     throw Error(args.recording + ": --attitude truth needs truth.jsonl, which this recording lacks");
   }
   std::vector<OwnShipState> states = TruthOwnShip(reader);
-  const bool level = args.attitude == "level" || !truth;
-  if (level) {
-    for (OwnShipState& s : states) s.attitude = Attitude{};
+  const bool level = args.attitude == "level";
+  for (OwnShipState& s : states) {
+    if (level) s.attitude = Attitude{};
+    if (args.attitude == "auto") s.attitude.reset();
   }
   if (args.own_speed_kn >= 0.0) {
     for (OwnShipState& s : states) s.speed_kn = args.own_speed_kn;
   }
   std::ostringstream d;
-  d << "attitude " << (level ? "level (no roll or pitch)" : "from truth.jsonl") << ", own speed "
+  d << "attitude "
+    << (level ? "level (no roll or pitch)"
+              : args.attitude == "truth" ? "from truth.jsonl"
+                                         : "from the sea-sky line and hull points (ch. 7)")
+    << ", own speed "
     << (args.own_speed_kn >= 0.0 ? std::to_string(args.own_speed_kn) + " kn (--own-speed-kn)"
                                  : truth ? std::string("from truth.jsonl")
                                          : std::string("0 kn (no truth; give --own-speed-kn)"));
@@ -59,24 +65,28 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
   const std::vector<OwnShipState> own_ship = OwnShipPerFrame(reader, args, &own_ship_text);
   OwnShipState fallback;
   if (args.own_speed_kn >= 0.0) fallback.speed_kn = args.own_speed_kn;
+  if (args.attitude == "level") fallback.attitude = Attitude{};
 
   std::ofstream csv(args.output);
   if (!csv) throw Error(args.output + ": cannot write the tracks file");
   WriteTrackCsvHeader(csv);
-  Pipeline pipeline(rig);
+  Pipeline pipeline(rig, MakeHullPointTracker(rig, reader.CalibrationPath()));
   const int64_t total =
       args.frames >= 0 ? std::min(args.frames, reader.frame_count()) : reader.frame_count();
   ProgressBar bar(global, "processing");
   int64_t frames = 0, rows = 0;
-  double measure_ms = 0.0, track_ms = 0.0;
+  double motion_ms = 0.0, measure_ms = 0.0, track_ms = 0.0;
+  std::map<std::string, int64_t> attitude_sources;  // frames per AttitudeSource
   std::map<int, Target> last_of;  // by number, the last report of each target seen
   std::map<int, int> lives;       // how many targets carried each number
   StereoFrame frame;
   while (frames < total && reader.ReadNext(&frame)) {
     const size_t i = static_cast<size_t>(frame.index);
     const FrameResult r = pipeline.ProcessFrame(frame, i < own_ship.size() ? own_ship[i] : fallback, options);
-    measure_ms += r.times.total_ms - r.times.track_ms;
+    motion_ms += r.times.motion_ms;
+    measure_ms += r.times.total_ms - r.times.track_ms - r.times.motion_ms;
     track_ms += r.times.track_ms;
+    ++attitude_sources[AttitudeSourceName(r.motion.source)];
     for (const Target& t : r.targets) {
       WriteTrackCsvRow(csv, ToTrackRow(r, t));
       ++rows;
@@ -93,7 +103,10 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
   text << "processed " << frames << " frames of " << args.recording << " -> " << args.output << " ("
        << rows << " rows)\n"
        << "  " << own_ship_text << "\n"
-       << "  per frame: measurement " << (frames ? measure_ms / frames : 0.0) << " ms, tracking "
+       << "  attitude per frame:";
+  for (const auto& [source, count] : attitude_sources) text << " " << source << " " << count;
+  text << "\n  per frame: motion " << (frames ? motion_ms / frames : 0.0) << " ms, measurement "
+       << (frames ? measure_ms / frames : 0.0) << " ms, tracking "
        << (frames ? track_ms / frames : 0.0) << " ms\n"
        << "  targets (last report):\n";
   nlohmann::json targets = nlohmann::json::array();
@@ -114,7 +127,9 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
   }
   Emit(global,
        {{"recording", args.recording}, {"output", args.output}, {"frames", frames}, {"rows", rows},
+        {"motion_ms_per_frame", frames ? motion_ms / frames : 0.0},
         {"measure_ms_per_frame", frames ? measure_ms / frames : 0.0},
+        {"attitude_sources", attitude_sources},
         {"track_ms_per_frame", frames ? track_ms / frames : 0.0}, {"own_ship", own_ship_text},
         {"targets", targets}},
        text.str());
@@ -131,7 +146,7 @@ void AddProcessCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--options", args->options_file,
                   "Pipeline options (YAML: measurement keys, and tracking: {...})");
   sub->add_option("--attitude", args->attitude,
-                  "Own-ship attitude: auto (truth when the recording has it), level, truth")
+                  "Own-ship attitude: auto (measured from the sea-sky line and hull points), level, truth (simulations)")
       ->check(CLI::IsMember({"auto", "level", "truth"}));
   sub->add_option("--own-speed-kn", args->own_speed_kn,
                   "Own speed over ground for true vectors (default: from truth, else 0)")

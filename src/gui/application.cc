@@ -30,6 +30,7 @@ struct CommandLine {
   QString screenshot;  // empty: interactive
   int after_frames = 1;
   std::optional<Palette> palette;
+  bool levelled = false;
 };
 
 // Parses the arguments of `app`; on a bad command line prints why and returns nullopt.
@@ -59,12 +60,18 @@ std::optional<CommandLine> ParseCommandLine(const QApplication& app) {
       QStringLiteral("palette"),
       QCoreApplication::translate("main", "Colour palette: day, dusk or night."),
       QStringLiteral("name"));
+  const QCommandLineOption levelled_option(
+      QStringLiteral("levelled"),
+      QCoreApplication::translate("main", "Show the video levelled: each sea-sky line level "
+                                          "at a fixed row (Fig. 7-1b)."));
+  parser.addOption(levelled_option);
   parser.addOption(screenshot_option);
   parser.addOption(after_frames_option);
   parser.addOption(palette_option);
   parser.process(app);  // --help, --version and unknown options exit here
 
   CommandLine line;
+  line.levelled = parser.isSet(levelled_option);
   const QStringList positional = parser.positionalArguments();
   if (positional.size() > 1) {
     PrintError(QStringLiteral("expected at most one recording, got %1").arg(positional.size()));
@@ -129,6 +136,7 @@ int RunApplication(int argc, char** argv) {
     QObject::connect(&app, &QCoreApplication::aboutToQuit, &window,
                      [&window] { window.SaveLayout(); });
   }
+  if (line->levelled) window.SetLevelledVideo(true);
   window.show();
 
   QString recording = line->recording;

@@ -22,7 +22,8 @@ struct OverlayGeometry {
   std::vector<QPointF> salient_falling;  // left image, polarity -1
   std::vector<QPointF> match_left;       // verified points in the left image
   std::vector<QPointF> match_right;      // the same points in the right image
-  std::optional<QLineF> horizon_left;    // the sea-sky line, when the frame has one
+  std::optional<QLineF> horizon[2];      // each image's sea-sky line (by Side), when found
+  std::vector<QPointF> hull_marks[2];    // hull reference points found (by Side)
 };
 
 // One processed frame as the display shows it: both images (converted off the GUI thread),

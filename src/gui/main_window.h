@@ -51,6 +51,8 @@ class MainWindow : public QMainWindow {
   // When false, errors go only to the status bar and ErrorReported() (no message box).
   void SetErrorDialogsEnabled(bool enabled) { error_dialogs_ = enabled; }
   // Window geometry, docks and view settings from QSettings / into it.
+  // View ▸ Levelled video (Fig. 7-1b).
+  void SetLevelledVideo(bool levelled);
   void RestoreLayout();
   void SaveLayout() const;
   // Shows the newest frame now and renders the plan view: call before grabbing the window.
@@ -131,6 +133,7 @@ class MainWindow : public QMainWindow {
   QActionGroup* vector_group_ = nullptr;
   QActionGroup* palette_group_ = nullptr;
   std::vector<std::pair<const char*, QAction*>> overlay_actions_;  // settings key, action
+  QAction* levelled_action_ = nullptr;
 };
 
 }  // namespace lookout::gui

@@ -117,6 +117,12 @@ void MainWindow::CreateMenus() {
     });
     overlay_actions_.emplace_back(key, action);
   }
+  levelled_action_ = view->addAction(tr("Le&velled video (sea-sky line level)"));
+  levelled_action_->setCheckable(true);
+  connect(levelled_action_, &QAction::toggled, this, [this](bool on) {
+    video_->SetLevelled(on);
+    QSettings().setValue(settings::kVideoLevelled, on);
+  });
   QAction* fit = view->addAction(tr("&Fit video"));
   fit->setShortcut(Qt::Key_0);
   connect(fit, &QAction::triggered, video_, &VideoView::ResetZoom);
@@ -185,6 +191,8 @@ void MainWindow::CreateMenus() {
   });
 }
 
+void MainWindow::SetLevelledVideo(bool levelled) { levelled_action_->setChecked(levelled); }
+
 void MainWindow::RestoreLayout() {
   QSettings s;
   restoreGeometry(s.value(settings::kWindowGeometry).toByteArray());
@@ -194,6 +202,7 @@ void MainWindow::RestoreLayout() {
   for (const auto& [key, action] : overlay_actions_) {
     action->setChecked(s.value(key, action->isChecked()).toBool());
   }
+  levelled_action_->setChecked(s.value(settings::kVideoLevelled, false).toBool());
   ChooseNearest(range_group_,
                 s.value(settings::kPlanRangeNm, settings::kPlanRangeNmDefault).toDouble());
   ChooseNearest(

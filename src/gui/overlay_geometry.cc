@@ -2,6 +2,8 @@
 
 #include "core/image/rectification.h"
 
+#include <cmath>
+
 namespace lookout::gui {
 namespace {
 
@@ -27,7 +29,18 @@ OverlayGeometry MakeOverlayGeometry(const FrameResult& result,
     overlay.match_right.push_back(ToOriginal(
         rectification, Side::kRight, point.match.u - point.match.disparity_px, point.match.v));
   }
-  // overlay.horizon_left stays empty until FrameResult carries the sea-sky line (issue 5).
+  for (int c = 0; c < 2; ++c) {
+    const SeaSkyLine& line = result.motion.lines[c];
+    for (const HullPointFix& fix : result.motion.cameras[c].points) {
+      if (fix.found) overlay.hull_marks[c].emplace_back(fix.pixel.x(), fix.pixel.y());
+    }
+    if (!line.found || !rectification) continue;
+    // v = vH - tan θH (u - u0) across the image (see SeaSkyLine).
+    const Intrinsics& k = rectification->camera_intrinsics(static_cast<Side>(c));
+    const double slope = -std::tan(line.theta_deg * M_PI / 180.0);
+    const double u1 = k.width_px - 1.0;
+    overlay.horizon[c] = QLineF(0.0, line.v_px + slope * (0.0 - k.u0), u1, line.v_px + slope * (u1 - k.u0));
+  }
   return overlay;
 }
 

@@ -27,6 +27,7 @@ inline constexpr const char* kWindowState = "window/state";
 // Video view: "both", "left" or "right", and each overlay switch.
 inline constexpr const char* kVideoLayout = "video/layout";
 inline constexpr const char* kVideoLayoutDefault = "both";
+inline constexpr const char* kVideoLevelled = "video/levelled";  // Fig. 7-1b, off by default
 inline constexpr const char* kOverlayHorizon = "video/overlay_horizon";
 inline constexpr const char* kOverlaySalient = "video/overlay_salient";
 inline constexpr const char* kOverlayMatches = "video/overlay_matches";

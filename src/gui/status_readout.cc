@@ -26,6 +26,7 @@ StatusReadout::StatusReadout(QStatusBar* bar, const EventLoopProbe* probe)
       dropped_(new QLabel(bar)),
       latency_(new QLabel(bar)),
       times_(new QLabel(bar)),
+      attitude_(new QLabel(bar)),
       lag_(new QLabel(bar)),
       file_(new QLabel(bar)) {
   rate_->setToolTip(tr("Frames processed per second"));
@@ -33,12 +34,17 @@ StatusReadout::StatusReadout(QStatusBar* bar, const EventLoopProbe* probe)
   latency_->setToolTip(tr("From a frame leaving the source to its result on screen"));
   times_->setToolTip(
       tr("Pipeline stage times of the frame shown: rectification, "
-         "pre-processing, detection, matching, triangulation, tracking"));
+         "pre-processing, detection, matching, triangulation, tracking; motion: hull points, "
+         "sea-sky lines and attitude"));
+  attitude_->setToolTip(
+      tr("Own ship's roll (+ starboard down) and pitch (+ bow up), and where they came from: "
+         "the sea-sky line, held from the last line, level (no line), or given (IMU); "
+         "'hull' when the hull points fixed the cameras' rotations"));
   lag_->setToolTip(
       tr("How late the display's event loop ran (99th percentile / maximum); "
          "it should stay below 20 ms"));
   file_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  for (QLabel* label : {rate_, dropped_, latency_, times_, lag_, file_}) {
+  for (QLabel* label : {rate_, dropped_, latency_, times_, attitude_, lag_, file_}) {
     label->setContentsMargins(6, 0, 6, 0);
     bar->addPermanentWidget(label);
   }
@@ -76,15 +82,23 @@ void StatusReadout::ShowFrame(const DisplayFrame& frame) {
     times_->setText(tr("not processed"));
     return;
   }
+  const ShipMotion& motion = frame.result->motion;
+  const bool hull = motion.cameras[0].measured || motion.cameras[1].measured;
+  attitude_->setText(tr("roll %1° pitch %2° (%3%4)")
+                         .arg(motion.attitude.roll_deg, 0, 'f', 1)
+                         .arg(motion.attitude.pitch_deg, 0, 'f', 1)
+                         .arg(QString::fromLatin1(AttitudeSourceName(motion.source)))
+                         .arg(hull ? tr(", hull") : QString()));
   const StageTimes& t = frame.result->times;
-  times_->setText(tr("%1 ms (rect %2 · pre %3 · det %4 · match %5 · tri %6 · track %7)")
+  times_->setText(tr("%1 ms (motion %8 · rect %2 · pre %3 · det %4 · match %5 · tri %6 · track %7)")
                       .arg(t.total_ms, 0, 'f', 0)
                       .arg(t.rectify_ms, 0, 'f', 0)
                       .arg(t.preprocess_ms, 0, 'f', 0)
                       .arg(t.detect_ms, 0, 'f', 0)
                       .arg(t.match_ms, 0, 'f', 0)
                       .arg(t.triangulate_ms, 0, 'f', 0)
-                      .arg(t.track_ms, 0, 'f', 0));
+                      .arg(t.track_ms, 0, 'f', 0)
+                      .arg(t.motion_ms, 0, 'f', 0));
 }
 
 void StatusReadout::Clear() {
@@ -94,6 +108,7 @@ void StatusReadout::Clear() {
   dropped_->setText(tr("dropped 0"));
   latency_->setText(tr("latency – ms"));
   times_->setText(QString());
+  attitude_->setText(QString());
 }
 
 void StatusReadout::UpdateLag() {

@@ -40,6 +40,7 @@ class StatusReadout : public QObject {
   QLabel* dropped_;
   QLabel* latency_;
   QLabel* times_;
+  QLabel* attitude_;
   QLabel* lag_;
   QLabel* file_;
   std::deque<std::chrono::steady_clock::time_point> arrivals_;  // the last 2 s

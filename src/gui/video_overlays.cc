@@ -155,9 +155,18 @@ void PaintOverlays(QPainter& painter, const OverlayPane& pane, const DisplayFram
   painter.setRenderHint(QPainter::Antialiasing);
   const QTransform& t = pane.image_to_widget;
   const OverlayGeometry& overlay = frame.overlay;
-  if (switches.horizon && pane.left && overlay.horizon_left) {
+  const int side = pane.left ? 0 : 1;
+  if (switches.horizon && overlay.horizon[side]) {
     painter.setPen(QPen(colors.horizon, 1.5, Qt::DashLine));
-    painter.drawLine(t.map(*overlay.horizon_left));
+    painter.drawLine(t.map(*overlay.horizon[side]));
+  }
+  if (switches.horizon) {  // the hull reference points that fixed the camera's rotation
+    painter.setPen(QPen(colors.horizon, 1.5));
+    for (const QPointF& p : overlay.hull_marks[side]) {
+      const QPointF c = t.map(p);
+      painter.drawLine(c - QPointF(6, 0), c + QPointF(6, 0));
+      painter.drawLine(c - QPointF(0, 6), c + QPointF(0, 6));
+    }
   }
   if (switches.salient && pane.left) {
     PaintPoints(painter, t, overlay.salient_rising, colors.salient_rising, 2.5);

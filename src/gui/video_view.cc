@@ -53,6 +53,11 @@ void VideoView::SetOverlays(const OverlaySwitches& switches) {
   update();
 }
 
+void VideoView::SetLevelled(bool levelled) {
+  levelled_ = levelled;
+  update();
+}
+
 void VideoView::SetSelectedTarget(int id) {
   if (id == selected_id_) return;
   selected_id_ = id;
@@ -95,6 +100,15 @@ std::vector<VideoView::Pane> VideoView::Panes() const {
     t.translate(area.center().x() + pan_.x(), area.center().y() + pan_.y());
     t.scale(fit * zoom_, fit * zoom_);
     t.translate(-image.width() / 2.0, -image.height() / 2.0);
+    // Levelled (Fig. 7-1b): turn the image about the sea-sky line's middle so the line lies
+    // level, at the image's middle row, whatever the ship's roll and pitch.
+    const std::optional<QLineF>& horizon = frame_->overlay.horizon[left ? 0 : 1];
+    if (levelled_ && horizon) {
+      const QPointF middle = horizon->pointAt(0.5);
+      t.translate(middle.x(), image.height() / 2.0);
+      t.rotate(horizon->angle());  // angle(): counter-clockwise on screen; rotate(): clockwise
+      t.translate(-middle.x(), -middle.y());
+    }
     panes.push_back({left, area, t});
   }
   return panes;

@@ -35,6 +35,9 @@ class VideoView : public QWidget {
   void SetOverlays(const OverlaySwitches& switches);
   const OverlaySwitches& overlays() const { return overlays_; }
   void SetSelectedTarget(int id);
+  // Show each image turned so that its sea-sky line is level at a fixed row (Fig. 7-1b).
+  void SetLevelled(bool levelled);
+  bool levelled() const { return levelled_; }
   // The next click in the left image acquires a manual target.
   void SetAcquireArmed(bool armed);
   bool acquire_armed() const { return acquire_armed_; }
@@ -79,6 +82,7 @@ class VideoView : public QWidget {
   OverlaySwitches overlays_;
   int selected_id_ = 0;
   bool acquire_armed_ = false;
+  bool levelled_ = false;
   double zoom_ = 1.0;
   QPointF pan_;  // widget pixels, the same for both panes
   std::optional<QPointF> press_pos_;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -267,3 +268,54 @@ TEST(Cli, ProcessBadOptionsNamesTheKey) {
 }
 
 }  // namespace
+
+// `lookout horizon` on a small simulated recording: the CSV's lines against the truth, roll and
+// pitch filled in (a recording has a calibration); then a plain image without them, and a
+// missing input named in the error.
+TEST(Cli, HorizonOfARecordingAndAnImage) {
+  const fs::path dir = TempDir("horizon");
+  std::ofstream(dir / "s.yaml") << "duration_s: 1\nfps: 10\n"
+                                   "rig: {camera: {width_px: 360, height_px: 240, hfov_deg: 43}}\n"
+                                   "own_ship: {roll: {amplitude_deg: 6, period_s: 8, phase_deg: 90}}\n"
+                                   "environment: {sun: {elevation_deg: 30, azimuth_deg: 60}}\n";
+  const CliRun sim = Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string() +
+                             " --frames 3 --json");
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const CliRun run = Lookout("horizon " + (dir / "rec").string() + " -o " + (dir / "h.csv").string() +
+                             " --overlay " + (dir / "overlay.mp4").string() + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(nlohmann::json::parse(run.out)["found"], 3);
+  EXPECT_GT(fs::file_size(dir / "overlay.mp4"), 0u);
+  std::ifstream csv(dir / "h.csv"), truth(dir / "rec" / "truth.jsonl");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "frame,found,theta_deg,v_px,roll_deg,pitch_deg,confidence");
+  int rows = 0;
+  for (std::string truth_line; std::getline(csv, line) && std::getline(truth, truth_line); ++rows) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 7u) << line;
+    EXPECT_EQ(f[1], "1") << line;
+    const nlohmann::json left = nlohmann::json::parse(truth_line)["cameras"]["left"];
+    EXPECT_NEAR(std::stod(f[2]), left["horizon"]["theta_deg"].get<double>(), 0.1) << line;
+    EXPECT_NEAR(std::stod(f[3]), left["horizon"]["v_px"].get<double>(), 0.5) << line;
+    EXPECT_NEAR(std::stod(f[4]), left["roll_deg"].get<double>(), 0.3) << line;
+    EXPECT_FALSE(f[5].empty()) << line;
+  }
+  EXPECT_EQ(rows, 3);
+
+  // The left video alone: no calibration, so no roll or pitch.
+  const CliRun still = Lookout("horizon " + (dir / "rec" / "left.mkv").string() + " -o " +
+                               (dir / "v.csv").string() + " --json");
+  ASSERT_EQ(still.exit_code, 0) << still.err;
+  std::ifstream video_csv(dir / "v.csv");
+  std::getline(video_csv, line);
+  std::getline(video_csv, line);
+  EXPECT_EQ(line.substr(0, 4), "0,1,") << line;
+  EXPECT_NE(line.find(",,,"), std::string::npos) << "roll and pitch should be empty: " << line;
+
+  const CliRun missing = Lookout("horizon /nonexistent/sea.mp4 -o " + (dir / "x.csv").string());
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("/nonexistent/sea.mp4"), std::string::npos) << missing.err;
+}

@@ -34,7 +34,9 @@ struct HullPoint {
   struct View {
     bool seen = false;                                // visible from this camera
     Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // where it was calibrated
-    std::string template_file;  // image patch, relative to the rig file's folder
+    // Image patch, relative to the rig file's folder, cut from a calibration image with its
+    // pixel (0, 0) at round(pixel - (size - 1) / 2) (core/horizon/hull_points.h).
+    std::string template_file;
   };
   View left, right;
 };

@@ -1,5 +1,7 @@
 #include "core/image/rectification.h"
 
+#include <algorithm>
+
 #include <Eigen/Dense>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
@@ -82,6 +84,50 @@ void StereoRectification::Rectify(Side side, const cv::Mat& original, const cv::
   cv::Mat target = out->rowRange(band);
   cv::remap(original, target, map_x_[s].rowRange(band), map_y_[s].rowRange(band), cv::INTER_LINEAR,
             cv::BORDER_CONSTANT);
+}
+
+void StereoRectification::Rectify(Side side, const cv::Mat& original, const cv::Range& rows,
+                                  const Eigen::Matrix3d& turn, cv::Mat* out) const {
+  if ((turn - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-12) {
+    Rectify(side, original, rows, out);
+    return;
+  }
+  const int s = static_cast<int>(side);
+  Rectify(side, original, cv::Range(0, 0), out);  // checks the size, allocates
+  const cv::Range band(std::max(0, rows.start), std::min(original.rows, rows.end));
+  if (band.empty()) return;
+  // A rectified pixel p of the turned camera is the calibrated map's pixel H p, with
+  // H = K R_rc turn R_rc^T K^-1 (R_rc: rect_from_camera): sample the maps there.
+  const Eigen::Matrix3d k = intrinsics_.K();
+  const Eigen::Matrix3d& rc = rect_from_camera_[s];
+  const Eigen::Matrix3d h = k * rc * turn * rc.transpose() * k.inverse();
+  const int w = intrinsics_.width_px;
+  cv::Mat map_x(band.size(), w, CV_32FC1), map_y(band.size(), w, CV_32FC1);
+  // Bilinear in double on the smooth calibrated maps (warpPerspective would quantise the
+  // sampling position to 1/32 px).
+  const auto sample = [w, this](const cv::Mat& map, double x, double y) {
+    x = std::clamp(x, 0.0, w - 1.000001);
+    y = std::clamp(y, 0.0, intrinsics_.height_px - 1.000001);
+    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+    const double fx = x - x0, fy = y - y0;
+    const float* r0 = map.ptr<float>(y0);
+    const float* r1 = map.ptr<float>(y0 + 1);
+    return static_cast<float>((1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) +
+                              fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]));
+  };
+  cv::parallel_for_(cv::Range(band.start, band.end), [&](const cv::Range& part) {
+    for (int v = part.start; v < part.end; ++v) {
+      float* mx = map_x.ptr<float>(v - band.start);
+      float* my = map_y.ptr<float>(v - band.start);
+      for (int u = 0; u < w; ++u) {
+        const Eigen::Vector3d q = h * Eigen::Vector3d(u, v, 1.0);
+        mx[u] = sample(map_x_[s], q.x() / q.z(), q.y() / q.z());
+        my[u] = sample(map_y_[s], q.x() / q.z(), q.y() / q.z());
+      }
+    }
+  });
+  cv::Mat target = out->rowRange(band);
+  cv::remap(original, target, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
 }
 
 cv::Mat StereoRectification::Rectify(Side side, const cv::Mat& original) const {

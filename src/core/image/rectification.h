@@ -17,6 +17,8 @@ class StereoRectification {
   explicit StereoRectification(const StereoRig& rig);
 
   const Intrinsics& intrinsics() const { return intrinsics_; }  // of both rectified images
+  // One camera's own intrinsics (of its original image).
+  const Intrinsics& camera_intrinsics(Side side) const { return lens_[int(side)].intrinsics(); }
   double baseline_m() const { return baseline_m_; }
   double focal_px() const { return intrinsics_.alpha_u; }
   // Ship coordinates from rectified-camera coordinates (origin midway between the cameras).
@@ -29,6 +31,11 @@ class StereoRectification {
   // original; other rows left as they were). Bilinear, float maps: no 1/32 px quantisation.
   void Rectify(Side side, const cv::Mat& original, const cv::Range& rows, cv::Mat* out) const;
   cv::Mat Rectify(Side side, const cv::Mat& original) const;
+  // The same for a camera that was turned at capture (vibration, hull flex: ch. 7.2.2) by
+  // `turn` = camera_from_ship as measured times its calibrated transpose. The output is the
+  // calibrated rectified view, so scan lines stay epipolar and Eq. (3-5) stays exact.
+  void Rectify(Side side, const cv::Mat& original, const cv::Range& rows,
+               const Eigen::Matrix3d& turn, cv::Mat* out) const;
 
   // A rectified pixel of one camera -> its pixel in the original image, and back.
   Eigen::Vector2d ToOriginal(Side side, const Eigen::Vector2d& rectified_px) const;

@@ -7,6 +7,7 @@
 
 #include "core/detect/salient_points.h"
 #include "core/geometry/rotation.h"
+#include "core/horizon/ship_motion.h"
 #include "core/stereo/ssd_matcher.h"
 #include "core/track/target.h"
 
@@ -24,6 +25,7 @@ struct MeasuredPoint {
 
 // Wall-clock time of each stage of one frame, in milliseconds.
 struct StageTimes {
+  double motion_ms = 0.0;      // hull points, sea-sky lines, attitude (ch. 7)
   double rectify_ms = 0.0;
   double preprocess_ms = 0.0;  // channel, smoothing, colour adjustment
   double detect_ms = 0.0;
@@ -38,6 +40,7 @@ struct FrameResult {
   int64_t frame_index = -1;
   double time_s = 0.0;
   Attitude attitude;                   // own-ship attitude used for the world frame
+  ShipMotion motion;                   // how it was found (set by Pipeline)
   int band_top_px = 0, band_bottom_px = 0;  // rectified rows searched
   std::vector<SalientPoint> salient;   // rectified left image coordinates
   MatchStats match_stats;

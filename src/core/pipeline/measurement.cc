@@ -43,7 +43,10 @@ void MeasurementOptions::Check() const {
 }
 
 StereoMeasurement::StereoMeasurement(const StereoRig& rig)
-    : rectification_(rig), left_position_ship_m_(rig.left.position_ship_m), height_m_(rig.HeightM()) {}
+    : rectification_(rig),
+      calibrated_camera_from_ship_{rig.left.CameraFromShip(), rig.right.CameraFromShip()},
+      left_position_ship_m_(rig.left.position_ship_m),
+      height_m_(rig.HeightM()) {}
 
 double StereoMeasurement::SeaDisparity(const SeaView& sea, double u, double v) const {
   const Eigen::Vector3d eye = sea.left.center_world();
@@ -118,8 +121,9 @@ std::optional<MeasuredPoint> StereoMeasurement::MeasurePoint(const Eigen::Vector
   return Locate(m, last_world_from_ship_);
 }
 
-FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Attitude& attitude,
+FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const RigPose& pose,
                                             const MeasurementOptions& options) {
+  const Attitude& attitude = pose.attitude;
   options.Check();
   StageClock clock;
   FrameResult result;
@@ -139,8 +143,14 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const Atti
   // Rows the SSD windows and filters read around the band.
   const int margin = options.match.window_px / 2 + SmoothingMarginRows(options.smoothing) + 2;
   const cv::Range rows(std::max(0, top - margin), std::min(height, bottom + margin));
-  rectification_.Rectify(Side::kLeft, frame.left, rows, &left_rect_);
-  rectification_.Rectify(Side::kRight, frame.right, rows, &right_rect_);
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const std::optional<Eigen::Vector3d>& phi = pose.phi_deg[static_cast<int>(side)];
+    const Eigen::Matrix3d turn =
+        phi ? Eigen::Matrix3d(CameraFromShip(*phi) * calibrated_camera_from_ship_[static_cast<int>(side)].transpose())
+            : Eigen::Matrix3d::Identity();
+    const cv::Mat& original = side == Side::kLeft ? frame.left : frame.right;
+    rectification_.Rectify(side, original, rows, turn, side == Side::kLeft ? &left_rect_ : &right_rect_);
+  }
   result.times.rectify_ms = clock.Lap();
 
   // From here on, work on the rows read (`rows`) only: views, row 0 = rows.start.

@@ -45,6 +45,13 @@ struct MeasurementOptions {
   void Check() const;
 };
 
+// How the rig lay at capture (ch. 7.2): own ship's attitude, and each camera's rotation to
+// the ship when hull points measured it for this frame (otherwise the calibration's).
+struct RigPose {
+  Attitude attitude;
+  std::optional<Eigen::Vector3d> phi_deg[2];  // φx, φy, φz (Eq. 7-2) per Side
+};
+
 // The measurement chain of ch. 3, 4, 5 and 8 for one rig: rectification, colour adjustment,
 // channel and smoothing, salient points, SSD matching with reverse check and sub-pixel
 // refinement, triangulation (Eq. 3-5) into the world frame. Holds the rectification maps and
@@ -55,8 +62,12 @@ class StereoMeasurement {
 
   const StereoRectification& rectification() const { return rectification_; }
 
-  FrameResult ProcessFrame(const StereoFrame& frame, const Attitude& attitude,
+  FrameResult ProcessFrame(const StereoFrame& frame, const RigPose& pose,
                            const MeasurementOptions& options);
+  FrameResult ProcessFrame(const StereoFrame& frame, const Attitude& attitude,
+                           const MeasurementOptions& options) {
+    return ProcessFrame(frame, RigPose{attitude, {}}, options);
+  }
 
   // The last frame's rectified left image (colour) and the rows of it that were rectified.
   const cv::Mat& left_rectified() const { return left_rect_; }
@@ -87,6 +98,7 @@ class StereoMeasurement {
   MeasuredPoint Locate(const StereoMatch& match, const Eigen::Matrix3d& world_from_ship) const;
 
   StereoRectification rectification_;
+  Eigen::Matrix3d calibrated_camera_from_ship_[2];
   Eigen::Vector3d left_position_ship_m_;
   double height_m_ = 0.0;
   cv::Mat left_rect_, right_rect_;  // working images, reused from frame to frame

@@ -26,7 +26,7 @@ MeasurementOptions ParseMeasurementOptions(const std::string& yaml_text, const s
   const YamlFields top(ParseYamlText(yaml_text, label), label, "");
   top.RejectUnknown({"channel", "strategy", "adjust_colors", "band_top_px", "band_bottom_px",
                      "min_height_m", "bound_by_sea", "smooth_within_deg", "smoothing", "salient",
-                     "match", "tracking"});
+                     "match", "tracking", "motion"});
   MeasurementOptions o;
   o.channel = ReadChoice(top, "channel", o.channel,
                          {{"red", DetectionChannel::kRed}, {"gray", DetectionChannel::kGray},
@@ -95,6 +95,7 @@ PipelineOptions ParsePipelineOptions(const std::string& yaml_text, const std::st
   PipelineOptions o;
   o.measurement = ParseMeasurementOptions(yaml_text, label);
   o.tracking = ParseParameters(TrackerParameters(), yaml_text, label, TrackerOptions{}, "tracking");
+  o.motion = ParseParameters(MotionParameters(), yaml_text, label, MotionOptions{}, "motion");
   return o;
 }
 

@@ -13,7 +13,7 @@ MeasurementOptions LoadMeasurementOptions(const std::string& path);
 MeasurementOptions ParseMeasurementOptions(const std::string& yaml_text, const std::string& label);
 
 // Pipeline options: the measurement keys at the top level, the tracker's under `tracking:`
-// (TrackerParameters()).
+// (TrackerParameters()), own-ship motion's under `motion:` (MotionParameters()).
 PipelineOptions LoadPipelineOptions(const std::string& path);
 PipelineOptions ParsePipelineOptions(const std::string& yaml_text, const std::string& label);
 

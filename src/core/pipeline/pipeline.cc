@@ -8,15 +8,18 @@
 namespace lookout {
 
 void PipelineOptions::Check() const {
+  motion.Check();
   measurement.Check();
   tracking.Check();
 }
 
 struct Pipeline::State {
-  explicit State(const StereoRig& rig)
-      : measurement(rig),
+  State(const StereoRig& rig, std::unique_ptr<HullPointTracker> hull)
+      : motion(rig, std::move(hull)),
+        measurement(rig),
         tracker(measurement.rectification().focal_px(), measurement.rectification().baseline_m()) {}
 
+  ShipMotionEstimator motion;
   StereoMeasurement measurement;
   Tracker tracker;
   std::map<int, TemplateFollower> manual;  // by target number
@@ -45,7 +48,8 @@ struct Pipeline::State {
   }
 };
 
-Pipeline::Pipeline(const StereoRig& rig) : state_(std::make_unique<State>(rig)) {}
+Pipeline::Pipeline(const StereoRig& rig, std::unique_ptr<HullPointTracker> hull)
+    : state_(std::make_unique<State>(rig, std::move(hull))) {}
 Pipeline::~Pipeline() = default;
 
 const StereoRectification& Pipeline::rectification() const { return state_->measurement.rectification(); }
@@ -54,7 +58,15 @@ FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipState&
                                    const PipelineOptions& options) {
   options.Check();
   State& s = *state_;
-  FrameResult result = s.measurement.ProcessFrame(frame, own_ship.attitude, options.measurement);
+  ShipMotion motion = s.motion.Estimate(frame, own_ship.attitude, options.motion);
+  RigPose pose{motion.attitude, {}};
+  for (int c = 0; c < 2; ++c) {
+    if (motion.cameras[c].measured || motion.cameras[c].held) pose.phi_deg[c] = motion.cameras[c].phi_deg;
+  }
+  FrameResult result = s.measurement.ProcessFrame(frame, pose, options.measurement);
+  result.times.motion_ms = motion.time_ms;
+  result.times.total_ms += motion.time_ms;
+  result.motion = std::move(motion);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<ManualMeasurement> manual = s.FollowManual(options.measurement);
   TrackerInput input;
@@ -129,6 +141,7 @@ void Pipeline::CancelAllTargets() {
 }
 
 void Pipeline::Reset() {
+  state_->motion.Reset();
   state_->tracker.Reset();
   state_->manual.clear();
   state_->has_frame = false;

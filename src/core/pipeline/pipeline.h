@@ -1,16 +1,20 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include <Eigen/Core>
 
+#include "core/horizon/ship_motion.h"
 #include "core/pipeline/measurement.h"
 #include "core/track/tracker.h"
 
 namespace lookout {
 
-// Every option of the processing chain: measurement (ch. 3-5, 8) and tracking (ch. 6).
+// Every option of the processing chain: own-ship motion (ch. 7), measurement (ch. 3-5, 8)
+// and tracking (ch. 6).
 struct PipelineOptions {
+  MotionOptions motion;
   MeasurementOptions measurement;
   TrackerOptions tracking;
   void Check() const;
@@ -18,7 +22,9 @@ struct PipelineOptions {
 
 // What the pipeline needs to know about own ship for one frame.
 struct OwnShipState {
-  Attitude attitude;          // roll and pitch (from the horizon or an IMU; level by default)
+  // Roll and pitch from an IMU (or the simulator's truth); without it they are measured from
+  // the sea-sky line (MotionOptions).
+  std::optional<Attitude> attitude;
   double speed_kn = 0.0;      // over ground, for true course and speed of targets
 };
 
@@ -27,7 +33,8 @@ struct OwnShipState {
 // acquisition are applied between frames by the thread that owns it.
 class Pipeline {
  public:
-  explicit Pipeline(const StereoRig& rig);
+  // `hull`: the tracker of the rig's hull points (ch. 7.2.2), or null without them.
+  explicit Pipeline(const StereoRig& rig, std::unique_ptr<HullPointTracker> hull = nullptr);
   ~Pipeline();
 
   FrameResult ProcessFrame(const StereoFrame& frame, const OwnShipState& own_ship,

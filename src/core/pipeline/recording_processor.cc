@@ -7,6 +7,7 @@
 #include "core/pipeline/pipeline.h"
 
 #include <cstddef>
+#include <filesystem>
 #include <utility>
 #include <vector>
 
@@ -16,15 +17,17 @@ namespace {
 // The Pipeline for one recording, with own ship's state per frame.
 class PipelineProcessor : public FrameProcessor {
  public:
-  PipelineProcessor(const StereoRig& rig, std::vector<OwnShipState> own_ship)
-      : pipeline_(rig),
+  PipelineProcessor(const StereoRig& rig, std::unique_ptr<HullPointTracker> hull,
+                    std::vector<OwnShipState> own_ship, OwnShipState fallback)
+      : pipeline_(rig, std::move(hull)),
         options_(std::make_shared<const PipelineOptions>()),
-        own_ship_(std::move(own_ship)) {}
+        own_ship_(std::move(own_ship)),
+        fallback_(fallback) {}
 
   FrameResult Process(const StereoFrame& frame) override {
     const auto index = static_cast<size_t>(frame.index);
     const OwnShipState own =
-        frame.index >= 0 && index < own_ship_.size() ? own_ship_[index] : OwnShipState{};
+        frame.index >= 0 && index < own_ship_.size() ? own_ship_[index] : fallback_;
     return pipeline_.ProcessFrame(frame, own, *options_);
   }
   void Reset() override { pipeline_.Reset(); }
@@ -39,7 +42,8 @@ class PipelineProcessor : public FrameProcessor {
   Pipeline pipeline_;
   // Swapped whole, never edited in place (GUIDE §3), when an options editor arrives.
   std::shared_ptr<const PipelineOptions> options_;
-  std::vector<OwnShipState> own_ship_;  // per frame index; missing: level and stopped
+  std::vector<OwnShipState> own_ship_;  // per frame index
+  OwnShipState fallback_;               // frames without one: stopped
 };
 
 }  // namespace
@@ -55,8 +59,23 @@ std::vector<OwnShipState> TruthOwnShip(const RecordingReader& recording) {
   return own_ship;
 }
 
-std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& recording) {
-  return std::make_unique<PipelineProcessor>(LoadRig(recording.CalibrationPath()), TruthOwnShip(recording));
+std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& recording,
+                                                       AttitudeFrom attitude) {
+  const StereoRig rig = LoadRig(recording.CalibrationPath());
+  std::vector<OwnShipState> own_ship = TruthOwnShip(recording);
+  for (OwnShipState& s : own_ship) {
+    if (attitude == AttitudeFrom::kImages) s.attitude.reset();
+    if (attitude == AttitudeFrom::kLevel) s.attitude = Attitude{};
+  }
+  OwnShipState fallback;
+  if (attitude == AttitudeFrom::kLevel) fallback.attitude = Attitude{};
+  return std::make_unique<PipelineProcessor>(rig, MakeHullPointTracker(rig, recording.CalibrationPath()),
+                                             std::move(own_ship), fallback);
+}
+
+std::unique_ptr<HullPointTracker> MakeHullPointTracker(const StereoRig& rig, const std::string& rig_path) {
+  if (rig.hull_points.empty()) return nullptr;
+  return std::make_unique<HullPointTracker>(rig, std::filesystem::path(rig_path).parent_path().string());
 }
 
 }  // namespace lookout

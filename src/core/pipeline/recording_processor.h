@@ -10,10 +10,19 @@ namespace lookout {
 
 class RecordingReader;
 
-// The Pipeline for a recording: its rig from calibration.yaml; own ship's attitude and speed
-// from truth.jsonl when present (simulations), else level and stopped. Throws lookout::Error
-// naming the file when the calibration or the truth does not load.
-std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& recording);
+// Where the pipeline takes own ship's roll and pitch from.
+enum class AttitudeFrom { kImages, kTruth, kLevel };
+
+// The Pipeline for a recording: its rig from calibration.yaml with its hull points; own ship's
+// speed from truth.jsonl when present (simulations), else stopped; attitude as `attitude`
+// says (kTruth without a truth file: measured from the images). Throws lookout::Error naming
+// the file when the calibration, a hull-point template or the truth does not load.
+std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& recording,
+                                                       AttitudeFrom attitude = AttitudeFrom::kImages);
+
+// The tracker of a rig's hull points, templates read beside the rig file; null when the rig
+// has none.
+std::unique_ptr<HullPointTracker> MakeHullPointTracker(const StereoRig& rig, const std::string& rig_path);
 
 // Own ship per frame from a recording's truth.jsonl (attitude as the left camera saw it, speed
 // over ground); empty when it has none. Throws lookout::Error naming the file when it is bad.

@@ -76,19 +76,30 @@ SimulatedFrame StereoSimulator::Render(int frame) const {
     cams[c] = scene_.CameraAt(side, frame, t);
     const SeaSkyShader shader(sc.environment, sc.seed, frame, c, t);
     const ViewRenderer& renderer = side == Side::kLeft ? left_ : right_;
+    const Attitude att = scene_.AttitudeAt(t);
+    const std::vector<PlacedBoard> boards = PlaceHullMarkers(sc.rig.hull_markers, att);
     RenderedView view = renderer.Render(scene_, poses_at[c], cams[c], shader, gain_[c],
                                         sc.rig.camera.blur_px, sc.environment.noise_sigma,
                                         (uint64_t(sc.seed) << 32) ^ (uint64_t(frame) << 1) ^ c,
-                                        &scratch_[c]);
+                                        boards, &scratch_[c]);
     (side == Side::kLeft ? out.frame.left : out.frame.right) = view.image;
     (side == Side::kLeft ? out.frame.left_time_s : out.frame.right_time_s) = t;
     views[c] = std::move(view.vessels);
-    const Attitude att = scene_.AttitudeAt(t);
-    cameras[SideName(side)] = {{"time_s", t},
-                               {"roll_deg", att.roll_deg},
-                               {"pitch_deg", att.pitch_deg},
-                               {"world_from_camera", PoseJson(cams[c])},
-                               {"horizon", HorizonJson(cams[c])}};
+    json& cam_json = cameras[SideName(side)];
+    cam_json = {{"time_s", t},
+                {"roll_deg", att.roll_deg},
+                {"pitch_deg", att.pitch_deg},
+                {"world_from_camera", PoseJson(cams[c])},
+                {"horizon", HorizonJson(cams[c])}};
+    if (!sc.rig.hull_markers.empty()) {
+      // Only with markers, so that recordings without them stay as they were.
+      cam_json["phi_deg"] = Vec(scene_.PhiAt(side, frame));
+      json markers = json::object();
+      for (size_t k = 0; k < boards.size(); ++k) {
+        markers[sc.rig.hull_markers[k].name] = PixelJson(cams[c], boards[k].center_world);
+      }
+      cam_json["hull_markers"] = markers;
+    }
   }
 
   const Attitude att = scene_.AttitudeAt(time_s);
@@ -141,6 +152,35 @@ SimulatedFrame StereoSimulator::Render(int frame) const {
                       {"targets", targets}};
   out.truth_json = truth.dump();
   return out;
+}
+
+std::vector<std::array<cv::Mat, 2>> StereoSimulator::RenderHullTemplates() const {
+  const Scenario& sc = scene_.scenario();
+  const StereoRig& rig = scene_.rig();
+  std::vector<std::array<cv::Mat, 2>> templates(rig.hull_points.size());
+  if (rig.hull_points.empty()) return templates;
+  const Attitude level;
+  const std::vector<PlacedBoard> boards = PlaceHullMarkers(sc.rig.hull_markers, level);
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const int c = static_cast<int>(side);
+    const RigCamera& rig_camera = rig.camera(side);
+    const Camera camera = rig_camera.InWorld(level);
+    std::vector<VesselPose> poses;
+    for (size_t i = 0; i < scene_.vessels().size(); ++i) poses.push_back(scene_.VesselAt(i, 0.0));
+    const SeaSkyShader shader(sc.environment, sc.seed, 0, c, 0.0);
+    const ViewRenderer& renderer = side == Side::kLeft ? left_ : right_;
+    RenderScratch scratch;
+    const cv::Mat image = renderer.Render(scene_, poses, camera, shader, gain_[c],
+                                          sc.rig.camera.blur_px, 0.0, 0, boards, &scratch).image;
+    for (size_t k = 0; k < rig.hull_points.size(); ++k) {
+      const HullPoint& point = rig.hull_points[k];
+      const HullPoint::View& view = side == Side::kLeft ? point.left : point.right;
+      if (!view.seen) continue;
+      const int half = HullTemplateHalfPx(rig_camera, sc.rig.hull_markers[k]);
+      templates[k][c] = image(HullTemplateRect(view.pixel, half)).clone();
+    }
+  }
+  return templates;
 }
 
 }  // namespace lookout

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <array>
 #include <string>
+#include <vector>
 
 #include "core/io/stereo_frame.h"
 #include "core/sim/renderer.h"
@@ -22,6 +24,10 @@ class StereoSimulator {
   const SceneModel& scene() const { return scene_; }
   int FrameCount() const { return scene_.scenario().FrameCount(); }
   SimulatedFrame Render(int frame) const;
+  // The template of each hull point (rig().hull_points order) per camera (left, right), cut
+  // from a view of the calibrated camera on a level ship without vibration or sensor noise, as
+  // an average of many frames would be (HullTemplateRect); empty where the point is not seen.
+  std::vector<std::array<cv::Mat, 2>> RenderHullTemplates() const;
 
  private:
   SceneModel scene_;

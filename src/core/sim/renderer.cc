@@ -11,14 +11,28 @@
 
 namespace lookout {
 
-ViewRenderer::ViewRenderer(const RigCamera& rig_camera, int supersampling)
-    : intrinsics_(rig_camera.intrinsics), n_(std::max(1, supersampling)) {
-  for (int i = 0; i < n_; ++i) {
-    for (int j = 0; j < n_; ++j) {
-      const float nn = static_cast<float>(n_ * n_);
-      offsets_.emplace_back((i * n_ + j + 0.5f) / nn - 0.5f, (j * n_ + i + 0.5f) / nn - 0.5f);
+namespace {
+
+constexpr int kBoardSamples = 16;  // per pixel side on hull-marker edges
+
+// n x n multi-jittered offsets in [-0.5, 0.5) whose x and y values are all distinct.
+std::vector<Eigen::Vector2f> MultiJitteredOffsets(int n) {
+  std::vector<Eigen::Vector2f> offsets;
+  const float nn = static_cast<float>(n * n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      offsets.emplace_back((i * n + j + 0.5f) / nn - 0.5f, (j * n + i + 0.5f) / nn - 0.5f);
     }
   }
+  return offsets;
+}
+
+}  // namespace
+
+ViewRenderer::ViewRenderer(const RigCamera& rig_camera, int supersampling)
+    : intrinsics_(rig_camera.intrinsics), n_(std::max(1, supersampling)) {
+  offsets_ = MultiJitteredOffsets(n_);
+  board_offsets_ = MultiJitteredOffsets(std::max(n_, kBoardSamples));
   const Camera camera = rig_camera.InShip();
   const int w = intrinsics_.width_px, h = intrinsics_.height_px;
   table_.resize(static_cast<size_t>(w) * h * 6);
@@ -93,6 +107,7 @@ RenderedView ViewRenderer::Render(const SceneModel& scene, const std::vector<Ves
                                   const Camera& camera, const SeaSkyShader& shader,
                                   const Eigen::Vector3f& gain, double blur_px,
                                   double noise_sigma, uint64_t noise_seed,
+                                  const std::vector<PlacedBoard>& boards,
                                   RenderScratch* scratch) const {
   const int w = intrinsics_.width_px, h = intrinsics_.height_px;
   const Eigen::Matrix3d world_from_camera = camera.camera_from_world().transpose();
@@ -201,6 +216,8 @@ RenderedView ViewRenderer::Render(const SceneModel& scene, const std::vector<Ves
     }
   }
 
+  for (const PlacedBoard& board : boards) DrawBoard(board, camera, shader, &radiance);
+
   // Optics: a Gaussian spread, so that edges are as smooth as a real lens makes them.
   if (blur_px > 0.0) cv::GaussianBlur(radiance, radiance, cv::Size(0, 0), blur_px);
   // Sensor: per-channel gain, noise, 8-bit BGR.
@@ -227,6 +244,102 @@ RenderedView ViewRenderer::Render(const SceneModel& scene, const std::vector<Ves
     }
   });
   return view;
+}
+
+namespace {
+
+// Where a ray from `eye` along `dir` meets the board's plane, in metres along its right and up
+// axes; nullopt when it runs parallel to it or away from its front.
+std::optional<Eigen::Vector2d> OnBoardPlane(const PlacedBoard& b, const Eigen::Vector3d& eye,
+                                            const Eigen::Vector3d& dir, double* distance) {
+  const double facing = dir.dot(b.normal_world);
+  if (facing >= -1e-12) return std::nullopt;
+  const double t = (b.center_world - eye).dot(b.normal_world) / facing;
+  if (t <= 0.0) return std::nullopt;
+  const Eigen::Vector3d p = eye + t * dir - b.center_world;
+  if (distance) *distance = t * dir.norm();
+  return Eigen::Vector2d(p.dot(b.right_world), p.dot(b.up_world));
+}
+
+// Which side of each of the six lines (the board's four edges, the checker's two middle lines)
+// a board point lies on, as six bits.
+int LineSides(const PlacedBoard& b, const Eigen::Vector2d& p) {
+  const double h = b.half_size_m;
+  const Eigen::Vector2d q = CheckerCoordinates(b, p);
+  return (p.x() > -h) | (p.x() > h) << 1 | (p.y() > -h) << 2 | (p.y() > h) << 3 |
+         (q.x() > 0.0) << 4 | (q.y() > 0.0) << 5;
+}
+
+}  // namespace
+
+void ViewRenderer::DrawBoard(const PlacedBoard& board, const Camera& camera,
+                             const SeaSkyShader& shader, cv::Mat* radiance) const {
+  const double h = board.half_size_m;
+  double u0 = 1e18, v0 = 1e18, u1 = -1e18, v1 = -1e18;
+  for (int c = 0; c < 4; ++c) {
+    const Eigen::Vector3d corner = board.center_world + ((c & 1) ? h : -h) * board.right_world +
+                                   ((c & 2) ? h : -h) * board.up_world;
+    const std::optional<Eigen::Vector2d> px = camera.Project(corner);
+    if (!px) return;  // straddles the camera plane: not in view
+    u0 = std::min(u0, px->x());
+    v0 = std::min(v0, px->y());
+    u1 = std::max(u1, px->x());
+    v1 = std::max(v1, px->y());
+  }
+  const cv::Rect rect = cv::Rect(static_cast<int>(std::floor(u0)) - 2, static_cast<int>(std::floor(v0)) - 2,
+                                 static_cast<int>(std::ceil(u1 - u0)) + 5,
+                                 static_cast<int>(std::ceil(v1 - v0)) + 5) &
+                        cv::Rect(0, 0, intrinsics_.width_px, intrinsics_.height_px);
+  if (rect.empty()) return;
+  const Eigen::Matrix3d world_from_camera = camera.camera_from_world().transpose();
+  const Eigen::Vector3d eye = camera.center_world();
+  const double nn = static_cast<double>(board_offsets_.size());
+  // Radiance of the face at a board point seen from `distance` metres.
+  const auto face = [&](const Eigen::Vector2d& p, double distance) {
+    const Eigen::Vector3f albedo = CheckerAlbedo(CheckerCoordinates(board, p));
+    return shader.Haze(shader.ShadeSurface(albedo, board.normal_world), distance);
+  };
+  const auto inside = [h](const Eigen::Vector2d& p) { return std::abs(p.x()) <= h && std::abs(p.y()) <= h; };
+  cv::parallel_for_(cv::Range(rect.y, rect.y + rect.height), [&](const cv::Range& rows) {
+    for (int v = rows.start; v < rows.end; ++v) {
+      auto* out = radiance->ptr<cv::Vec3f>(v);
+      for (int u = rect.x; u < rect.x + rect.width; ++u) {
+        // The pixel's corners on the board: when no line separates them, nothing crosses it.
+        bool uniform = true;
+        int sides = -1;
+        for (int c = 0; c < 4 && uniform; ++c) {
+          const Eigen::Vector3d d = world_from_camera * CameraRay(u, v, (c & 1) ? 0.5f : -0.5f, (c & 2) ? 0.5f : -0.5f);
+          const std::optional<Eigen::Vector2d> p = OnBoardPlane(board, eye, d, nullptr);
+          const int bits = p ? LineSides(board, *p) : -2;
+          uniform = bits != -2 && (sides == -1 || bits == sides);
+          sides = bits;
+        }
+        const cv::Vec3f bg = out[u];
+        Eigen::Vector3f rgb = Eigen::Vector3f(bg[0], bg[1], bg[2]);
+        if (uniform) {
+          double distance = 0.0;
+          const Eigen::Vector3d d = world_from_camera * CameraRay(u, v, 0.0f, 0.0f);
+          const std::optional<Eigen::Vector2d> p = OnBoardPlane(board, eye, d, &distance);
+          if (!p || !inside(*p)) continue;
+          rgb = face(*p, distance);
+        } else {
+          Eigen::Vector3f on_board = Eigen::Vector3f::Zero();
+          int covered = 0;
+          for (const Eigen::Vector2f& o : board_offsets_) {
+            double distance = 0.0;
+            const Eigen::Vector3d d = world_from_camera * CameraRay(u, v, o.x(), o.y());
+            const std::optional<Eigen::Vector2d> p = OnBoardPlane(board, eye, d, &distance);
+            if (!p || !inside(*p)) continue;
+            on_board += face(*p, distance);
+            ++covered;
+          }
+          if (covered == 0) continue;
+          rgb = on_board / static_cast<float>(nn) + rgb * static_cast<float>((nn - covered) / nn);
+        }
+        out[u] = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
+      }
+    }
+  });
 }
 
 }  // namespace lookout

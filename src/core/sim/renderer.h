@@ -6,6 +6,7 @@
 
 #include "core/geometry/camera.h"
 #include "core/geometry/rig.h"
+#include "core/sim/hull_markers.h"
 #include "core/sim/scene.h"
 #include "core/sim/sea_sky.h"
 
@@ -41,19 +42,28 @@ class ViewRenderer {
   // `camera` is the calibrated camera placed in the world at capture time; `gain` the
   // per-channel sensor gain (RGB); `blur_px` the lens spread; noise is drawn from `noise_seed`.
   // `scratch` holds working images between calls (saves page faults on every frame).
+  // `boards` are the own ship's hull markers placed for this capture; they are the nearest
+  // things in view (on the own ship) and do not overlap one another.
   RenderedView Render(const SceneModel& scene, const std::vector<VesselPose>& poses,
                       const Camera& camera, const SeaSkyShader& shader,
                       const Eigen::Vector3f& gain, double blur_px, double noise_sigma,
-                      uint64_t noise_seed,
+                      uint64_t noise_seed, const std::vector<PlacedBoard>& boards,
                       RenderScratch* scratch) const;
 
  private:
+  // Paints one hull marker into `radiance` over what is behind it. Pixels that no edge of the
+  // board or its checker crosses take one colour; the others take kBoardSamples^2 samples on
+  // the same multi-jittered pattern as vessels, denser because markers are small and are the
+  // reference of the camera's rotation: a straight edge lands to 1/(2 * 16^2) px.
+  void DrawBoard(const PlacedBoard& board, const Camera& camera, const SeaSkyShader& shader,
+                 cv::Mat* radiance) const;
   // Normalised ideal coordinates of pixel (u, v) displaced by (du, dv) pixels.
   Eigen::Vector3d CameraRay(int u, int v, float du, float dv) const;
 
   Intrinsics intrinsics_;
   int n_;                        // samples per side
   std::vector<Eigen::Vector2f> offsets_;  // n*n sub-pixel offsets in [-0.5, 0.5)
+  std::vector<Eigen::Vector2f> board_offsets_;  // the same pattern for hull markers
   std::vector<float> table_;     // per pixel: x, y, dx/du, dy/du, dx/dv, dy/dv
 };
 

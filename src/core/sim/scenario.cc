@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/sim/hull_markers.h"
 #include "core/util/check.h"
 #include "core/util/yaml_fields.h"
 
@@ -90,6 +91,24 @@ TargetSpec ReadTarget(const YamlFields& f, size_t index) {
   return t;
 }
 
+HullMarkerSpec ReadHullMarker(const YamlFields& f, size_t index, const std::vector<HullMarkerSpec>& before) {
+  f.RejectUnknown({"name", "position_ship_m", "size_m", "turn_deg"});
+  HullMarkerSpec m;
+  m.name = f.String("name", "marker" + std::to_string(index + 1));
+  if (m.name.empty()) f.Fail("name", "must not be empty");
+  for (const HullMarkerSpec& other : before) {
+    if (other.name == m.name) f.Fail("name", "'" + m.name + "' is used by another marker");
+  }
+  const std::vector<double> p = f.Doubles("position_ship_m", 3);
+  m.position_ship_m = Eigen::Vector3d(p[0], p[1], p[2]);
+  if (!m.position_ship_m.allFinite() || m.position_ship_m.norm() > 500.0) {
+    f.Fail("position_ship_m", "must be finite and within 500 m of the ship frame's origin");
+  }
+  m.size_m = f.DoubleIn("size_m", m.size_m, 0.05, 20.0);
+  m.turn_deg = f.DoubleIn("turn_deg", m.turn_deg, -45.0, 45.0);
+  return m;
+}
+
 }  // namespace
 
 const char* VesselTypeName(VesselType type) {
@@ -117,7 +136,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file_lab
 
   const YamlFields rig = top.MapOrEmpty("rig");
   rig.RejectUnknown({"baseline_m", "height_m", "tilt_deg", "camera", "misalignment_deg",
-                     "vibration_deg", "timestamp_jitter_ms", "gain_spread"});
+                     "vibration_deg", "timestamp_jitter_ms", "gain_spread", "hull_markers"});
   SimRigSpec& r = s.rig;
   r.baseline_m = rig.DoubleIn("baseline_m", r.baseline_m, 0.1, 200.0);
   r.height_m = rig.DoubleIn("height_m", r.height_m, 0.5, 200.0);
@@ -139,6 +158,10 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file_lab
   d.p2 = cam.DoubleIn("p2", 0.0, -0.1, 0.1);
   d.k3 = cam.DoubleIn("k3", 0.0, -1.0, 1.0);
   d.model = d.IsNone() ? DistortionModel::kNone : DistortionModel::kOpenCV;
+  const std::vector<YamlFields> markers = rig.List("hull_markers");
+  for (size_t i = 0; i < markers.size(); ++i) {
+    r.hull_markers.push_back(ReadHullMarker(markers[i], i, r.hull_markers));
+  }
 
   const YamlFields own = top.MapOrEmpty("own_ship");
   own.RejectUnknown({"speed_kn", "roll", "pitch"});
@@ -187,6 +210,7 @@ StereoRig ScenarioRig(const Scenario& s) {
       cam.phi_deg += Eigen::Vector3d(misalign(rng), misalign(rng), misalign(rng));
     }
   }
+  rig.hull_points = HullPointsOfMarkers(rig, r.hull_markers);
   return rig;
 }
 

@@ -20,6 +20,19 @@ struct SimCameraSpec {
   Distortion distortion;  // the lens, both cameras (OpenCV model by default when k1/k2 given)
 };
 
+// A flat square board fixed to the own ship's hull (forecastle, foremast), facing aft toward the
+// cameras, with a 2x2 black and white checker whose centre is the reference point: a hull
+// point of ch. 7.2.2 for re-estimating each camera's rotation to the ship every frame.
+struct HullMarkerSpec {
+  std::string name;
+  Eigen::Vector3d position_ship_m = Eigen::Vector3d::Zero();  // checker centre, ship frame
+  double size_m = 1.5;                                         // side of the board
+  // The checker is turned on the board by this much (counter-clockwise as seen from aft), so
+  // that its edges cross the pixel grid at every phase and the sub-pixel error of locating
+  // it averages out along them (the slanted-edge principle); 0 keeps it square to the board.
+  double turn_deg = 15.0;
+};
+
 struct SimRigSpec {
   double baseline_m = 8.14;   // the dissertation's rig
   double height_m = 20.0;     // cameras above the sea
@@ -29,6 +42,7 @@ struct SimRigSpec {
   double vibration_deg = 0.0;     // s.d. of each camera's per-frame rotation jitter
   double timestamp_jitter_ms = 0.0;  // s.d. of each camera's capture time jitter
   double gain_spread = 0.03;      // s.d. of each camera's per-channel gain (colour mismatch)
+  std::vector<HullMarkerSpec> hull_markers;  // none by default
 };
 
 struct SinusoidSpec {
@@ -92,8 +106,9 @@ struct Scenario {
 Scenario LoadScenario(const std::string& path);
 Scenario ParseScenario(const std::string& yaml_text, const std::string& file_label);
 
-// The rig the scenario describes, with each camera's fixed misalignment drawn from the seed.
-// This is the exact calibration written into the recording.
+// The rig the scenario describes, with each camera's fixed misalignment drawn from the seed,
+// and its hull markers as hull points (calibrated pixel: no vibration, level ship; template
+// files named by HullTemplateFileName). This is the exact calibration written into the recording.
 StereoRig ScenarioRig(const Scenario& scenario);
 
 }  // namespace lookout

@@ -119,9 +119,13 @@ std::optional<VesselHit> SceneModel::NearestVesselHit(const std::vector<const Pl
   return best;
 }
 
+Eigen::Vector3d SceneModel::PhiAt(Side side, int frame) const {
+  return rig_.camera(side).phi_deg + VibrationDeg(side, frame);
+}
+
 Camera SceneModel::CameraAt(Side side, int frame, double time_s) const {
   RigCamera cam = rig_.camera(side);
-  cam.phi_deg += VibrationDeg(side, frame);
+  cam.phi_deg = PhiAt(side, frame);
   return cam.InWorld(AttitudeAt(time_s));
 }
 

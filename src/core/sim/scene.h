@@ -49,6 +49,8 @@ class SceneModel {
   VesselPose VesselAt(size_t index, double time_s) const;
   // The camera as it really was at capture time of frame `frame`, vibration included.
   Camera CameraAt(Side side, int frame, double time_s) const;
+  // Its true rotation to the ship in frame `frame`: the calibration's φ plus the vibration.
+  Eigen::Vector3d PhiAt(Side side, int frame) const;
   // Every vessel at time_s, placed for rays from eye_world.
   std::vector<PlacedVessel> PlaceVessels(double time_s, const Eigen::Vector3d& eye_world) const;
   // The nearest of `candidates` that the ray eye + t dir (dir unit) meets before the sea:

@@ -1,14 +1,37 @@
 #include "core/sim/simulate.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "core/geometry/rig_io.h"
 #include "core/io/recording.h"
 #include "core/sim/frame_renderer.h"
+#include "core/util/check.h"
 
 namespace lookout {
+
+void WriteHullTemplates(const StereoSimulator& simulator, const std::string& dir) {
+  const std::vector<HullPoint>& points = simulator.scene().rig().hull_points;
+  if (points.empty()) return;
+  const std::vector<std::array<cv::Mat, 2>> templates = simulator.RenderHullTemplates();
+  for (size_t k = 0; k < points.size(); ++k) {
+    for (Side side : {Side::kLeft, Side::kRight}) {
+      const HullPoint::View& view = side == Side::kLeft ? points[k].left : points[k].right;
+      if (!view.seen) continue;
+      const std::string path = (std::filesystem::path(dir) / view.template_file).string();
+      bool written = false;
+      try {
+        written = cv::imwrite(path, templates[k][static_cast<int>(side)]);
+      } catch (const cv::Exception& e) {
+        throw Error(path + ": cannot write the hull point template: " + e.what());
+      }
+      if (!written) throw Error(path + ": cannot write the hull point template");
+    }
+  }
+}
 
 int64_t SimulateRecording(const Scenario& scenario, const std::string& out_dir,
                           const SimulateOptions& options, const SimulateProgress& progress) {
@@ -24,6 +47,7 @@ int64_t SimulateRecording(const Scenario& scenario, const std::string& out_dir,
   info.height_px = scenario.rig.camera.height_px;
   RecordingWriter writer(out_dir, info, RigToYaml(simulator.scene().rig()));
   writer.WriteScenario(scenario.yaml_text);
+  WriteHullTemplates(simulator, out_dir);
   for (int64_t i = 0; i < total; ++i) {
     const SimulatedFrame frame = simulator.Render(static_cast<int>(i));
     writer.Write(frame.frame);

@@ -16,6 +16,12 @@ struct SimulateOptions {
 // Called after each frame with (frames done, frames total); return false to cancel.
 using SimulateProgress = std::function<bool(int64_t, int64_t)>;
 
+class StereoSimulator;
+
+// Writes the template PNG of each hull point next to calibration.yaml in `dir` (names from the
+// rig's hull points, StereoSimulator::RenderHullTemplates). Throws lookout::Error naming the file.
+void WriteHullTemplates(const StereoSimulator& simulator, const std::string& dir);
+
 // Renders `scenario` into a stereo recording at `out_dir` (core/io/recording.h) with
 // calibration.yaml, scenario.yaml and truth.jsonl. Returns the number of frames written.
 // Throws lookout::Error when the directory cannot be written.

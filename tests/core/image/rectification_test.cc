@@ -1,5 +1,7 @@
 #include "core/image/rectification.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -60,6 +62,45 @@ TEST(StereoRectification, RectifiedImageShowsAPointAtItsRectifiedPixel) {
   }
   EXPECT_NEAR(su / sw, expected.x(), 0.05);
   EXPECT_NEAR(sv / sw, expected.y(), 0.05);
+}
+
+// A camera turned at capture (vibration) is rectified into the calibrated rectified view: a
+// ship point shows at the rectified pixel the calibration predicts, not where the turn put it.
+TEST(StereoRectification, TurnedCameraIsRectifiedIntoTheCalibratedView) {
+  const StereoRig rig = MisalignedRig();
+  const StereoRectification rect(rig);
+  const int w = rig.left.intrinsics.width_px, h = rig.left.intrinsics.height_px;
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    RigCamera turned = rig.camera(side);
+    turned.phi_deg += Eigen::Vector3d(0.3, -0.2, 0.4);
+    const Eigen::Matrix3d turn = turned.CameraFromShip() * rig.camera(side).CameraFromShip().transpose();
+    // An image whose value is a known smooth function of the pixel: remap is then exact to
+    // its 1/32 px sampling grid.
+    cv::Mat original(h, w, CV_32FC1);
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) original.at<float>(v, u) = 0.5f * u + 0.25f * v;
+    }
+    cv::Mat out;
+    rect.Rectify(side, original, cv::Range(0, h), turn, &out);
+    double worst_px = 0.0;
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(-200, 10, 1500), Eigen::Vector3d(150, 2, 600),
+                                     Eigen::Vector3d(40, 30, 3000)}) {
+      // Where the turned camera really saw the point, and where the calibration expects it.
+      const Eigen::Vector2d seen = *turned.InShip().Project(p);
+      const Eigen::Vector2d expected = rect.ToRectified(side, *rig.camera(side).InShip().Project(p));
+      ASSERT_TRUE(expected.y() > 1 && expected.y() < h - 2 && expected.x() > 1 && expected.x() < w - 2);
+      const float value = out.at<float>(static_cast<int>(std::lround(expected.y())),
+                                        static_cast<int>(std::lround(expected.x())));
+      // The rectified pixel's value names the original pixel it came from; undo the rounding.
+      const Eigen::Vector2d rounded(std::lround(expected.x()), std::lround(expected.y()));
+      const Eigen::Vector2d original_of_rounded =
+          seen + (rect.ToOriginal(side, rounded) - rect.ToOriginal(side, expected));
+      worst_px = std::max(worst_px, std::abs(value - (0.5 * original_of_rounded.x() +
+                                                      0.25 * original_of_rounded.y())) / 0.5);
+    }
+    // Without the turn the error would be ~7 px (0.4 deg at 2000 px focal length).
+    EXPECT_LT(worst_px, 0.1) << SideName(side);
+  }
 }
 
 }  // namespace
