@@ -8,8 +8,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "core/eval/track_evaluation.h"
+#include "core/horizon/hull_points.h"
 #include "core/io/truth_file.h"
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/track_rows.h"
@@ -22,10 +24,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Renders a suite scenario cut to `duration_s` at `fps`, runs the pipeline with the truth's
-// attitude and own speed (until the horizon issue lands), and scores the tracks.
-TrackEvaluation RunScenario(const std::string& name, double duration_s, double fps) {
-  const std::string path = std::string(LOOKOUT_SOURCE_DIR) + "/resources/scenarios/suite/" + name + ".yaml";
+struct RunOptions {
+  std::string folder = "suite";     // under resources/scenarios
+  bool truth_attitude = true;       // else measured from the images (sea-sky line)
+};
+
+// Renders a scenario cut to `duration_s` at `fps`, runs the pipeline with the truth's own
+// speed and attitude (or the attitude from the images, with the rig's hull points when it has
+// them), and scores the tracks.
+TrackEvaluation RunScenario(const std::string& name, double duration_s, double fps,
+                            const RunOptions& run = {}) {
+  const std::string path =
+      std::string(LOOKOUT_SOURCE_DIR) + "/resources/scenarios/" + run.folder + "/" + name + ".yaml";
   Scenario scenario = ParseScenario(ReadTextFile(path, "scenario"), path);
   scenario.duration_s = duration_s;
   scenario.fps = fps;
@@ -45,10 +55,16 @@ TrackEvaluation RunScenario(const std::string& name, double duration_s, double f
   const std::vector<TruthFrame> truth = ReadTruthFrames(truth_path);
   const std::vector<Attitude> attitudes = ReadTruthAttitudes(truth_path);
   fs::remove_all(dir);
-  Pipeline pipeline(ScenarioRig(scenario));
+  const StereoRig rig = ScenarioRig(scenario);
+  std::unique_ptr<HullPointTracker> hull;
+  if (!rig.hull_points.empty()) {
+    hull = std::make_unique<HullPointTracker>(rig, HullTemplates{simulator.RenderHullTemplates()});
+  }
+  Pipeline pipeline(rig, std::move(hull));
   std::vector<TrackRow> rows;
   for (size_t f = 0; f < frames.size(); ++f) {
-    const OwnShipState own{attitudes[f], truth[f].own_speed_kn};
+    OwnShipState own{attitudes[f], truth[f].own_speed_kn};
+    if (!run.truth_attitude) own.attitude.reset();
     const FrameResult r = pipeline.ProcessFrame(frames[f], own, PipelineOptions{});
     for (const Target& t : r.targets) rows.push_back(ToTrackRow(r, t));
   }
@@ -95,6 +111,40 @@ TEST(SuiteGoals, CrossingShipCpaAfterSettling) {
   EXPECT_LT(settled.cpa_error_rms_m, 185.2);
   std::printf("crossing, settled: course %.1f deg, speed %.2f kn, CPA %.0f m RMS\n",
               settled.course_error_rms_deg, settled.speed_error_rms_kn, settled.cpa_error_rms_m);
+}
+
+// Issue 5: with roll 10 deg / 8 s and pitch 5 deg / 12 s (Fig. 7-15) and the attitude from
+// the sea-sky line, a crossing ship's position RMSE within 1.3x that of the same scene still.
+TEST(MotionGoals, RollingShipTracksAsWellAsAStillOne) {
+  const RunOptions images{"motion", false};
+  const TrackEvaluation rolling = RunScenario("crossing_rolling", 20.0, 5.0, images);
+  const TrackEvaluation still = RunScenario("crossing_still", 20.0, 5.0, images);
+  ASSERT_EQ(rolling.targets.size(), 1u);
+  ASSERT_EQ(still.targets.size(), 1u);
+  ExpectEveryShipTrackedWithin3sNoSwitches(rolling);
+  const double ratio = rolling.targets[0].all.position_rmse_m / still.targets[0].all.position_rmse_m;
+  std::printf("crossing at 1.5 km, attitude from the sea-sky line: position RMSE rolling %.1f m, "
+              "still %.1f m, ratio %.2f\n",
+              rolling.targets[0].all.position_rmse_m, still.targets[0].all.position_rmse_m, ratio);
+  EXPECT_LT(ratio, 1.3);
+}
+
+// Issue 5: 0.05 deg per-frame camera vibration taken out by the hull points: the range error
+// of a ship 2 km ahead within 1.5x of the vibration-free scene's.
+TEST(MotionGoals, HullPointsTakeOutCameraVibration) {
+  const RunOptions images{"motion", false};
+  const TrackEvaluation shaken = RunScenario("vibration_hull", 15.0, 5.0, images);
+  const TrackEvaluation calm = RunScenario("vibration_none", 15.0, 5.0, images);
+  ASSERT_EQ(shaken.targets.size(), 1u);
+  ASSERT_EQ(calm.targets.size(), 1u);
+  ExpectEveryShipTrackedWithin3sNoSwitches(shaken);
+  const double ratio =
+      shaken.targets[0].all.range_error_rms_percent / calm.targets[0].all.range_error_rms_percent;
+  std::printf("cargo 2 km ahead: range error with 0.05 deg vibration and hull points %.2f %%, "
+              "without vibration %.2f %%, ratio %.2f\n",
+              shaken.targets[0].all.range_error_rms_percent,
+              calm.targets[0].all.range_error_rms_percent, ratio);
+  EXPECT_LT(ratio, 1.5);
 }
 
 }  // namespace
