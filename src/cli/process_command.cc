@@ -7,6 +7,7 @@
 #include "cli/command.h"
 #include "core/geometry/rig_io.h"
 #include "core/io/recording.h"
+#include "core/horizon/motion_csv.h"
 #include "core/io/track_csv.h"
 #include "core/pipeline/options_io.h"
 #include "core/pipeline/pipeline.h"
@@ -21,6 +22,7 @@ struct ProcessArgs {
   std::string recording;
   std::string output;
   std::string options_file;
+  std::string motion_csv;  // empty: none
   std::string attitude = "auto";
   double own_speed_kn = -1.0;  // < 0: from the recording's truth when it has one, else 0
   int64_t frames = -1;
@@ -70,6 +72,12 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
   std::ofstream csv(args.output);
   if (!csv) throw Error(args.output + ": cannot write the tracks file");
   WriteTrackCsvHeader(csv);
+  std::ofstream motion_csv;
+  if (!args.motion_csv.empty()) {
+    motion_csv.open(args.motion_csv);
+    if (!motion_csv) throw Error(args.motion_csv + ": cannot write the motion file");
+    WriteMotionCsvHeader(motion_csv);
+  }
   Pipeline pipeline(rig, MakeHullPointTracker(rig, reader.CalibrationPath()));
   const int64_t total =
       args.frames >= 0 ? std::min(args.frames, reader.frame_count()) : reader.frame_count();
@@ -87,6 +95,7 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
     measure_ms += r.times.total_ms - r.times.track_ms - r.times.motion_ms;
     track_ms += r.times.track_ms;
     ++attitude_sources[AttitudeSourceName(r.motion.source)];
+    if (motion_csv.is_open()) WriteMotionCsvRow(motion_csv, r.frame_index, r.time_s, r.motion);
     for (const Target& t : r.targets) {
       WriteTrackCsvRow(csv, ToTrackRow(r, t));
       ++rows;
@@ -98,6 +107,7 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
   }
   csv.flush();
   if (!csv) throw Error(args.output + ": write failed (disk full?)");
+  if (motion_csv.is_open() && !motion_csv.flush()) throw Error(args.motion_csv + ": write failed (disk full?)");
 
   std::ostringstream text;
   text << "processed " << frames << " frames of " << args.recording << " -> " << args.output << " ("
@@ -145,6 +155,8 @@ void AddProcessCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("-o,--output", args->output, "Tracks CSV to write")->required();
   sub->add_option("--options", args->options_file,
                   "Pipeline options (YAML: measurement keys, and tracking: {...})");
+  sub->add_option("--motion-csv", args->motion_csv,
+                  "Also write each frame's attitude, sea-sky lines and hull-point camera rotations (CSV)");
   sub->add_option("--attitude", args->attitude,
                   "Own-ship attitude: auto (measured from the sea-sky line and hull points), level, truth (simulations)")
       ->check(CLI::IsMember({"auto", "level", "truth"}));

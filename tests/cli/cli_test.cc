@@ -238,10 +238,23 @@ TEST(Cli, ProcessTracksASimulatedShip) {
          "targets: [{name: crosser, type: cargo, length_m: 100, start: {x_m: -100, z_m: 900},"
          " course_deg: 90, speed_kn: 12}]\n";
   ASSERT_EQ(Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string()).exit_code, 0);
-  const CliRun run = Lookout("process " + (dir / "rec").string() + " -o " + (dir / "tracks.csv").string() + " --json");
+  const CliRun run = Lookout("process " + (dir / "rec").string() + " -o " + (dir / "tracks.csv").string() +
+                             " --motion-csv " + (dir / "motion.csv").string() + " --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json result = nlohmann::json::parse(run.out);
   EXPECT_EQ(result["frames"], 40);
+  // The attitude came from the sea-sky line in every frame; one motion row per frame.
+  EXPECT_EQ(result["attitude_sources"]["horizon"], 40) << run.out;
+  std::ifstream motion(dir / "motion.csv");
+  std::string line;
+  int motion_rows = -1;  // the header
+  while (std::getline(motion, line)) {
+    if (motion_rows >= 0) {
+      EXPECT_NE(line.find(",horizon,"), std::string::npos) << line;
+    }
+    ++motion_rows;
+  }
+  EXPECT_EQ(motion_rows, 40);
   ASSERT_EQ(result["targets"].size(), 1u) << run.out;
   const nlohmann::json& target = result["targets"][0];
   EXPECT_EQ(target["state"], "tracking");
