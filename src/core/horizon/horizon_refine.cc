@@ -15,6 +15,19 @@ inline float Grey(const cv::Mat& image, int v, int u) {
   return 0.11f * p[0] + 0.59f * p[1] + 0.3f * p[2];
 }
 
+// Whether any channel of the pixels in rows [v0, v1] x columns [u0, u1] is clipped.
+bool Saturated(const cv::Mat& image, int v0, int v1, int u0, int u1) {
+  constexpr uchar kClipped = 240;
+  const int channels = image.channels();
+  for (int v = std::max(0, v0); v <= std::min(image.rows - 1, v1); ++v) {
+    const uchar* row = image.ptr<uchar>(v);
+    for (int i = u0 * channels; i < (u1 + 1) * channels; ++i) {
+      if (row[i] >= kClipped) return true;
+    }
+  }
+  return false;
+}
+
 // Residuals of the edges to a line.
 void Residuals(const std::vector<ColumnEdge>& edges, double u0, const ImageLine& line,
                std::vector<double>* out) {
@@ -106,6 +119,14 @@ ColumnScan MeasureColumnEdges(const cv::Mat& image, double u0, const ImageLine& 
     }
     // The maximum must be inside the window (a peak, not a slope running out of it).
     if (best <= 0 || best >= n - 3) continue;
+    // A clipped (saturated) side flattens the profile and moves its steepest point towards the
+    // other side: the sun's glitter just below the horizon would lift the edge. Skip such columns.
+    // Such a column neither supports nor refutes the line: it leaves the counts too.
+    if (options.skip_saturated && Saturated(image, v_lo - 1 + best - 3, v_lo - 1 + best + 6, u_lo, u_hi)) {
+      --scan.columns_measured;
+      --scan.columns_in_view;
+      continue;
+    }
     const double gm = gradient[best - 1], g0 = gradient[best], gp = gradient[best + 1];
     const double denom = gm - 2.0 * g0 + gp;
     const double offset = denom < 0.0 ? std::clamp(0.5 * (gm - gp) / denom, -0.5, 0.5) : 0.0;

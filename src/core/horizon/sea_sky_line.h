@@ -66,6 +66,8 @@ struct SeaSkyLineOptions {
   // Take edges of either sign in each column: the line may change sign along its length (the
   // sun's glitter path is brighter than the sky, the rest of the sea darker).
   bool refine_either_sign = true;
+  // Skip columns where the image is clipped next to the edge (sun glitter): clipping moves it.
+  bool skip_saturated = true;
   int ransac_iterations = 64;          // [0, 10000]
   double inlier_threshold_px = 1.0;    // a column is on the line within this; (0, 20]
   RobustLoss robust_loss = RobustLoss::kTukey;

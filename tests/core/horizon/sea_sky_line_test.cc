@@ -187,8 +187,8 @@ TEST(SeaSkyLineDetector, ShipOnTheHorizonDoesNotTiltTheLine) {
 }
 
 // The sun low ahead: the glitter path runs up to the line and is brighter than the sky there, so
-// the line changes sign along its length (refine_either_sign). Looser than the goals, which
-// hold away from the path.
+// the line changes sign along its length (refine_either_sign), and where the glitter clips the
+// edge would move (0.69 px, 0.086 deg before skip_saturated). The goals hold here too.
 TEST(SeaSkyLineDetector, SunPathOnTheHorizon) {
   Errors errors;
   for (double roll : {-10.0, 0.0, 10.0}) {
@@ -200,10 +200,9 @@ TEST(SeaSkyLineDetector, SunPathOnTheHorizon) {
     }
   }
   errors.Print("sun path on the line");
-  // Measured 0.69 px / 0.086 deg: the saturated path's edge is not quite where the sphere is.
   EXPECT_EQ(errors.missed, 0);
-  EXPECT_LE(Median(errors.position_px), 1.0);
-  EXPECT_LE(Median(errors.angle_deg), 0.15);
+  EXPECT_LE(Median(errors.position_px), 0.5);
+  EXPECT_LE(Median(errors.angle_deg), 0.05);
 }
 
 // A rolling, pitching ship over 3 s at 10 fps, tracked: each frame's band comes from the last.

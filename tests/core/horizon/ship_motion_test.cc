@@ -77,13 +77,13 @@ TEST(ShipMotionEstimator, RollAndPitchFromTheSeaSkyLineWithinATenthOfADegree) {
   EXPECT_LT(e.worst_pitch, 0.1);
 }
 
-// A known limit: with the sun's glitter path on the sea-sky line in view (sun 20 deg off the
-// bow, inside the 43 deg field), the edge there is found a fraction of a pixel off and θH is
-// biased by ~0.1 deg in both cameras alike. Bound the damage until the detector handles it.
-TEST(ShipMotionEstimator, SunPathOnTheHorizonBiasesRollByAboutATenthOfADegree) {
+// The same with the sun's glitter path on the sea-sky line in view (sun 20 deg off the bow,
+// inside the 43 deg field): clipped glitter moved the edge and biased roll by 0.094 deg in both
+// cameras alike until the detector skipped clipped columns (SeaSkyLineOptions::skip_saturated).
+TEST(ShipMotionEstimator, RollAndPitchWithinATenthOfADegreeWithTheSunPathInView) {
   const AttitudeErrors e = RollingShipErrors(20.0);
   ASSERT_EQ(e.frames, 40);
-  EXPECT_LT(e.worst_roll, 0.15);
+  EXPECT_LT(e.worst_roll, 0.1);
   EXPECT_LT(e.worst_pitch, 0.1);
 }
 
