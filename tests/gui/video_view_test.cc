@@ -48,10 +48,35 @@ class VideoViewTest : public QObject {
   void ArmedOrShiftClickAsksForAManualTarget();
   void ZoomKeepsThePixelUnderTheCursor();
   void DrawsTheTargetBoxAndMatches();
+  void LevelledViewTurnsTheSeaSkyLineLevel();
 
  private:
   std::unique_ptr<VideoView> view_;
 };
+
+// Fig. 7-1b: with the view levelled, both ends of a tilted sea-sky line land on one screen row,
+// the image's middle; a click there still reaches the image pixel under it.
+void VideoViewTest::LevelledViewTurnsTheSeaSkyLineLevel() {
+  auto frame = std::make_shared<DisplayFrame>(*MakeFrame());
+  frame->overlay.horizon[0] = QLineF(0.0, 170.0, 399.0, 120.0);  // about 7 deg counter-clockwise
+  view_->SetFrame(frame);
+  const QPointF tilted_a = *view_->LeftImageToWidget({0.0, 170.0});
+  const QPointF tilted_b = *view_->LeftImageToWidget({399.0, 120.0});
+  QVERIFY(std::abs(tilted_a.y() - tilted_b.y()) > 20.0);
+  const QPointF middle_row = *view_->LeftImageToWidget({199.5, 150.0});  // unlevelled
+  view_->SetLevelled(true);
+  const QPointF a = *view_->LeftImageToWidget({0.0, 170.0});
+  const QPointF b = *view_->LeftImageToWidget({399.0, 120.0});
+  QVERIFY2(std::abs(a.y() - b.y()) < 1e-6, qPrintable(QStringLiteral("%1 vs %2").arg(a.y()).arg(b.y())));
+  const QPointF on_line = *view_->LeftImageToWidget(frame->overlay.horizon[0]->pointAt(0.5));
+  QVERIFY(std::abs(on_line.y() - middle_row.y()) < 1e-6);
+  QSignalSpy acquire(view_.get(), &VideoView::AcquireRequested);
+  view_->SetAcquireArmed(true);
+  QTest::mouseClick(view_.get(), Qt::LeftButton, {}, view_->LeftImageToWidget({300, 200})->toPoint());
+  QCOMPARE(acquire.count(), 1);
+  const QPointF picked = acquire[0][0].toPointF();
+  QVERIFY(std::abs(picked.x() - 300) < 1.5 && std::abs(picked.y() - 200) < 1.5);
+}
 
 void VideoViewTest::init() {
   ApplyPalette(Palette::kDay);

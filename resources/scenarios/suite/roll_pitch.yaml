@@ -1,5 +1,5 @@
 # Heavy own-ship motion: roll 10 deg with an 8 s period, pitch 2 deg with 12 s; the sea-sky
-# line swings through the image. Until the horizon issue lands, process with the truth attitude.
+# line swings through the image. lookout process measures the attitude from it (--attitude auto).
 duration_s: 90
 fps: 10
 seed: 108
