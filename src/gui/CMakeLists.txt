@@ -10,6 +10,7 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     main_window.cc
     main_window_menus.cc
     media_icons.cc
+    options_panel.cc
     overlay_geometry.cc
     palette.cc
     plan_batch.cc

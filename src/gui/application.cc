@@ -31,6 +31,7 @@ struct CommandLine {
   int after_frames = 1;
   std::optional<Palette> palette;
   bool levelled = false;
+  bool options_panel = false;
 };
 
 // Parses the arguments of `app`; on a bad command line prints why and returns nullopt.
@@ -64,6 +65,10 @@ std::optional<CommandLine> ParseCommandLine(const QApplication& app) {
       QStringLiteral("levelled"),
       QCoreApplication::translate("main", "Show the video levelled: each sea-sky line level "
                                           "at a fixed row (Fig. 7-1b)."));
+  const QCommandLineOption options_panel_option(
+      QStringLiteral("options-panel"),
+      QCoreApplication::translate("main", "Show the Options panel (View ▸ Options)."));
+  parser.addOption(options_panel_option);
   parser.addOption(levelled_option);
   parser.addOption(screenshot_option);
   parser.addOption(after_frames_option);
@@ -72,6 +77,7 @@ std::optional<CommandLine> ParseCommandLine(const QApplication& app) {
 
   CommandLine line;
   line.levelled = parser.isSet(levelled_option);
+  line.options_panel = parser.isSet(options_panel_option);
   const QStringList positional = parser.positionalArguments();
   if (positional.size() > 1) {
     PrintError(QStringLiteral("expected at most one recording, got %1").arg(positional.size()));
@@ -137,6 +143,7 @@ int RunApplication(int argc, char** argv) {
                      [&window] { window.SaveLayout(); });
   }
   if (line->levelled) window.SetLevelledVideo(true);
+  if (line->options_panel) window.ShowOptionsPanel(true);
   window.show();
 
   QString recording = line->recording;

@@ -3,6 +3,7 @@
 #include "core/pipeline/frame_processor.h"
 #include "core/pipeline/recording_processor.h"
 #include "gui/event_loop_probe.h"
+#include "gui/options_panel.h"
 #include "gui/plan_view.h"
 #include "gui/playback_bar.h"
 #include "gui/recent_recordings.h"
@@ -84,6 +85,16 @@ void MainWindow::CreateWidgets() {
   resizeDocks({plan_dock}, {620}, Qt::Horizontal);
   resizeDocks({table_dock}, {300}, Qt::Vertical);
 
+  options_panel_ = new OptionsPanel(this);
+  options_dock_ = new QDockWidget(tr("Options"), this);
+  options_dock_->setObjectName(QStringLiteral("options_dock"));
+  options_dock_->setWidget(options_panel_);
+  addDockWidget(Qt::LeftDockWidgetArea, options_dock_);
+  options_dock_->hide();  // until View ▸ Options; restoreState() remembers it
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);  // shown, it takes the whole left side
+  setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
+  options_ = options_panel_->applied();
+
   status_ = new StatusReadout(statusBar(), probe_);
 }
 
@@ -108,6 +119,14 @@ void MainWindow::ConnectViews() {
   connect(table_, &TargetTable::CancelAllRequested, this, [this] {
     if (current_) current_->CancelAllTargets();
   });
+  connect(options_panel_, &OptionsPanel::Applied, this,
+          [this](std::shared_ptr<const PipelineOptions> options) {
+            options_ = std::move(options);
+            // Swapped in by the worker at its next frame; nothing here waits on it.
+            if (current_) current_->SetOptions(options_);
+            if (pending_) pending_->SetOptions(options_);
+            statusBar()->showMessage(tr("Options applied"), 3000);
+          });
   connect(bar_, &PlaybackBar::PlayPauseClicked, this, &MainWindow::TogglePlay);
   connect(bar_, &PlaybackBar::StepClicked, this, &MainWindow::Step);
   connect(bar_, &PlaybackBar::SeekRequested, this, [this](qint64 index) {
@@ -131,6 +150,7 @@ void MainWindow::OpenRecording(const QString& dir) {
   pending_->SetPaced(!fast_);
   pending_->SetRate(bar_->rate());
   pending_->SetLoop(bar_->loop());
+  pending_->SetOptions(options_);
   pending_->Start();
 }
 
@@ -274,6 +294,11 @@ void MainWindow::OnTargetAcquired(int id, const QPointF& left_px) {
                              6000);
   }
   emit TargetAcquired(id);
+}
+
+void MainWindow::ShowOptionsPanel(bool show) {
+  options_dock_->setVisible(show);
+  if (show) resizeDocks({options_dock_}, {380}, Qt::Horizontal);
 }
 
 void MainWindow::SetFastPlayback(bool fast) {

@@ -14,10 +14,12 @@
 
 class QAction;
 class QActionGroup;
+class QDockWidget;
 
 namespace lookout::gui {
 
 class EventLoopProbe;
+class OptionsPanel;
 class PlanView;
 class PlaybackBar;
 class RecentRecordings;
@@ -61,6 +63,9 @@ class MainWindow : public QMainWindow {
   VideoView* video_view() const { return video_; }
   PlanView* plan_view() const { return plan_; }
   TargetTable* target_table() const { return table_; }
+  OptionsPanel* options_panel() const { return options_panel_; }
+  // The Options panel's dock, hidden at first (View ▸ Options).
+  void ShowOptionsPanel(bool show);
   TargetSelection* selection() const { return selection_; }
   EventLoopProbe* event_loop_probe() const { return probe_; }
   // The frame on screen, and the newest one received (may be newer, until presented).
@@ -120,6 +125,10 @@ class MainWindow : public QMainWindow {
   VideoView* video_ = nullptr;
   PlanView* plan_ = nullptr;
   TargetTable* table_ = nullptr;
+  OptionsPanel* options_panel_ = nullptr;
+  QDockWidget* options_dock_ = nullptr;
+  // The options last applied in the panel; every recording's processing gets them.
+  std::shared_ptr<const PipelineOptions> options_;
   PlaybackBar* bar_ = nullptr;
   StatusReadout* status_ = nullptr;
   EventLoopProbe* probe_ = nullptr;

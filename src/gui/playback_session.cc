@@ -85,6 +85,8 @@ void PlaybackSession::PlaybackThreadMain() {
     playback_->SetPaced(paced_);
     playback_->SetLoop(loop_playback_);
     playback_->SetRate(rate_);
+    processor_ = processor.get();
+    processor_->SetOptions(options_);
     loop_ = std::make_unique<ProcessingLoop>(std::move(processor), &slot_);
   }
   emit Opened(summary);
@@ -178,6 +180,13 @@ void PlaybackSession::AcquireTarget(const QPointF& left_px) {
 
 void PlaybackSession::CancelTarget(int id) {
   PostCommand([id](FrameProcessor& processor) { processor.CancelTarget(id); });
+}
+
+void PlaybackSession::SetOptions(std::shared_ptr<const PipelineOptions> options) {
+  if (!options) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  options_ = options;
+  if (processor_) processor_->SetOptions(std::move(options));
 }
 
 void PlaybackSession::CancelAllTargets() {

@@ -19,6 +19,7 @@
 namespace lookout {
 class FrameProcessor;
 class ProcessingLoop;
+struct PipelineOptions;
 class RecordingReader;
 class StereoRectification;
 }  // namespace lookout
@@ -72,6 +73,9 @@ class PlaybackSession : public QObject {
   void AcquireTarget(const QPointF& left_px);
   void CancelTarget(int id);
   void CancelAllTargets();
+  // The pipeline options from the next frame on; may be set before Opened() (the processor
+  // gets them once built). Thread-safe, never waits on a frame. Null keeps the current ones.
+  void SetOptions(std::shared_ptr<const PipelineOptions> options);
 
   const QString& dir() const { return dir_; }
 
@@ -102,6 +106,8 @@ class PlaybackSession : public QObject {
   bool stop_requested_ = false;
   std::unique_ptr<PacedPlayback> playback_;
   std::unique_ptr<ProcessingLoop> loop_;
+  FrameProcessor* processor_ = nullptr;  // owned by loop_
+  std::shared_ptr<const PipelineOptions> options_;  // the last SetOptions()
   std::atomic<bool> stop_{false};
   std::atomic<bool> paced_{true};
   std::atomic<bool> loop_playback_{false};

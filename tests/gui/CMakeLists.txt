@@ -26,3 +26,4 @@ lookout_add_gui_test(NAME gui_target_table_test SRCS target_table_test.cc LINK l
 lookout_add_gui_test(NAME gui_video_view_test SRCS video_view_test.cc LINK lookout::gui)
 lookout_add_gui_test(NAME gui_main_window_test SRCS main_window_test.cc LINK lookout::gui)
 lookout_add_gui_test(NAME gui_demo_recording_test SRCS demo_recording_test.cc LINK lookout::gui)
+lookout_add_gui_test(NAME gui_options_panel_test SRCS options_panel_test.cc LINK lookout::gui)

@@ -5,9 +5,14 @@
 
 #include <Eigen/Core>
 
+#include <memory>
+#include <mutex>
+#include <utility>
+
 namespace lookout {
 
 class StereoRectification;
+struct PipelineOptions;
 
 // The processing a worker thread runs on each frame: the Pipeline for a recording or camera
 // pair, a stand-in in tests. The worker owns it and calls it from its thread only; commands
@@ -30,6 +35,23 @@ class FrameProcessor {
   virtual void CancelAllTargets() {}
   // The rectification FrameResult's salient points and matches refer to; null when none.
   virtual const StereoRectification* rectification() const { return nullptr; }
+
+  // Thread-safe (any thread, never waits on a frame): the options the next Process() uses,
+  // swapped whole and never edited in place (GUIDE §3). Null is ignored.
+  void SetOptions(std::shared_ptr<const PipelineOptions> options) {
+    if (!options) return;
+    std::lock_guard<std::mutex> lock(options_mutex_);
+    options_ = std::move(options);
+  }
+  // The options last set, null when none were; Process() reads them once per frame.
+  std::shared_ptr<const PipelineOptions> options() const {
+    std::lock_guard<std::mutex> lock(options_mutex_);
+    return options_;
+  }
+
+ private:
+  mutable std::mutex options_mutex_;  // held only to copy the pointer
+  std::shared_ptr<const PipelineOptions> options_;
 };
 
 }  // namespace lookout

@@ -19,16 +19,17 @@ class PipelineProcessor : public FrameProcessor {
  public:
   PipelineProcessor(const StereoRig& rig, std::unique_ptr<HullPointTracker> hull,
                     std::vector<OwnShipState> own_ship, OwnShipState fallback)
-      : pipeline_(rig, std::move(hull)),
-        options_(std::make_shared<const PipelineOptions>()),
-        own_ship_(std::move(own_ship)),
-        fallback_(fallback) {}
+      : pipeline_(rig, std::move(hull)), own_ship_(std::move(own_ship)), fallback_(fallback) {
+    SetOptions(std::make_shared<const PipelineOptions>());
+  }
 
   FrameResult Process(const StereoFrame& frame) override {
     const auto index = static_cast<size_t>(frame.index);
     const OwnShipState own =
         frame.index >= 0 && index < own_ship_.size() ? own_ship_[index] : fallback_;
-    return pipeline_.ProcessFrame(frame, own, *options_);
+    // Read once: a swap while this frame runs takes effect with the next one.
+    const std::shared_ptr<const PipelineOptions> options = this->options();
+    return pipeline_.ProcessFrame(frame, own, *options);
   }
   void Reset() override { pipeline_.Reset(); }
   int AcquireManualTarget(const Eigen::Vector2d& left_px) override {
@@ -40,8 +41,6 @@ class PipelineProcessor : public FrameProcessor {
 
  private:
   Pipeline pipeline_;
-  // Swapped whole, never edited in place (GUIDE §3), when an options editor arrives.
-  std::shared_ptr<const PipelineOptions> options_;
   std::vector<OwnShipState> own_ship_;  // per frame index
   OwnShipState fallback_;               // frames without one: stopped
 };

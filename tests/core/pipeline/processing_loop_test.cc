@@ -1,5 +1,6 @@
 #include "core/pipeline/processing_loop.h"
 
+#include "core/pipeline/pipeline.h"
 #include "core/util/check.h"
 
 #include <atomic>
@@ -107,6 +108,75 @@ TEST(ProcessingLoop, ACommandPostedWhileIdleRunsWithoutAFrame) {
   slot.Close();  // ends Run(): the input is closed
   thread.join();
   EXPECT_EQ(acquired, 7);
+}
+
+// Reports the tracker's confirm_hits of the options each frame ran with.
+class OptionsProcessor : public FrameProcessor {
+ public:
+  FrameResult Process(const StereoFrame& frame) override {
+    const std::shared_ptr<const PipelineOptions> options = this->options();
+    FrameResult result;
+    result.frame_index = options ? options->tracking.confirm_hits : -1;
+    (void)frame;
+    return result;
+  }
+};
+
+std::shared_ptr<const PipelineOptions> WithConfirmHits(int hits) {
+  auto options = std::make_shared<PipelineOptions>();
+  options->tracking.confirm_hits = hits;
+  return options;
+}
+
+TEST(FrameProcessor, OptionsSetFromAnotherThreadReachTheNextFrame) {
+  LatestSlot<PlaybackFrame> slot;
+  auto owned = std::make_unique<OptionsProcessor>();
+  FrameProcessor* processor = owned.get();
+  EXPECT_EQ(processor->options(), nullptr);
+  processor->SetOptions(WithConfirmHits(2));
+  ProcessingLoop loop(std::move(owned), &slot);
+  std::mutex mutex;
+  std::vector<int64_t> seen;
+  std::thread thread([&] {
+    loop.Run([] { return false; },
+             [&](PlaybackFrame&&, FrameResult&& r) {
+               std::lock_guard<std::mutex> lock(mutex);
+               seen.push_back(r.frame_index);
+             },
+             [](const std::string&) {});
+  });
+  const auto wait_seen = [&](size_t n) {
+    for (int i = 0; i < 2000; ++i) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (seen.size() >= n) return true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  };
+  ASSERT_TRUE(slot.PutWhenEmpty(Frame(0)));
+  ASSERT_TRUE(wait_seen(1));
+  // Swapped from this thread while the worker runs: the next frame sees the new options.
+  processor->SetOptions(WithConfirmHits(9));
+  processor->SetOptions(nullptr);  // ignored
+  ASSERT_TRUE(slot.PutWhenEmpty(Frame(1)));
+  ASSERT_TRUE(wait_seen(2));
+  // Many swaps racing the frames: each frame sees one whole set, never a torn one.
+  std::thread setter([&] {
+    for (int i = 0; i < 200; ++i) processor->SetOptions(WithConfirmHits(10 + i % 5));
+  });
+  for (int64_t i = 2; i < 12; ++i) ASSERT_TRUE(slot.PutWhenEmpty(Frame(i)));
+  setter.join();
+  ASSERT_TRUE(wait_seen(3));
+  slot.Close();
+  thread.join();
+  ASSERT_GE(seen.size(), 3u);
+  EXPECT_EQ(seen[0], 2);
+  EXPECT_EQ(seen[1], 9);
+  for (size_t i = 2; i < seen.size(); ++i) {
+    EXPECT_TRUE(seen[i] == 9 || (seen[i] >= 10 && seen[i] <= 14)) << seen[i];
+  }
 }
 
 }  // namespace
