@@ -60,6 +60,8 @@ struct HullPointFix {
 struct CameraRotation {
   bool measured = false;   // re-estimated from this frame's points
   bool held = false;       // too few points: the last good rotation is kept
+  // phi_deg is this frame's rotation (measured or held); otherwise use the calibration's.
+  bool has_phi() const { return measured || held; }
   Eigen::Vector3d phi_deg = Eigen::Vector3d::Zero();  // φx, φy, φz (Eq. 7-2)
   double rms_px = 0.0;     // of the used points' residuals
   std::vector<HullPointFix> points;  // the camera's hull points, in the rig's order

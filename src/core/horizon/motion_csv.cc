@@ -36,7 +36,7 @@ void WriteMotionCsvRow(std::ostream& out, int64_t frame, double time_s, const Sh
   for (const CameraRotation& c : m.cameras) {
     const auto used = std::count_if(c.points.begin(), c.points.end(), [](const HullPointFix& p) { return p.used; });
     out << "," << HullState(c) << ",";
-    if (c.measured || c.held) {
+    if (c.has_phi()) {
       out << c.phi_deg.x() << "," << c.phi_deg.y() << "," << c.phi_deg.z() << "," << c.rms_px;
     } else {
       out << ",,,";

@@ -1,7 +1,7 @@
 #include "core/horizon/ship_attitude.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Dense>

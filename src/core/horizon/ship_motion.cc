@@ -22,9 +22,8 @@ const ParameterTable<MotionOptions>& MotionParameters() {
 }
 
 void MotionOptions::Check() const {
-  CheckParameters(MotionParameters(), *this, "motion.");
+  CheckParameters(MotionParameters(), *this, "motion.");  // hull options too (nested)
   sea_sky_line.Check();
-  hull.Check();
 }
 
 const char* AttitudeSourceName(AttitudeSource source) {
@@ -61,7 +60,7 @@ ShipMotion ShipMotionEstimator::Estimate(const StereoFrame& frame, const std::op
     motion.cameras = hull_->Update(frame, options.hull);
     for (Side side : {Side::kLeft, Side::kRight}) {
       const CameraRotation& c = motion.cameras[static_cast<int>(side)];
-      if (c.measured || c.held) rig.camera(side).phi_deg = c.phi_deg;
+      if (c.has_phi()) rig.camera(side).phi_deg = c.phi_deg;
     }
   }
   const double time_s = frame.left_time_s;

@@ -61,7 +61,7 @@ FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipState&
   ShipMotion motion = s.motion.Estimate(frame, own_ship.attitude, options.motion);
   RigPose pose{motion.attitude, {}};
   for (int c = 0; c < 2; ++c) {
-    if (motion.cameras[c].measured || motion.cameras[c].held) pose.phi_deg[c] = motion.cameras[c].phi_deg;
+    if (motion.cameras[c].has_phi()) pose.phi_deg[c] = motion.cameras[c].phi_deg;
   }
   FrameResult result = s.measurement.ProcessFrame(frame, pose, options.measurement);
   result.times.motion_ms = motion.time_ms;
