@@ -1,7 +1,7 @@
 # Every third-party dependency is found here, once (GUIDE §8). All come from Debian 12 packages
 # installed by scripts/install-deps.sh; nothing is downloaded at build time.
 find_package(Threads REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d aruco)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -11,7 +11,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 
 if(LOOKOUT_BUILD_GUI)
-  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Test)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Concurrent Test)
   find_package(VTK 9 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 RenderingCore
                RenderingAnnotation RenderingFreeType InteractionStyle CommonCore)
 endif()

@@ -45,7 +45,9 @@ Eigen::Vector3d ReadVector3(const YamlFields& f, const char* key) {
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
-RigCamera ReadCamera(const YamlFields& f) {
+}  // namespace
+
+RigCamera ReadRigCamera(const YamlFields& f) {
   f.RejectUnknown({"width_px", "height_px", "alpha_u", "alpha_v", "beta", "u0", "v0",
                    "distortion", "position_ship_m", "phi_deg"});
   RigCamera cam;
@@ -67,6 +69,8 @@ RigCamera ReadCamera(const YamlFields& f) {
   return cam;
 }
 
+namespace {
+
 HullPoint::View ReadView(const YamlFields& f) {
   f.RejectUnknown({"u_px", "v_px", "template"});
   HullPoint::View view;
@@ -76,7 +80,9 @@ HullPoint::View ReadView(const YamlFields& f) {
   return view;
 }
 
-void WriteCamera(YAML::Emitter& out, const RigCamera& cam) {
+}  // namespace
+
+void WriteRigCamera(YAML::Emitter& out, const RigCamera& cam) {
   const Intrinsics& in = cam.intrinsics;
   out << YAML::BeginMap;
   out << YAML::Key << "width_px" << YAML::Value << in.width_px;
@@ -101,7 +107,6 @@ void WriteCamera(YAML::Emitter& out, const RigCamera& cam) {
   out << YAML::EndMap;
 }
 
-}  // namespace
 
 StereoRig ParseRig(const std::string& yaml_text, const std::string& file_label) {
   const YAML::Node root = ParseYamlText(yaml_text, file_label);
@@ -117,8 +122,8 @@ StereoRig ParseRig(const std::string& yaml_text, const std::string& file_label) 
   rig.name = top.String("name", "rig");
   const YamlFields cameras = top.Map("cameras");
   cameras.RejectUnknown({"left", "right"});
-  rig.left = ReadCamera(cameras.Map("left"));
-  rig.right = ReadCamera(cameras.Map("right"));
+  rig.left = ReadRigCamera(cameras.Map("left"));
+  rig.right = ReadRigCamera(cameras.Map("right"));
   for (const YamlFields& f : top.List("hull_points")) {
     f.RejectUnknown({"name", "position_ship_m", "left", "right"});
     HullPoint point;
@@ -150,9 +155,9 @@ std::string RigToYaml(const StereoRig& rig) {
   out << YAML::Key << "name" << YAML::Value << rig.name;
   out << YAML::Key << "cameras" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "left" << YAML::Value;
-  WriteCamera(out, rig.left);
+  WriteRigCamera(out, rig.left);
   out << YAML::Key << "right" << YAML::Value;
-  WriteCamera(out, rig.right);
+  WriteRigCamera(out, rig.right);
   out << YAML::EndMap;
   if (!rig.hull_points.empty()) {
     out << YAML::Key << "hull_points" << YAML::Value << YAML::BeginSeq;

@@ -4,7 +4,13 @@
 
 #include "core/geometry/rig.h"
 
+namespace YAML {
+class Emitter;
+}
+
 namespace lookout {
+
+class YamlFields;
 
 inline constexpr int kRigFormatVersion = 1;
 
@@ -14,5 +20,9 @@ StereoRig LoadRig(const std::string& path);
 StereoRig ParseRig(const std::string& yaml_text, const std::string& file_label);
 void SaveRig(const StereoRig& rig, const std::string& path);
 std::string RigToYaml(const StereoRig& rig);
+
+// One camera block of a rig file (also the camera files of core/calib/camera_file.h).
+RigCamera ReadRigCamera(const YamlFields& fields);
+void WriteRigCamera(YAML::Emitter& out, const RigCamera& camera);
 
 }  // namespace lookout

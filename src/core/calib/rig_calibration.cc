@@ -1,0 +1,59 @@
+#include "core/calib/rig_calibration.h"
+
+#include <cmath>
+
+#include "core/geometry/error_model.h"
+#include "core/geometry/rotation.h"
+#include "core/util/units.h"
+
+namespace lookout {
+
+StereoRig ComposeRig(const CameraCalibration& left, const CameraCalibration& right,
+                     const std::string& name) {
+  StereoRig rig;
+  rig.name = name;
+  rig.left = left.camera;
+  rig.right = right.camera;
+  rig.Check();
+  return rig;
+}
+
+RigCalibrationReport ReportRig(const CameraCalibration& left, const CameraCalibration& right,
+                               double matching_error_px) {
+  RigCalibrationReport report;
+  const StereoRig rig = ComposeRig(left, right);
+  report.baseline_m = rig.BaselineM();
+  // right_from_left between the camera frames, as angles of Eq. (7-2).
+  const Eigen::Matrix3d right_from_left =
+      rig.right.CameraFromShip() * rig.left.CameraFromShip().transpose();
+  report.relative_phi_deg = PhiFromCameraFromShip(right_from_left * kYFlip);
+  report.sigma_relative_yaw_deg = std::hypot(left.sigma_center_bearing_deg,
+                                             right.sigma_center_bearing_deg);
+  report.focal_px = 0.5 * (rig.left.intrinsics.alpha_u + rig.right.intrinsics.alpha_u);
+  report.sigma_disparity_px = report.focal_px * DegToRad(report.sigma_relative_yaw_deg);
+  report.matching_error_px = matching_error_px;
+  // The baseline's own uncertainty scales every range by ΔB/B.
+  const double sigma_baseline_m =
+      std::hypot(left.sigma_position_m.x(), right.sigma_position_m.x());
+  StereoErrorModel model;
+  model.baseline_m = report.baseline_m;
+  model.hfov_deg = rig.left.intrinsics.HfovDeg();
+  model.width_px = rig.left.intrinsics.width_px;
+  StereoErrorModel from_calibration = model;
+  from_calibration.match_error_px = std::max(report.sigma_disparity_px, 1e-12);
+  model.match_error_px = matching_error_px;
+  const auto at = [&](double range_m) {
+    RigCalibrationReport::AtRange a;
+    a.range_m = range_m;
+    a.calibration_m = std::hypot(from_calibration.RangeErrorM(range_m),
+                                 range_m * sigma_baseline_m / report.baseline_m);
+    a.matching_m = model.RangeErrorM(range_m);
+    a.total_m = std::hypot(a.calibration_m, a.matching_m);
+    return a;
+  };
+  report.at_1nm = at(kNauticalMileM);
+  report.at_2nm = at(2 * kNauticalMileM);
+  return report;
+}
+
+}  // namespace lookout
