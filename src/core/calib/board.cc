@@ -148,6 +148,17 @@ BoardView DetectBoard(const cv::Mat& image, const BoardSpec& board,
       view.ids.clear();
       return view;
     }
+    // The interpolation puts corners where the markers' homography says (0.5 px off in
+    // perspective); refine them on the checker like a chessboard's, with a window that stays
+    // inside the white margin around the markers (0.15 of a square for 0.7 markers).
+    double spacing = 1e9;
+    for (size_t i = 0; i < view.corners.size(); ++i)
+      for (size_t j = i + 1; j < view.corners.size(); ++j)
+        spacing = std::min(spacing, cv::norm(view.corners[i] - view.corners[j]));
+    const int w = options.subpix_window_px > 0 ? options.subpix_window_px
+                                               : std::clamp(static_cast<int>(0.12 * spacing), 2, 11);
+    cv::cornerSubPix(gray, view.corners, cv::Size(w, w), cv::Size(-1, -1),
+                     cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-3));
   }
   view.found = true;
   return view;
