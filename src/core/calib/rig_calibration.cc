@@ -18,6 +18,25 @@ StereoRig ComposeRig(const CameraCalibration& left, const CameraCalibration& rig
   return rig;
 }
 
+StereoRig RigFromStereoBoard(const StereoBoardCalibration& stereo, double height_m,
+                             const std::string& name) {
+  StereoRig rig;
+  rig.name = name;
+  rig.left.intrinsics = stereo.left.intrinsics;
+  rig.left.distortion = stereo.left.distortion;
+  rig.right.intrinsics = stereo.right.intrinsics;
+  rig.right.distortion = stereo.right.distortion;
+  // x_right = R x_left + T: the right centre is -Rᵀ T in the left camera's frame, which for a
+  // level left camera is the ship frame with Y flipped.
+  const Eigen::Vector3d right_in_left = -stereo.right_from_left.transpose() * stereo.left_in_right_m;
+  const Eigen::Vector3d offset_ship = kYFlip * right_in_left;
+  rig.left.position_ship_m = Eigen::Vector3d(0, height_m, 0) - offset_ship / 2;
+  rig.right.position_ship_m = Eigen::Vector3d(0, height_m, 0) + offset_ship / 2;
+  rig.right.phi_deg = PhiFromCameraFromShip(stereo.right_from_left * rig.left.CameraFromShip());
+  rig.Check();
+  return rig;
+}
+
 RigCalibrationReport ReportRig(const CameraCalibration& left, const CameraCalibration& right,
                                double matching_error_px) {
   RigCalibrationReport report;

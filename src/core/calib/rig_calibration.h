@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include "core/calib/board_calibration.h"
 #include "core/calib/calibration_result.h"
 #include "core/geometry/rig.h"
 
@@ -32,6 +33,12 @@ struct RigCalibrationReport {
 // Puts two calibrated cameras (same frame: the ship's) into a rig, with the report.
 StereoRig ComposeRig(const CameraCalibration& left, const CameraCalibration& right,
                      const std::string& name = "rig");
+// A rig from a stereo board calibration, which knows the cameras only relative to each other:
+// the left camera is taken as level and looking ahead, the pair's midpoint height_m above the
+// waterline. For a ship rig, calibrate each camera's pose from surveyed points instead.
+StereoRig RigFromStereoBoard(const StereoBoardCalibration& stereo, double height_m,
+                             const std::string& name = "rig");
+
 RigCalibrationReport ReportRig(const CameraCalibration& left, const CameraCalibration& right,
                                double matching_error_px = 0.1);
 
