@@ -35,11 +35,13 @@ void CheckNamingFlags(const std::function<void()>& check);
 
 // Each subcommand adds itself to the app; its callback throws lookout::Error on failure.
 void AddSimCommand(CLI::App& app, const GlobalOptions& global);
+void AddSimCalibrationCommand(CLI::App& app, const GlobalOptions& global);
 void AddInfoCommand(CLI::App& app, const GlobalOptions& global);
 void AddRigErrorCommand(CLI::App& app, const GlobalOptions& global);
 void AddMeasureCommand(CLI::App& app, const GlobalOptions& global);
 void AddEvaluateCommand(CLI::App& app, const GlobalOptions& global);
 void AddProcessCommand(CLI::App& app, const GlobalOptions& global);
 void AddHorizonCommand(CLI::App& app, const GlobalOptions& global);
+void AddCalibrateCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace lookout::cli

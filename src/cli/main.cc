@@ -12,12 +12,14 @@ int main(int argc, char** argv) {
   lookout::cli::GlobalOptions global;
   app.add_flag("--json", global.json, "Print one JSON object instead of text");
   lookout::cli::AddSimCommand(app, global);
+  lookout::cli::AddSimCalibrationCommand(app, global);
   lookout::cli::AddInfoCommand(app, global);
   lookout::cli::AddRigErrorCommand(app, global);
   lookout::cli::AddMeasureCommand(app, global);
   lookout::cli::AddEvaluateCommand(app, global);
   lookout::cli::AddProcessCommand(app, global);
   lookout::cli::AddHorizonCommand(app, global);
+  lookout::cli::AddCalibrateCommand(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

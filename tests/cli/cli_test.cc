@@ -95,6 +95,26 @@ TEST(Cli, BadScenarioNamesTheKeyAndFails) {
             std::string::npos);
 }
 
+TEST(Cli, SimCalibrationWritesASession) {
+  const fs::path dir = TempDir("sim_calibration");
+  std::ofstream(dir / "s.yaml")
+      << "rig: {camera: {width_px: 320, height_px: 240, hfov_deg: 43,"
+         " distortion_model: radial_corrective, k1: -0.08, k2: 0.02}}\n";
+  const std::string args = "sim-calibration " + (dir / "s.yaml").string() + " -o " +
+                           (dir / "session").string() + " --landmarks 6";
+  const CliRun run = Lookout(args + " --views 2 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json result = nlohmann::json::parse(run.out);
+  EXPECT_EQ(result["board_images"], nlohmann::json::array({2, 2}));
+  EXPECT_EQ(result["corners_per_image"], 54);
+  EXPECT_GE(result["landmarks_seen"]["left"].get<int>(), 4);
+  EXPECT_TRUE(fs::exists(dir / "session" / "board" / "right_01.png"));
+  EXPECT_TRUE(fs::exists(dir / "session" / "landmarks" / "points_left.csv"));
+  const CliRun bad = Lookout(args + " --views 0");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--views must be"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, MissingRecordingNamesThePath) {
   const CliRun run = Lookout("info /nonexistent/recording");
   EXPECT_EQ(run.exit_code, 1);
@@ -331,4 +351,69 @@ TEST(Cli, HorizonOfARecordingAndAnImage) {
   const CliRun missing = Lookout("horizon /nonexistent/sea.mp4 -o " + (dir / "x.csv").string());
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.err.find("/nonexistent/sea.mp4"), std::string::npos) << missing.err;
+}
+
+// calibrate board, then points with the board's K, then rig: the commands chain through their
+// files, and their figures come back in --json.
+TEST(Cli, CalibrateBoardOnOpenCVsSamples) {
+  const fs::path data = fs::path(LOOKOUT_SHARED_DATA_DIR) / "opencv-stereo-chessboard";
+  if (!fs::is_directory(data)) GTEST_SKIP() << data << " not found";
+  const fs::path dir = TempDir("calibrate_board");
+  const CliRun run = Lookout("--json calibrate board --images '" + (data / "left0*.jpg").string() +
+                             "' --board 9x6 --square-m 0.025 -o " + (dir / "left.yaml").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json r = nlohmann::json::parse(run.out);
+  EXPECT_LT(r["board"]["rms_px"].get<double>(), 0.45);
+  EXPECT_EQ(r["board"]["views_used"].get<int>(), 9);
+  EXPECT_NEAR(r["camera"]["alpha_u"].get<double>(), 536, 0.015 * 536);
+  EXPECT_TRUE(fs::exists(dir / "left.yaml"));
+  const CliRun wrong = Lookout("calibrate board --images '" + (data / "left0*.jpg").string() +
+                               "' --board 7x7 --square-m 0.025 -o " + (dir / "x.yaml").string());
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_NE(wrong.err.find("not found in any of the 9 images"), std::string::npos) << wrong.err;
+  const CliRun none = Lookout("calibrate board --images '/nonexistent/*.png' --square-m 0.025 -o x.yaml");
+  EXPECT_NE(none.err.find("--images '/nonexistent/*.png': no file matches"), std::string::npos) << none.err;
+}
+
+TEST(Cli, CalibratePointsThenRig) {
+  const fs::path dir = TempDir("calibrate_points");
+  // Two cameras 8 m apart looking ahead (K known), 12 surveyed points each, exact pixels.
+  const double f = 900, u0 = 359.5, v0 = 239.5;
+  for (const char* side : {"left", "right"}) {
+    const double cx = std::string(side) == "left" ? -4.0 : 4.0;
+    {
+      std::ofstream csv(dir / (std::string(side) + ".csv"));
+      csv.precision(12);
+      csv << "name,x_m,y_m,z_m,u_px,v_px\n";
+      for (int i = 0; i < 12; ++i) {
+        const double x = -30 + 6.0 * i, y = 5 + 3.0 * (i % 4), z = 60 + 25.0 * (i % 5);
+        // Camera at (cx, 20, 0), level: camera x = X - cx, y = -(Y - 20), z = Z.
+        csv << "P" << i << "," << x << "," << y << "," << z << "," << u0 + f * (x - cx) / z << ","
+            << v0 - f * (y - 20) / z << "\n";
+      }
+    }
+    std::ofstream(dir / "k.yaml") << "format_version: 1\ncamera: {width_px: 720, height_px: 480, "
+                                     "alpha_u: 900, alpha_v: 900, u0: 359.5, v0: 239.5, "
+                                     "position_ship_m: [0, 0, 0]}\n";
+    const CliRun run = Lookout("calibrate points --points " + (dir / (std::string(side) + ".csv")).string() +
+                               " --intrinsics " + (dir / "k.yaml").string() + " -o " +
+                               (dir / (std::string(side) + ".yaml")).string());
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find("reprojection RMS 0.000 px over 12 points"), std::string::npos) << run.out;
+  }
+  const CliRun rig = Lookout("--json calibrate rig --left " + (dir / "left.yaml").string() + " --right " +
+                             (dir / "right.yaml").string() + " -o " + (dir / "rig.yaml").string());
+  ASSERT_EQ(rig.exit_code, 0) << rig.err;
+  const nlohmann::json r = nlohmann::json::parse(rig.out);
+  EXPECT_NEAR(r["report"]["baseline_m"].get<double>(), 8.0, 1e-6);
+  EXPECT_NEAR(r["left"]["position_ship_m"][1].get<double>(), 20.0, 1e-6);
+  EXPECT_TRUE(fs::exists(dir / "rig.yaml"));
+  // Five points cannot make a DLT, and the message says what to do.
+  std::ofstream(dir / "few.csv") << "x_m,y_m,z_m,u_px,v_px\n1,2,30,1,1\n2,3,40,2,2\n3,1,50,3,3\n4,5,60,4,4\n5,2,70,5,5\n";
+  const CliRun few = Lookout("calibrate points --points " + (dir / "few.csv").string() +
+                             " --width-px 720 --height-px 480 -o " + (dir / "x.yaml").string());
+  EXPECT_EQ(few.exit_code, 1);
+  EXPECT_NE(few.err.find("5 points, at least 6 are needed"), std::string::npos) << few.err;
+  const CliRun no_size = Lookout("calibrate points --points " + (dir / "few.csv").string() + " -o x.yaml");
+  EXPECT_NE(no_size.err.find("--width-px and --height-px"), std::string::npos) << no_size.err;
 }

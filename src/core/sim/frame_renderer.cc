@@ -48,16 +48,22 @@ const char* ViewState(const VesselView& v, double hidden_m, double height_m) {
 
 }  // namespace
 
+Eigen::Vector3f SensorGain(const Scenario& scenario, Side side) {
+  const unsigned c = static_cast<unsigned>(side);
+  Eigen::Vector3f gain;
+  for (int k = 0; k < 3; ++k) {
+    gain[k] = static_cast<float>(
+        1.0 + scenario.rig.gain_spread * HashNormal(scenario.seed, 31u + c, k, 9u));
+  }
+  return gain;
+}
+
 StereoSimulator::StereoSimulator(const Scenario& scenario)
     : scene_(scenario),
       left_(scene_.rig().left, scenario.supersampling),
       right_(scene_.rig().right, scenario.supersampling) {
-  for (int c = 0; c < 2; ++c) {
-    for (int k = 0; k < 3; ++k) {
-      gain_[c][k] = static_cast<float>(
-          1.0 + scenario.rig.gain_spread * HashNormal(scenario.seed, 31u + c, k, 9u));
-    }
-  }
+  gain_[0] = SensorGain(scenario, Side::kLeft);
+  gain_[1] = SensorGain(scenario, Side::kRight);
 }
 
 SimulatedFrame StereoSimulator::Render(int frame) const {

@@ -16,6 +16,10 @@ struct SimulatedFrame {
   std::string truth_json;
 };
 
+// Per-channel sensor gain (RGB) of one camera of the scenario: the colour mismatch between
+// the cameras, drawn from the seed (rig.gain_spread).
+Eigen::Vector3f SensorGain(const Scenario& scenario, Side side);
+
 // Renders the frames of a scenario, left and right, and describes what is in them.
 class StereoSimulator {
  public:

@@ -27,6 +27,25 @@ std::vector<PlacedBoard> PlaceHullMarkers(const std::vector<HullMarkerSpec>& mar
   return boards;
 }
 
+Eigen::Vector2d PlacedBoard::HalfExtentM() const {
+  return chessboard ? chessboard->HalfExtentM() : Eigen::Vector2d(half_size_m, half_size_m);
+}
+
+std::vector<Eigen::Vector3d> BoardOutline(const PlacedBoard& board, int per_edge) {
+  const Eigen::Vector2d h = board.HalfExtentM();
+  std::vector<Eigen::Vector3d> points;
+  for (int k = 0; k < 4 * per_edge; ++k) {
+    const double t = 2.0 * (k % per_edge) / per_edge - 1.0;  // along the edge, -1 .. 1
+    const int edge = k / per_edge;
+    const Eigen::Vector2d p = edge == 0   ? Eigen::Vector2d(t * h.x(), -h.y())
+                              : edge == 1 ? Eigen::Vector2d(h.x(), t * h.y())
+                              : edge == 2 ? Eigen::Vector2d(-t * h.x(), h.y())
+                                          : Eigen::Vector2d(-h.x(), -t * h.y());
+    points.push_back(board.center_world + p.x() * board.right_world + p.y() * board.up_world);
+  }
+  return points;
+}
+
 Eigen::Vector2d CheckerCoordinates(const PlacedBoard& board, const Eigen::Vector2d& p) {
   const double c = std::cos(board.turn_rad), s = std::sin(board.turn_rad);
   return Eigen::Vector2d(c * p.x() + s * p.y(), -s * p.x() + c * p.y());

@@ -9,6 +9,7 @@
 
 #include "core/geometry/rig.h"
 #include "core/geometry/rotation.h"
+#include "core/sim/chessboard.h"
 #include "core/sim/scenario.h"
 
 namespace lookout {
@@ -26,11 +27,21 @@ struct PlacedBoard {
   Eigen::Vector3d normal_world = -Eigen::Vector3d::UnitZ(); // out of its face: aft (ship -Z)
   double half_size_m = 0.75;
   double turn_rad = 0.0;  // of the checker on the board
+  // A calibration chessboard in place of the 2x2 checker (simulated calibration sessions):
+  // the board is then the chessboard's outline, and half_size_m and turn_rad are unused.
+  std::optional<ChessboardPattern> chessboard;
+
+  // Half the board's width and height (metres along right and up).
+  Eigen::Vector2d HalfExtentM() const;
 };
 
 // Each marker's board in the world when the own ship has `attitude` (Eq. 2-18, 2-19).
 std::vector<PlacedBoard> PlaceHullMarkers(const std::vector<HullMarkerSpec>& markers,
                                           const Attitude& attitude);
+
+// Points around a board's outline in the world, `per_edge` on each edge starting at a corner:
+// for its extent in an image, where lens distortion bows the edges of a large board.
+std::vector<Eigen::Vector3d> BoardOutline(const PlacedBoard& board, int per_edge = 8);
 
 // The point (x, y) metres from the board's centre along right and up, in the checker's own
 // axes (turned by turn_rad).

@@ -261,25 +261,26 @@ std::optional<Eigen::Vector2d> OnBoardPlane(const PlacedBoard& b, const Eigen::V
   return Eigen::Vector2d(p.dot(b.right_world), p.dot(b.up_world));
 }
 
-// Which side of each of the six lines (the board's four edges, the checker's two middle lines)
-// a board point lies on, as six bits.
+// Which side of each of the board's four edges a board point lies on (four bits), and which
+// convex region of its face (the checker's quadrant from its two middle lines, or the
+// chessboard's square) above them.
 int LineSides(const PlacedBoard& b, const Eigen::Vector2d& p) {
-  const double h = b.half_size_m;
+  const Eigen::Vector2d h = b.HalfExtentM();
+  const int edges = (p.x() > -h.x()) | (p.x() > h.x()) << 1 | (p.y() > -h.y()) << 2 |
+                    (p.y() > h.y()) << 3;
+  if (b.chessboard) return edges | b.chessboard->Region(p) << 4;
   const Eigen::Vector2d q = CheckerCoordinates(b, p);
-  return (p.x() > -h) | (p.x() > h) << 1 | (p.y() > -h) << 2 | (p.y() > h) << 3 |
-         (q.x() > 0.0) << 4 | (q.y() > 0.0) << 5;
+  return edges | (q.x() > 0.0) << 4 | (q.y() > 0.0) << 5;
 }
 
 }  // namespace
 
 void ViewRenderer::DrawBoard(const PlacedBoard& board, const Camera& camera,
                              const SeaSkyShader& shader, cv::Mat* radiance) const {
-  const double h = board.half_size_m;
+  const Eigen::Vector2d h = board.HalfExtentM();
   double u0 = 1e18, v0 = 1e18, u1 = -1e18, v1 = -1e18;
-  for (int c = 0; c < 4; ++c) {
-    const Eigen::Vector3d corner = board.center_world + ((c & 1) ? h : -h) * board.right_world +
-                                   ((c & 2) ? h : -h) * board.up_world;
-    const std::optional<Eigen::Vector2d> px = camera.Project(corner);
+  for (const Eigen::Vector3d& point : BoardOutline(board)) {
+    const std::optional<Eigen::Vector2d> px = camera.Project(point);
     if (!px) return;  // straddles the camera plane: not in view
     u0 = std::min(u0, px->x());
     v0 = std::min(v0, px->y());
@@ -296,10 +297,13 @@ void ViewRenderer::DrawBoard(const PlacedBoard& board, const Camera& camera,
   const double nn = static_cast<double>(board_offsets_.size());
   // Radiance of the face at a board point seen from `distance` metres.
   const auto face = [&](const Eigen::Vector2d& p, double distance) {
-    const Eigen::Vector3f albedo = CheckerAlbedo(CheckerCoordinates(board, p));
+    const Eigen::Vector3f albedo = board.chessboard ? board.chessboard->Albedo(p)
+                                                    : CheckerAlbedo(CheckerCoordinates(board, p));
     return shader.Haze(shader.ShadeSurface(albedo, board.normal_world), distance);
   };
-  const auto inside = [h](const Eigen::Vector2d& p) { return std::abs(p.x()) <= h && std::abs(p.y()) <= h; };
+  const auto inside = [h](const Eigen::Vector2d& p) {
+    return std::abs(p.x()) <= h.x() && std::abs(p.y()) <= h.y();
+  };
   cv::parallel_for_(cv::Range(rect.y, rect.y + rect.height), [&](const cv::Range& rows) {
     for (int v = rows.start; v < rows.end; ++v) {
       auto* out = radiance->ptr<cv::Vec3f>(v);

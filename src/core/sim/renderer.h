@@ -42,8 +42,9 @@ class ViewRenderer {
   // `camera` is the calibrated camera placed in the world at capture time; `gain` the
   // per-channel sensor gain (RGB); `blur_px` the lens spread; noise is drawn from `noise_seed`.
   // `scratch` holds working images between calls (saves page faults on every frame).
-  // `boards` are the own ship's hull markers placed for this capture; they are the nearest
-  // things in view (on the own ship) and do not overlap one another.
+  // `boards` are the own ship's hull markers placed for this capture (or a calibration
+  // session's boards); they are drawn over everything else, each over the ones before it, so
+  // they come far to near.
   RenderedView Render(const SceneModel& scene, const std::vector<VesselPose>& poses,
                       const Camera& camera, const SeaSkyShader& shader,
                       const Eigen::Vector3f& gain, double blur_px, double noise_sigma,

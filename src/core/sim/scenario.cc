@@ -146,7 +146,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file_lab
   r.timestamp_jitter_ms = rig.DoubleIn("timestamp_jitter_ms", r.timestamp_jitter_ms, 0.0, 500.0);
   r.gain_spread = rig.DoubleIn("gain_spread", r.gain_spread, 0.0, 0.3);
   const YamlFields cam = rig.MapOrEmpty("camera");
-  cam.RejectUnknown({"width_px", "height_px", "hfov_deg", "blur_px", "k1", "k2", "p1", "p2", "k3"});
+  cam.RejectUnknown({"width_px", "height_px", "hfov_deg", "blur_px", "distortion_model", "k1",
+                     "k2", "p1", "p2", "k3"});
   r.camera.width_px = cam.Int("width_px", r.camera.width_px, 16, 8192);
   r.camera.height_px = cam.Int("height_px", r.camera.height_px, 16, 8192);
   r.camera.hfov_deg = cam.DoubleIn("hfov_deg", r.camera.hfov_deg, 1.0, 120.0);
@@ -157,7 +158,19 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file_lab
   d.p1 = cam.DoubleIn("p1", 0.0, -0.1, 0.1);
   d.p2 = cam.DoubleIn("p2", 0.0, -0.1, 0.1);
   d.k3 = cam.DoubleIn("k3", 0.0, -1.0, 1.0);
-  d.model = d.IsNone() ? DistortionModel::kNone : DistortionModel::kOpenCV;
+  // The dissertation's model (Eq. 2-31 to 2-36) has no tangential or k3 terms.
+  const std::string model = cam.String("distortion_model", "opencv");
+  if (model == "radial_corrective") {
+    if (d.p1 != 0.0 || d.p2 != 0.0 || d.k3 != 0.0) {
+      cam.Fail("distortion_model", "radial_corrective takes k1 and k2 only: leave p1, p2, k3 out");
+    }
+    d.model = DistortionModel::kRadialCorrective;
+  } else if (model != "opencv") {
+    cam.Fail("distortion_model", "must be opencv or radial_corrective, got '" + model + "'");
+  } else {
+    d.model = DistortionModel::kOpenCV;
+  }
+  if (d.IsNone()) d.model = DistortionModel::kNone;
   const std::vector<YamlFields> markers = rig.List("hull_markers");
   for (size_t i = 0; i < markers.size(); ++i) {
     r.hull_markers.push_back(ReadHullMarker(markers[i], i, r.hull_markers));

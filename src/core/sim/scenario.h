@@ -17,7 +17,9 @@ struct SimCameraSpec {
   int height_px = 480;
   double hfov_deg = 43.0;
   double blur_px = 0.7;   // lens and sensor spread: s.d. of a Gaussian, pixels (0: none)
-  Distortion distortion;  // the lens, both cameras (OpenCV model by default when k1/k2 given)
+  // The lens, both cameras: k1, k2, p1, p2, k3 with distortion_model opencv (the default) or
+  // radial_corrective (the dissertation's, k1 and k2 only); none when all are 0.
+  Distortion distortion;
 };
 
 // A flat square board fixed to the own ship's hull (forecastle, foremast), facing aft toward the
