@@ -14,15 +14,6 @@ std::string Fmt(const char* format, double a, double b = 0, double c = 0, double
   return buffer;
 }
 
-const char* ModelName(DistortionModel m) {
-  switch (m) {
-    case DistortionModel::kNone: return "none";
-    case DistortionModel::kRadialCorrective: return "radial_corrective (Eq. 2-33)";
-    case DistortionModel::kOpenCV: return "opencv";
-  }
-  return "none";
-}
-
 }  // namespace
 
 std::string CameraText(const std::string& title, const RigCamera& c, bool has_pose) {
@@ -34,7 +25,7 @@ std::string CameraText(const std::string& title, const RigCamera& c, bool has_po
     << k.width_px << "x" << k.height_px << ", horizontal view " << Fmt("%.3f", k.HfovDeg()) << " deg\n"
     << "     [" << Fmt("%10.3f %8.3f %9.3f", 0.0, k.alpha_v, k.v0) << "]\n"
     << "     [" << Fmt("%10.3f %8.3f %9.3f", 0.0, 0.0, 1.0) << "]\n"
-    << "  distortion " << ModelName(d.model)
+    << "  distortion " << DistortionModelName(d.model)
     << Fmt(": k1 %.6f k2 %.6f p1 %.6f p2 %.6f", d.k1, d.k2, d.p1, d.p2) << Fmt(" k3 %.6f", d.k3) << "\n";
   if (has_pose) {
     const Eigen::Matrix3d r = c.CameraFromShip();

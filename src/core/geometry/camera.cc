@@ -9,6 +9,15 @@
 
 namespace lookout {
 
+const char* DistortionModelName(DistortionModel model) {
+  switch (model) {
+    case DistortionModel::kNone: return "none";
+    case DistortionModel::kRadialCorrective: return "radial_corrective";
+    case DistortionModel::kOpenCV: return "opencv";
+  }
+  return "none";
+}
+
 Intrinsics Intrinsics::FromHfov(int width_px, int height_px, double hfov_deg) {
   LOOKOUT_CHECK(hfov_deg > 0.0 && hfov_deg < 180.0)
       << "horizontal field of view must be in (0, 180) degrees, got " << hfov_deg;

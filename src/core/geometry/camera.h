@@ -34,6 +34,9 @@ enum class DistortionModel {
   kOpenCV,
 };
 
+// "none", "radial_corrective", "opencv": the rig file's names.
+const char* DistortionModelName(DistortionModel model);
+
 struct Distortion {
   DistortionModel model = DistortionModel::kNone;
   double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0, k3 = 0.0;

@@ -10,15 +10,6 @@
 namespace lookout {
 namespace {
 
-const char* ModelName(DistortionModel model) {
-  switch (model) {
-    case DistortionModel::kNone: return "none";
-    case DistortionModel::kRadialCorrective: return "radial_corrective";
-    case DistortionModel::kOpenCV: return "opencv";
-  }
-  return "none";
-}
-
 Distortion ReadDistortion(const YamlFields& f) {
   f.RejectUnknown({"model", "k1", "k2", "p1", "p2", "k3"});
   Distortion d;
@@ -94,7 +85,7 @@ void WriteRigCamera(YAML::Emitter& out, const RigCamera& cam) {
   out << YAML::Key << "v0" << YAML::Value << in.v0;
   const Distortion& d = cam.distortion;
   out << YAML::Key << "distortion" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  out << YAML::Key << "model" << YAML::Value << ModelName(d.model);
+  out << YAML::Key << "model" << YAML::Value << DistortionModelName(d.model);
   out << YAML::Key << "k1" << YAML::Value << d.k1 << YAML::Key << "k2" << YAML::Value << d.k2;
   out << YAML::Key << "p1" << YAML::Value << d.p1 << YAML::Key << "p2" << YAML::Value << d.p2;
   out << YAML::Key << "k3" << YAML::Value << d.k3 << YAML::EndMap;
