@@ -177,10 +177,11 @@ CameraCalibration CalibratePoseFromPoints(const std::vector<SurveyedPoint>& poin
     cam.phi_deg = PhiFromCameraFromShip(camera_from_ship);
     cam.position_ship_m = -camera_from_ship.transpose() * t;
     RefineOptions ro;
-    ro.mask.intrinsics = false;
+    ro.mask.intrinsics = options.refine_intrinsics &&
+                         static_cast<int>(pts.size()) >= options.min_points_for_intrinsics;
     ro.max_iterations = options.max_iterations;
     CameraCalibration cal = RefineCamera(pts, cam, ro);
-    cal.method = "pnp";
+    cal.method = ro.mask.intrinsics ? "pnp+intrinsics" : "pnp";
     return cal;
   };
   return FitWithoutOutliers(points, options.outlier_px, 4, fit);

@@ -31,6 +31,12 @@ CameraCalibration CalibrateCameraFromPoints(const std::vector<SurveyedPoint>& po
 struct PoseOptions {
   double outlier_px = 1.5;
   int max_iterations = 100;
+  // Also refine αu, αv, u0, v0 on the surveyed points (distortion stays the board's). A board
+  // held a few metres from a long lens leaves its focal length and centre uncertain by
+  // several 1e-4, which is a tenth of a pixel of pointing at the image edge; points spread
+  // over the view out to kilometres fix them. Used from `min_points_for_intrinsics` points.
+  bool refine_intrinsics = true;
+  int min_points_for_intrinsics = 12;
 };
 
 // Extrinsics only, with K and distortion known (from a board): PnP, refined by

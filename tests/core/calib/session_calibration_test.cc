@@ -23,17 +23,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
+fs::path RenderSession(const std::string& scenario_name, int views) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("lookout_session_calib_" + scenario_name + "_" + std::to_string(getpid()));
+  const Scenario scenario = LoadScenario(std::string(LOOKOUT_SOURCE_DIR) +
+                                         "/resources/scenarios/calibration/" + scenario_name + ".yaml");
+  CalibrationSessionSpec spec;
+  spec.views = views;
+  spec.landmarks = 40;
+  RenderCalibrationSession(scenario, spec, dir.string());
+  return dir;
+}
+
 class SimulatedSession : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / ("lookout_session_calib_" + std::to_string(getpid())));
-    const Scenario scenario = LoadScenario(std::string(LOOKOUT_SOURCE_DIR) +
-                                           "/resources/scenarios/calibration/dissertation_rig.yaml");
-    CalibrationSessionSpec spec;
-    spec.views = 12;
-    spec.landmarks = 40;
-    RenderCalibrationSession(scenario, spec, dir_->string());
-  }
+  static void SetUpTestSuite() { dir_ = new fs::path(RenderSession("dissertation_rig", 12)); }
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);
     delete dir_;
@@ -42,8 +46,12 @@ class SimulatedSession : public ::testing::Test {
 };
 fs::path* SimulatedSession::dir_ = nullptr;
 
-TEST_F(SimulatedSession, BoardThenSurveyedPointsGiveTheRig) {
+// Board, clicks and poses for both cameras of the session in `dir`; the goals on the rig.
+void CalibrateSessionAndCheck(const fs::path* dir_) {
   const StereoRig truth = LoadRig((*dir_ / "rig_truth.yaml").string());
+  const int width = truth.left.intrinsics.width_px, height = truth.left.intrinsics.height_px;
+  int views_n = 0;
+  while (fs::exists(*dir_ / "board" / ("left_" + std::string(views_n < 10 ? "0" : "") + std::to_string(views_n) + ".png"))) ++views_n;
   const BoardSpec board = BoardSpec::Parse("9x6", 0.09);
   CameraCalibration cal[2];
   for (Side side : {Side::kLeft, Side::kRight}) {
@@ -52,12 +60,12 @@ TEST_F(SimulatedSession, BoardThenSurveyedPointsGiveTheRig) {
     const RigCamera& true_cam = truth.camera(side);
     // Intrinsics from the board images.
     std::vector<BoardView> views;
-    for (int i = 0; i < 12; ++i) {
+    for (int i = 0; i < views_n; ++i) {
       char file[32];
       std::snprintf(file, sizeof file, "%s_%02d.png", name.c_str(), i);
       views.push_back(DetectBoard(cv::imread((*dir_ / "board" / file).string()), board, {}, file));
     }
-    const BoardCalibration bc = CalibrateBoard(views, board, {720, 480});
+    const BoardCalibration bc = CalibrateBoard(views, board, {width, height});
     const double fx_error = bc.intrinsics.alpha_u / true_cam.intrinsics.alpha_u - 1;
     // Landmarks clicked 1 px off their centre, refined to the corner.
     const cv::Mat image = cv::imread((*dir_ / "landmarks" / (name + ".png")).string());
@@ -92,7 +100,7 @@ TEST_F(SimulatedSession, BoardThenSurveyedPointsGiveTheRig) {
   const RigCalibrationReport report = ReportRig(cal[0], cal[1]);
   StereoErrorModel matching;
   matching.baseline_m = truth.BaselineM();
-  matching.width_px = 720;
+  matching.width_px = width;
   matching.hfov_deg = truth.left.intrinsics.HfovDeg();
   const double range_err = testing::CalibrationRangeErrorM(truth, rig, 2000.0);
   std::cout << "rig: baseline " << rig.BaselineM() << " m (truth " << truth.BaselineM()
@@ -101,6 +109,16 @@ TEST_F(SimulatedSession, BoardThenSurveyedPointsGiveTheRig) {
             << report.at_2nm.calibration_m << " m\n";
   EXPECT_NEAR(rig.BaselineM(), truth.BaselineM(), 0.05);
   EXPECT_LE(range_err, 1.5 * matching.RangeErrorM(2000.0));
+}
+
+TEST_F(SimulatedSession, BoardThenSurveyedPointsGiveTheRig) { CalibrateSessionAndCheck(dir_); }
+
+// The modern rig (1920x1080, 20°, 20 m): a board a few metres from a long lens leaves K off by
+// ~5e-4, 0.16 px of pointing at 2 km; the surveyed points refine it (PoseOptions).
+TEST(SimulatedModernSession, BoardThenSurveyedPointsGiveTheRig) {
+  const fs::path dir = RenderSession("modern_rig", 6);
+  CalibrateSessionAndCheck(&dir);
+  fs::remove_all(dir);
 }
 
 // The dissertation's route on the same session: no board, K and k1, k2 from the surveyed points.
