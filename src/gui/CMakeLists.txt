@@ -2,6 +2,20 @@
 lookout_add_library(NAME lookout_gui ALIAS lookout::gui
   SRCS
     application.cc
+    calibration/calibration_format.cc
+    calibration/calibration_inputs.cc
+    calibration/camera_pair_wizard.cc
+    calibration/click_image_view.cc
+    calibration/coverage_view.cc
+    calibration/hull_click_page.cc
+    calibration/hull_points_wizard.cc
+    calibration/hull_track_page.cc
+    calibration/hull_wizard_state.cc
+    calibration/intrinsics_page.cc
+    calibration/line_plot.cc
+    calibration/points_page.cc
+    calibration/rig_result_page.cc
+    calibration/source_page.cc
     demo_recording.cc
     display_colors.cc
     display_format.cc
@@ -26,7 +40,7 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     target_table_model.cc
     video_overlays.cc
     video_view.cc
-  PUBLIC_LINK lookout::core Qt5::Core Qt5::Gui Qt5::Widgets ${VTK_LIBRARIES})
+  PUBLIC_LINK lookout::core Qt5::Core Qt5::Gui Qt5::Widgets Qt5::Concurrent ${VTK_LIBRARIES})
 set_target_properties(lookout_gui PROPERTIES AUTOMOC ON)
 target_compile_definitions(lookout_gui PRIVATE LOOKOUT_VERSION="${PROJECT_VERSION}")
 # VTK's object factories (OpenGL2 rendering, FreeType text) register through autoinit.

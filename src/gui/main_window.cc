@@ -145,7 +145,13 @@ void MainWindow::ConnectViews() {
 void MainWindow::OpenRecording(const QString& dir) {
   statusBar()->showMessage(tr("Opening %1…").arg(QDir::toNativeSeparators(dir)));
   if (pending_) Retire(pending_);
-  pending_ = new PlaybackSession(dir, factory_, this);
+  PlaybackSession::ProcessorFactory factory = factory_;
+  if (!applied_rig_.isEmpty()) {
+    factory = [rig = applied_rig_.toStdString()](const RecordingReader& recording) {
+      return MakeRecordingProcessor(recording, AttitudeFrom::kImages, rig);
+    };
+  }
+  pending_ = new PlaybackSession(dir, factory, this);
   Attach(pending_);
   pending_->SetPaced(!fast_);
   pending_->SetRate(bar_->rate());
@@ -353,6 +359,12 @@ void MainWindow::ReportError(const QString& message) {
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->setModal(false);
   box->show();
+}
+
+void MainWindow::ApplyRig(const QString& rig_path) {
+  applied_rig_ = rig_path;
+  statusBar()->showMessage(tr("Rig %1 applied").arg(QDir::toNativeSeparators(rig_path)), 5000);
+  if (current_) OpenRecording(summary_.dir);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -73,6 +73,8 @@ class MainWindow : public QMainWindow {
   const RecordingSummary& summary() const { return summary_; }
   bool playing() const { return playing_; }
   QString last_error() const { return last_error_; }
+  // The rig applied from a calibration wizard (empty: each recording's own calibration.yaml).
+  QString applied_rig() const { return applied_rig_; }
 
  public slots:
   void Play();
@@ -83,6 +85,13 @@ class MainWindow : public QMainWindow {
   void SetPalette(lookout::gui::Palette palette);
   // Status bar and, when dialogs are enabled, a non-modal message box; emits ErrorReported().
   void ReportError(const QString& message);
+  // Tools ▸ Calibrate camera pair… and Tools ▸ Hull points…: non-modal wizards on the open
+  // recording; they return what they opened.
+  QWidget* OpenCameraPairWizard();
+  QWidget* OpenHullPointsWizard();
+  // Every recording is processed with the rig file `rig_path` from now on, instead of its own
+  // calibration.yaml; the open recording is opened again with it.
+  void ApplyRig(const QString& rig_path);
 
  signals:
   void RecordingOpened(const QString& dir);
@@ -116,6 +125,7 @@ class MainWindow : public QMainWindow {
   bool playing_ = false;
   RecordingSummary summary_;
   QString last_error_;
+  QString applied_rig_;
 
   std::shared_ptr<const DisplayFrame> newest_;
   std::shared_ptr<const DisplayFrame> shown_;

@@ -1,6 +1,8 @@
 // MainWindow's menus and the view settings they carry (kept apart from the assembly in
 // main_window.cc). Each choice is applied and stored in QSettings when made.
 #include "gui/main_window.h"
+#include "gui/calibration/camera_pair_wizard.h"
+#include "gui/calibration/hull_points_wizard.h"
 #include "gui/plan_view.h"
 #include "gui/playback_bar.h"
 #include "gui/recent_recordings.h"
@@ -12,6 +14,7 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QDir>
 #include <QDockWidget>
 #include <QKeySequence>
 #include <QMenu>
@@ -170,6 +173,14 @@ void MainWindow::CreateMenus() {
   view->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
 
+  QMenu* tools = menuBar()->addMenu(tr("T&ools"));
+  QAction* pair = tools->addAction(tr("&Calibrate camera pair…"));
+  pair->setObjectName(QStringLiteral("calibrate_pair_action"));
+  connect(pair, &QAction::triggered, this, &MainWindow::OpenCameraPairWizard);
+  QAction* hull = tools->addAction(tr("&Hull points…"));
+  hull->setObjectName(QStringLiteral("hull_points_action"));
+  connect(hull, &QAction::triggered, this, &MainWindow::OpenHullPointsWizard);
+
   QMenu* targets = menuBar()->addMenu(tr("&Targets"));
   acquire_action_ = targets->addAction(tr("&Acquire target (click it in the left video)"));
   acquire_action_->setCheckable(true);
@@ -189,6 +200,26 @@ void MainWindow::CreateMenus() {
   connect(cancel_all, &QAction::triggered, this, [this] {
     if (current_) current_->CancelAllTargets();
   });
+}
+
+QWidget* MainWindow::OpenCameraPairWizard() {
+  auto* wizard = new CameraPairWizard(current_ ? summary_.dir : QString(), this);
+  wizard->setAttribute(Qt::WA_DeleteOnClose);
+  connect(wizard, &CameraPairWizard::RigApplied, this, &MainWindow::ApplyRig);
+  wizard->show();
+  return wizard;
+}
+
+QWidget* MainWindow::OpenHullPointsWizard() {
+  // The rig the open recording is processed with: an applied one, else its own.
+  const QString rig = !applied_rig_.isEmpty() ? applied_rig_
+                      : current_ ? QDir(summary_.dir).filePath(QStringLiteral("calibration.yaml"))
+                                 : QString();
+  auto* wizard = new HullPointsWizard(current_ ? summary_.dir : QString(), rig, this);
+  wizard->setAttribute(Qt::WA_DeleteOnClose);
+  connect(wizard, &HullPointsWizard::RigApplied, this, &MainWindow::ApplyRig);
+  wizard->show();
+  return wizard;
 }
 
 void MainWindow::SetLevelledVideo(bool levelled) { levelled_action_->setChecked(levelled); }

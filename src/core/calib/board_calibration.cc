@@ -74,7 +74,7 @@ void RequireViews(int usable, int given, int min_views, const std::string& what)
   if (usable >= min_views) return;
   if (usable == 0) {
     throw Error(what + ": the board was not found in any of the " + std::to_string(given) +
-                " images: check the --board size (inner corners, e.g. 9x6) and that the whole "
+                " images: check the board size (inner corners, e.g. 9x6) and that the whole "
                 "board is in view");
   }
   throw Error(what + ": the board was found in only " + std::to_string(usable) + " of " +

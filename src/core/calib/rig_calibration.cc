@@ -52,27 +52,31 @@ RigCalibrationReport ReportRig(const CameraCalibration& left, const CameraCalibr
   report.sigma_disparity_px = report.focal_px * DegToRad(report.sigma_relative_yaw_deg);
   report.matching_error_px = matching_error_px;
   // The baseline's own uncertainty scales every range by ΔB/B.
-  const double sigma_baseline_m =
-      std::hypot(left.sigma_position_m.x(), right.sigma_position_m.x());
+  report.sigma_baseline_m = std::hypot(left.sigma_position_m.x(), right.sigma_position_m.x());
+  report.hfov_deg = rig.left.intrinsics.HfovDeg();
+  report.width_px = rig.left.intrinsics.width_px;
+  report.at_1nm = RangeErrorAt(report, kNauticalMileM);
+  report.at_2nm = RangeErrorAt(report, 2 * kNauticalMileM);
+  return report;
+}
+
+RigCalibrationReport::AtRange RangeErrorAt(const RigCalibrationReport& report, double range_m) {
+  RigCalibrationReport::AtRange a;
+  a.range_m = range_m;
+  if (!(range_m > 0) || !(report.baseline_m > 0)) return a;
   StereoErrorModel model;
   model.baseline_m = report.baseline_m;
-  model.hfov_deg = rig.left.intrinsics.HfovDeg();
-  model.width_px = rig.left.intrinsics.width_px;
+  model.hfov_deg = report.hfov_deg;
+  model.width_px = report.width_px;
+  // The relative yaw's σ acts as a matching error common to every point (Eq. 4-7).
   StereoErrorModel from_calibration = model;
   from_calibration.match_error_px = std::max(report.sigma_disparity_px, 1e-12);
-  model.match_error_px = matching_error_px;
-  const auto at = [&](double range_m) {
-    RigCalibrationReport::AtRange a;
-    a.range_m = range_m;
-    a.calibration_m = std::hypot(from_calibration.RangeErrorM(range_m),
-                                 range_m * sigma_baseline_m / report.baseline_m);
-    a.matching_m = model.RangeErrorM(range_m);
-    a.total_m = std::hypot(a.calibration_m, a.matching_m);
-    return a;
-  };
-  report.at_1nm = at(kNauticalMileM);
-  report.at_2nm = at(2 * kNauticalMileM);
-  return report;
+  model.match_error_px = report.matching_error_px;
+  a.calibration_m = std::hypot(from_calibration.RangeErrorM(range_m),
+                               range_m * report.sigma_baseline_m / report.baseline_m);
+  a.matching_m = model.RangeErrorM(range_m);
+  a.total_m = std::hypot(a.calibration_m, a.matching_m);
+  return a;
 }
 
 }  // namespace lookout

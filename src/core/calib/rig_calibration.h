@@ -28,7 +28,14 @@ struct RigCalibrationReport {
   };
   AtRange at_1nm, at_2nm;
   double matching_error_px = 0.1;
+  // What RangeErrorAt needs besides the above.
+  double sigma_baseline_m = 0.0;
+  double hfov_deg = 0.0;
+  int width_px = 0;
 };
+
+// The report's range errors at any range (1 and 2 NM are filled by ReportRig).
+RigCalibrationReport::AtRange RangeErrorAt(const RigCalibrationReport& report, double range_m);
 
 // Puts two calibrated cameras (same frame: the ship's) into a rig, with the report.
 StereoRig ComposeRig(const CameraCalibration& left, const CameraCalibration& right,

@@ -31,10 +31,9 @@ bool IsBlankOrComment(const std::string& line) {
   return b == std::string::npos || line[b] == '#';
 }
 
-}  // namespace
-
-std::vector<SurveyedPoint> ParseSurveyedPoints(const std::string& csv_text,
-                                               const std::string& file_label) {
+// Points from a CSV whose header names the columns; pixels read when `with_pixels`.
+std::vector<SurveyedPoint> ParsePointTable(const std::string& csv_text,
+                                           const std::string& file_label, bool with_pixels) {
   std::stringstream in(csv_text);
   std::string line;
   int line_no = 0;
@@ -47,10 +46,11 @@ std::vector<SurveyedPoint> ParseSurveyedPoints(const std::string& csv_text,
     break;
   }
   const char* required[] = {"x_m", "y_m", "z_m", "u_px", "v_px"};
-  for (const char* name : required) {
-    if (!column.count(name)) {
-      throw Error(file_label + ": column '" + name +
-                  "' missing (the header must name x_m,y_m,z_m,u_px,v_px; name is optional)");
+  const int columns = with_pixels ? 5 : 3;
+  for (int k = 0; k < columns; ++k) {
+    if (!column.count(required[k])) {
+      throw Error(file_label + ": column '" + required[k] + "' missing (the header must name " +
+                  (with_pixels ? "x_m,y_m,z_m,u_px,v_px" : "x_m,y_m,z_m") + "; name is optional)");
     }
   }
   const int name_col = column.count("name") ? column["name"] : -1;
@@ -60,8 +60,8 @@ std::vector<SurveyedPoint> ParseSurveyedPoints(const std::string& csv_text,
     if (IsBlankOrComment(line)) continue;
     const std::vector<std::string> cells = SplitCsvLine(line);
     const std::string where = file_label + ":" + std::to_string(line_no) + ": ";
-    double v[5];
-    for (int k = 0; k < 5; ++k) {
+    double v[5] = {0, 0, 0, 0, 0};
+    for (int k = 0; k < columns; ++k) {
       const int c = column[required[k]];
       if (c >= static_cast<int>(cells.size()) || cells[c].empty()) {
         throw Error(where + "column '" + required[k] + "' is empty");
@@ -83,8 +83,23 @@ std::vector<SurveyedPoint> ParseSurveyedPoints(const std::string& csv_text,
   return points;
 }
 
+}  // namespace
+
+std::vector<SurveyedPoint> ParseSurveyedPoints(const std::string& csv_text,
+                                               const std::string& file_label) {
+  return ParsePointTable(csv_text, file_label, true);
+}
+
 std::vector<SurveyedPoint> LoadSurveyedPoints(const std::string& path) {
   return ParseSurveyedPoints(ReadTextFile(path, "surveyed points file"), path);
+}
+
+std::vector<SurveyedPoint> ParseSurvey(const std::string& csv_text, const std::string& file_label) {
+  return ParsePointTable(csv_text, file_label, false);
+}
+
+std::vector<SurveyedPoint> LoadSurvey(const std::string& path) {
+  return ParseSurvey(ReadTextFile(path, "survey file"), path);
 }
 
 void SaveSurveyedPoints(const std::vector<SurveyedPoint>& points, const std::string& path) {

@@ -22,6 +22,10 @@ struct SurveyedPoint {
 std::vector<SurveyedPoint> LoadSurveyedPoints(const std::string& path);
 std::vector<SurveyedPoint> ParseSurveyedPoints(const std::string& csv_text,
                                                const std::string& file_label);
+// A survey without pixels (name,x_m,y_m,z_m, as a surveyor hands it over): the wizards click
+// the pixels. Pixels are left zero. Same rules and messages as LoadSurveyedPoints.
+std::vector<SurveyedPoint> LoadSurvey(const std::string& path);
+std::vector<SurveyedPoint> ParseSurvey(const std::string& csv_text, const std::string& file_label);
 void SaveSurveyedPoints(const std::vector<SurveyedPoint>& points, const std::string& path);
 
 // Throws lookout::Error with what is wrong and what to do when the points cannot determine a

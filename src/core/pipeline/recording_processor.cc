@@ -5,6 +5,7 @@
 #include "core/io/recording.h"
 #include "core/io/truth_file.h"
 #include "core/pipeline/pipeline.h"
+#include "core/util/check.h"
 
 #include <cstddef>
 #include <filesystem>
@@ -60,7 +61,21 @@ std::vector<OwnShipState> TruthOwnShip(const RecordingReader& recording) {
 
 std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& recording,
                                                        AttitudeFrom attitude) {
-  const StereoRig rig = LoadRig(recording.CalibrationPath());
+  return MakeRecordingProcessor(recording, attitude, recording.CalibrationPath());
+}
+
+std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& recording,
+                                                       AttitudeFrom attitude,
+                                                       const std::string& rig_path) {
+  const StereoRig rig = LoadRig(rig_path);
+  const RecordingInfo& info = recording.info();
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const Intrinsics& k = rig.camera(side).intrinsics;
+    LOOKOUT_CHECK(k.width_px == info.width_px && k.height_px == info.height_px)
+        << rig_path << ": the " << SideName(side) << " camera is calibrated for " << k.width_px
+        << "x" << k.height_px << " px, but " << recording.dir() << " has " << info.width_px
+        << "x" << info.height_px << " px images";
+  }
   std::vector<OwnShipState> own_ship = TruthOwnShip(recording);
   for (OwnShipState& s : own_ship) {
     if (attitude == AttitudeFrom::kImages) s.attitude.reset();
@@ -68,7 +83,7 @@ std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& re
   }
   OwnShipState fallback;
   if (attitude == AttitudeFrom::kLevel) fallback.attitude = Attitude{};
-  return std::make_unique<PipelineProcessor>(rig, MakeHullPointTracker(rig, recording.CalibrationPath()),
+  return std::make_unique<PipelineProcessor>(rig, MakeHullPointTracker(rig, rig_path),
                                              std::move(own_ship), fallback);
 }
 

@@ -4,6 +4,7 @@
 #include "core/pipeline/pipeline.h"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace lookout {
@@ -19,6 +20,12 @@ enum class AttitudeFrom { kImages, kTruth, kLevel };
 // the file when the calibration, a hull-point template or the truth does not load.
 std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& recording,
                                                        AttitudeFrom attitude = AttitudeFrom::kImages);
+// The same with another rig file than the recording's own (a new calibration; hull-point
+// templates read beside it). Throws lookout::Error naming the file when it does not load or
+// its cameras' image size differs from the recording's.
+std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& recording,
+                                                       AttitudeFrom attitude,
+                                                       const std::string& rig_path);
 
 // The tracker of a rig's hull points, templates read beside the rig file; null when the rig
 // has none.

@@ -41,6 +41,19 @@ TEST(SurveyedPoints, NamesTheFileLineAndColumnOfBadInput) {
   EXPECT_THROW(LoadSurveyedPoints("/nonexistent/points.csv"), Error);
 }
 
+TEST(Survey, ReadsPositionsWithoutPixels) {
+  const auto p = ParseSurvey("name,x_m,y_m,z_m,u_px\npier,1,2,3,\n", "survey.csv");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].position_m, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(p[0].pixel, Eigen::Vector2d::Zero());
+  try {
+    ParseSurvey("name,x_m,z_m\npier,1,3\n", "survey.csv");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("survey.csv: column 'y_m' missing"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SurveyedPoints, SavesWhatItLoads) {
   const std::string path = (std::filesystem::temp_directory_path() / "lookout_points_test.csv").string();
   std::vector<SurveyedPoint> p(2);
