@@ -1,6 +1,7 @@
 // lookout calibrate board | stereo-board | points | rig (issue 7; README "Calibration").
 #include <glob.h>
 
+#include <cstdio>
 #include <memory>
 #include <sstream>
 
@@ -144,6 +145,15 @@ void AddStereoBoard(CLI::App& parent, const GlobalOptions& global) {
   });
 }
 
+std::string SigmaText(const CameraCalibration& c) {
+  char line[240];
+  std::snprintf(line, sizeof line,
+                "  1-sigma: phi %.5f %.5f %.5f deg, T %.4f %.4f %.4f m, pointing (centre-ray bearing) %.5f deg\n",
+                c.sigma_phi_deg.x(), c.sigma_phi_deg.y(), c.sigma_phi_deg.z(), c.sigma_position_m.x(),
+                c.sigma_position_m.y(), c.sigma_position_m.z(), c.sigma_center_bearing_deg);
+  return line;
+}
+
 void AddPoints(CLI::App& parent, const GlobalOptions& global) {
   struct Args {
     std::string points, intrinsics, output;
@@ -183,8 +193,7 @@ void AddPoints(CLI::App& parent, const GlobalOptions& global) {
     SaveCameraFile(CameraFileFrom(cal), a->output);
     std::ostringstream t;
     t << CameraText("camera (" + cal.method + ", " + a->points + ")", cal.camera, true)
-      << "  1-sigma: phi " << cal.sigma_phi_deg.transpose() << " deg, T " << cal.sigma_position_m.transpose()
-      << " m, centre-ray bearing " << cal.sigma_center_bearing_deg << " deg\n"
+      << SigmaText(cal)
       << ResidualsText(cal.residuals, 5) << "wrote " << a->output << "\n";
     Emit(global, {{"camera", CameraJson(cal.camera, true)}, {"method", cal.method}, {"rms_px", cal.rms_px},
                   {"outliers", cal.outliers}, {"sigma_center_bearing_deg", cal.sigma_center_bearing_deg},
