@@ -62,6 +62,8 @@ OptionsPanel::OptionsPanel(QWidget* parent)
   qRegisterMetaType<std::shared_ptr<const PipelineOptions>>();
   auto* content = new QWidget;
   auto* groups = new QVBoxLayout(content);
+  groups->addWidget(AddGroup(tr("Measurement (top level)"), QString(), MeasurementParameters(),
+                             &PipelineOptions::measurement));
   groups->addWidget(AddGroup(tr("Tracking (tracking:)"), QStringLiteral("tracking"),
                              TrackerParameters(), &PipelineOptions::tracking));
   groups->addWidget(AddGroup(tr("Own-ship motion (motion:)"), QStringLiteral("motion"),
@@ -117,7 +119,8 @@ QWidget* OptionsPanel::AddGroup(const QString& title, const QString& section,
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
   for (const auto& e : table.entries()) {
     Row row;
-    row.key = section + QLatin1Char('.') + QString::fromStdString(e.info.key);
+    const QString key = QString::fromStdString(e.info.key);
+    row.key = section.isEmpty() ? key : section + QLatin1Char('.') + key;
     row.info = e.info;
     row.info.key = row.key.toStdString();  // messages name the key as files spell it
     row.get = [get = e.get, member](const PipelineOptions& p) { return get(p.*member); };
@@ -200,7 +203,7 @@ void OptionsPanel::Show(const PipelineOptions& options) {
 }
 
 PipelineOptions OptionsPanel::Collect(QString* error) const {
-  PipelineOptions options = base_;
+  PipelineOptions options;
   error->clear();
   for (const Row& row : rows_) {
     double v = 0.0;
@@ -222,6 +225,7 @@ PipelineOptions OptionsPanel::Collect(QString* error) const {
     row.set(options, v);
   }
   try {
+    CheckParameters(MeasurementParameters(), options.measurement);
     CheckParameters(TrackerParameters(), options.tracking, "tracking.");
     options.Check();  // the rest, and what one field alone cannot tell
   } catch (const std::exception& e) {
@@ -244,9 +248,7 @@ bool OptionsPanel::Apply() {
 }
 
 void OptionsPanel::ResetToDefaults() {
-  base_ = PipelineOptions{};
-  base_yaml_.clear();
-  Show(base_);
+  Show(PipelineOptions{});
   SetMessage(tr("Defaults shown: Apply to use them."), false);
 }
 
@@ -258,14 +260,6 @@ bool OptionsPanel::SaveTo(const QString& path) {
     return false;
   }
   std::vector<std::pair<std::string, std::string>> values;
-  try {  // the loaded file's measurement keys, as they were written
-    for (const ParameterText& p :
-         FlattenYamlParameters(base_yaml_.toStdString(), path.toStdString())) {
-      if (p.key.rfind("tracking.", 0) != 0 && p.key.rfind("motion.", 0) != 0)
-        values.emplace_back(p.key, p.value);
-    }
-  } catch (const std::exception&) {
-  }
   for (const Row& row : rows_) {
     values.emplace_back(row.key.toStdString(), FormatParameter(row.info, row.get(options)));
   }
@@ -283,15 +277,14 @@ bool OptionsPanel::SaveTo(const QString& path) {
 }
 
 bool OptionsPanel::LoadFrom(const QString& path) {
+  PipelineOptions loaded;
   try {
-    base_ = LoadPipelineOptions(path.toStdString());
+    loaded = LoadPipelineOptions(path.toStdString());
   } catch (const std::exception& e) {
     SetMessage(tr("Not loaded: %1").arg(QString::fromStdString(e.what())), true);
     return false;
   }
-  QFile file(path);
-  base_yaml_ = file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
-  Show(base_);
+  Show(loaded);
   SetMessage(tr("Loaded %1: Apply to use it.").arg(QDir::toNativeSeparators(path)), false);
   return true;
 }

@@ -15,12 +15,11 @@ class QLabel;
 
 namespace lookout::gui {
 
-// The Options panel (a dock): an editor per parameter of the tracker's and own-ship motion's
-// tables (TrackerParameters(), MotionParameters(); GUIDE §2), its range, unit and description
-// from the table. Edits take effect only on Apply, which validates them and emits Applied()
-// with a new immutable PipelineOptions for the worker to swap in (GUIDE §3). Options files are
-// those of LoadPipelineOptions(); the measurement keys of a loaded file are kept and saved
-// again, but not edited here.
+// The Options panel (a dock): an editor per parameter of the measurement's, the tracker's and
+// own-ship motion's tables (MeasurementParameters(), TrackerParameters(), MotionParameters();
+// GUIDE §2), its range, unit and description from the table. Edits take effect only on Apply,
+// which validates them and emits Applied() with a new immutable PipelineOptions for the worker
+// to swap in (GUIDE §3). Options files are those of LoadPipelineOptions().
 class OptionsPanel : public QWidget {
   Q_OBJECT
 
@@ -75,13 +74,11 @@ class OptionsPanel : public QWidget {
                     O PipelineOptions::*member);
   QWidget* MakeEditor(const Row& row);
   void Show(const PipelineOptions& options);
-  // The editors' values over `base_`; empty error when all are good.
+  // The editors' values; empty error when all are good.
   PipelineOptions Collect(QString* error) const;
   void SetMessage(const QString& text, bool error);
 
   std::vector<Row> rows_;
-  PipelineOptions base_;  // what the editors do not show (measurement), from the last load
-  QString base_yaml_;     // that file's text, for the keys saved again unedited
   std::shared_ptr<const PipelineOptions> applied_;
   QLabel* message_ = nullptr;
 };

@@ -59,7 +59,8 @@ class StandIn : public FrameProcessor {
 template <typename O>
 void CheckListed(OptionsPanel* panel, const ParameterTable<O>& table, const QString& section) {
   for (const auto& e : table.entries()) {
-    const QString key = section + QLatin1Char('.') + QString::fromStdString(e.info.key);
+    const QString name = QString::fromStdString(e.info.key);
+    const QString key = section.isEmpty() ? name : section + QLatin1Char('.') + name;
     QWidget* editor = panel->editor(key);
     QVERIFY2(editor, qPrintable(key));
     QVERIFY2(editor->toolTip().contains(QString::fromStdString(e.info.description)),
@@ -135,10 +136,13 @@ void OptionsPanelTest::initTestCase() {
 }
 
 void OptionsPanelTest::ListsTheTablesKeysWithTheirRanges() {
+  CheckListed(panel(), MeasurementParameters(), QString());
   CheckListed(panel(), TrackerParameters(), QStringLiteral("tracking"));
   CheckListed(panel(), MotionParameters(), QStringLiteral("motion"));
-  QCOMPARE(panel()->keys().size(), static_cast<int>(TrackerParameters().entries().size() +
+  QCOMPARE(panel()->keys().size(), static_cast<int>(MeasurementParameters().entries().size() +
+                                                    TrackerParameters().entries().size() +
                                                     MotionParameters().entries().size()));
+  QVERIFY(panel()->keys().contains(QStringLiteral("match.window_px")));
   QVERIFY(panel()->keys().contains(
       QStringLiteral("motion.hull.") +
       QString::fromStdString(HullPointParameters().entries()[0].info.key)));
@@ -190,7 +194,7 @@ void OptionsPanelTest::AppliedOptionsReachTheProcessor() {
 }
 
 void OptionsPanelTest::SaveThenLoadRoundTrips() {
-  // A measurement key of a loaded file is saved again though the panel does not show it.
+  // The measurement keys are edited and saved like the others.
   const QString start = temp_.filePath(QStringLiteral("start.yaml"));
   QFile file(start);
   QVERIFY(file.open(QIODevice::WriteOnly));
@@ -209,6 +213,9 @@ void OptionsPanelTest::SaveThenLoadRoundTrips() {
   const double new_residual =
       residual->minimum() + 0.25 * (residual->maximum() - residual->minimum());
   residual->setValue(new_residual);
+  auto* window = qobject_cast<QSpinBox*>(panel()->editor(QStringLiteral("match.window_px")));
+  QVERIFY(window);
+  window->setValue(9);
   const QString saved = temp_.filePath(QStringLiteral("saved.yaml"));
   QVERIFY2(panel()->SaveTo(saved), qPrintable(panel()->message()));
 
@@ -219,6 +226,7 @@ void OptionsPanelTest::SaveThenLoadRoundTrips() {
   QCOMPARE(file_options.motion.max_residual_px, residual->value());
   QCOMPARE(file_options.measurement.min_height_m, 3.5);
   QCOMPARE(file_options.measurement.channel, DetectionChannel::kGray);
+  QCOMPARE(file_options.measurement.match.window_px, 9);
 
   panel()->ResetToDefaults();
   QCOMPARE(ConfirmHits()->value(), TrackerOptions{}.confirm_hits);

@@ -94,3 +94,18 @@ std::vector<SalientPoint> DetectSalientPoints(const cv::Mat& channel, const Sali
 }
 
 }  // namespace lookout
+
+namespace lookout {
+
+const ParameterTable<SalientOptions>& SalientParameters() {
+  using O = SalientOptions;
+  static const ParameterTable<O> table = ParameterTable<O>()
+      .Int("window_px", "Moving-average window along the scan line (odd), ch. 3.2", "px", 3, 101,
+           [](O& o) -> int& { return o.window_px; })
+      .Double("min_area", "Area between intensity and its average on each side of a crossing", "grey px", 0.001, 1e6,
+              [](O& o) -> double& { return o.min_area; })
+      .Int("row_step", "Scan every n-th row", "", 1, 64, [](O& o) -> int& { return o.row_step; });
+  return table;
+}
+
+}  // namespace lookout

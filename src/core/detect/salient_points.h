@@ -4,6 +4,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/util/parameters.h"
+
 namespace lookout {
 
 struct SalientOptions {
@@ -13,6 +15,9 @@ struct SalientOptions {
   // Throws lookout::Error naming the bad field.
   void Check() const;
 };
+
+// Keys, descriptions, units and ranges of SalientOptions (GUIDE §2).
+const ParameterTable<SalientOptions>& SalientParameters();
 
 // A point where a scan line's intensity crosses its moving average with enough area on both
 // sides (ch. 3.2, Fig. 3-3 and 5-5).

@@ -263,3 +263,24 @@ cv::Scalar BandMean(const cv::Mat& image, const cv::Range& rows) {
 }
 
 }  // namespace lookout
+
+namespace lookout {
+
+const ParameterTable<SmoothingOptions>& SmoothingParameters() {
+  using O = SmoothingOptions;
+  static const ParameterTable<O> table = ParameterTable<O>()
+      .Choice("method", "Smoothing before detection (ch. 5)",
+              {"none", "gaussian3", "multiscale_gaussian", "median7", "bilateral"},
+              [](O& o) -> Smoothing& { return o.method; })
+      .Int("gaussian_passes", "Passes of Fig. 5-3 for the multi-scale Gaussian", "", 2, 8,
+           [](O& o) -> int& { return o.gaussian_passes; })
+      .Int("bilateral_diameter_px", "Bilateral window, Eq. (5-1) (odd)", "px", 3, 15,
+           [](O& o) -> int& { return o.bilateral_diameter_px; })
+      .Double("bilateral_sigma_color", "Bilateral range sigma, Eq. (5-3)", "grey", 0.01, 255,
+              [](O& o) -> double& { return o.bilateral_sigma_color; })
+      .Double("bilateral_sigma_space", "Bilateral space sigma, Eq. (5-2)", "px", 0.01, 50,
+              [](O& o) -> double& { return o.bilateral_sigma_space; });
+  return table;
+}
+
+}  // namespace lookout

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include "core/util/parameters.h"
 
 namespace lookout {
 
@@ -30,6 +31,9 @@ struct SmoothingOptions {
   // Every field is checked whatever `method` is, so a bad options file fails at once.
   void Check() const;
 };
+
+// Keys, descriptions, units and ranges of SmoothingOptions (GUIDE §2).
+const ParameterTable<SmoothingOptions>& SmoothingParameters();
 
 // Rows of context on each side that `options.method` reads to smooth one row: 0 for none,
 // 1 for Fig. 5-3, `gaussian_passes` for the multi-scale Gaussian (one row per pass), 3 for

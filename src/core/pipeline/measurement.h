@@ -45,6 +45,10 @@ struct MeasurementOptions {
   void Check() const;
 };
 
+// Keys, descriptions, units and ranges of MeasurementOptions, the stages' tables nested
+// under smoothing., salient. and match. (GUIDE §2); options files use the same keys.
+const ParameterTable<MeasurementOptions>& MeasurementParameters();
+
 // How the rig lay at capture (ch. 7.2): own ship's attitude, and each camera's rotation to
 // the ship when hull points measured it for this frame (otherwise the calibration's).
 struct RigPose {

@@ -293,3 +293,32 @@ MatchResult MatchSalientPoints(const cv::Mat& left, const cv::Mat& right,
 }
 
 }  // namespace lookout
+
+namespace lookout {
+
+const ParameterTable<MatchOptions>& MatchParameters() {
+  using O = MatchOptions;
+  static const ParameterTable<O> table = ParameterTable<O>()
+      .Int("window_px", "SSD window side, Eq. (3-2) (odd)", "px", 3, 31, [](O& o) -> int& { return o.window_px; })
+      .Double("min_range_m", "Nearest range searched (the largest disparity)", "m", 1, 1e6,
+              [](O& o) -> double& { return o.min_range_m; })
+      .Double("max_range_m", "Farthest range searched (the smallest disparity)", "m", 1, 1e7,
+              [](O& o) -> double& { return o.max_range_m; })
+      .Double("reverse_tolerance_px", "Right-to-left check, Fig. 3-7: allowed difference", "px", 0, 5,
+              [](O& o) -> double& { return o.reverse_tolerance_px; })
+      .Double("ambiguity_ratio", "Reject when the best SSD exceeds this share of a distinct second minimum", "", 0.001, 1,
+              [](O& o) -> double& { return o.ambiguity_ratio; })
+      .Double("min_curvature", "Reject flat minima: SSD curvature per window pixel", "grey²", 0, 1e6,
+              [](O& o) -> double& { return o.min_curvature; })
+      .Double("max_relative_ssd", "Reject when the best SSD exceeds this share of the template's energy", "", 0.001, 4,
+              [](O& o) -> double& { return o.max_relative_ssd; })
+      .Double("max_saturated_share", "Reject templates with more saturated pixels (sun glitter)", "", 0, 1,
+              [](O& o) -> double& { return o.max_saturated_share; })
+      .Choice("subpixel", "Sub-pixel refinement: Eq. (4-10), then Gauss-Newton", {"none", "parabola", "parabola_gradient"},
+              [](O& o) -> SubpixelMethod& { return o.subpixel; })
+      .Int("min_row_support", "Matches needed on the neighbouring rows (0: off)", "", 0, 8,
+           [](O& o) -> int& { return o.min_row_support; });
+  return table;
+}
+
+}  // namespace lookout

@@ -39,6 +39,9 @@ struct MatchOptions {
   void Check() const;
 };
 
+// Keys, descriptions, units and ranges of MatchOptions (GUIDE §2).
+const ParameterTable<MatchOptions>& MatchParameters();
+
 // A verified correspondence in rectified images: left (u, v) matches right (u - disparity, v).
 struct StereoMatch {
   int u = 0;                   // left column (template centre)

@@ -122,10 +122,12 @@ std::string NestYamlParameters(const std::vector<std::pair<std::string, std::str
 
 // Options from YAML text: every key optional (defaults stay), unknown keys and bad values
 // rejected with a message "label:line: key: ...". With a `section`, only the keys under that
-// top-level map are read ("tracking" reads tracking.confirm_hits as confirm_hits).
+// top-level map are read ("tracking" reads tracking.confirm_hits as confirm_hits); without
+// one, the keys under the `other_sections` maps are left to their own tables.
 template <typename O>
 O ParseParameters(const ParameterTable<O>& table, const std::string& yaml_text, const std::string& label,
-                  O options = O{}, const std::string& section = "");
+                  O options = O{}, const std::string& section = "",
+                  const std::vector<std::string>& other_sections = {});
 // All parameters as YAML, loadable by ParseParameters.
 template <typename O>
 std::string FormatParameters(const ParameterTable<O>& table, const O& options);

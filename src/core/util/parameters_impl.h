@@ -14,10 +14,17 @@ void CheckParameters(const ParameterTable<O>& table, const O& options, const std
 
 template <typename O>
 O ParseParameters(const ParameterTable<O>& table, const std::string& yaml_text, const std::string& label,
-                  O options, const std::string& section) {
+                  O options, const std::string& section,
+                  const std::vector<std::string>& other_sections) {
   const std::string prefix = section.empty() ? "" : section + ".";
+  const auto in_other_section = [&other_sections](const std::string& key) {
+    for (const std::string& other : other_sections) {
+      if (key.compare(0, other.size() + 1, other + ".") == 0) return true;
+    }
+    return false;
+  };
   for (const ParameterText& p : FlattenYamlParameters(yaml_text, label)) {
-    if (p.key.compare(0, prefix.size(), prefix) != 0) continue;
+    if (p.key.compare(0, prefix.size(), prefix) != 0 || in_other_section(p.key)) continue;
     const std::string key = p.key.substr(prefix.size());
     const std::string where = label + ":" + std::to_string(p.line) + ": " + prefix;
     const auto* entry = table.Find(key);
