@@ -13,6 +13,7 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     calibration/hull_wizard_state.cc
     calibration/intrinsics_page.cc
     calibration/line_plot.cc
+    calibration/point_table.cc
     calibration/points_page.cc
     calibration/rig_result_page.cc
     calibration/source_page.cc

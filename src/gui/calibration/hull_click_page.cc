@@ -4,6 +4,7 @@
 #include "core/sim/hull_markers.h"
 #include "gui/calibration/calibration_inputs.h"
 #include "gui/calibration/click_image_view.h"
+#include "gui/calibration/point_table.h"
 #include "gui/display_colors.h"
 #include "gui/image_convert.h"
 
@@ -45,15 +46,9 @@ HullClickPage::HullClickPage(HullWizardState* state, Side side, QWidget* parent)
   for (QPushButton* b : {load, add, clear}) buttons->addWidget(b);
   buttons->addStretch(1);
   panel_layout->addLayout(buttons);
-  table_ = new QTableWidget(0, 7, panel);
-  table_->setHorizontalHeaderLabels(
-      {tr("Name"), tr("X m"), tr("Y m"), tr("Z m"), tr("u px"), tr("v px"), tr("Template")});
-  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  table_->setSelectionMode(QAbstractItemView::SingleSelection);
-  table_->verticalHeader()->setVisible(false);
-  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->setMinimumWidth(520);
+  table_ = MakePointTable(
+      {tr("Name"), tr("X m"), tr("Y m"), tr("Z m"), tr("u px"), tr("v px"), tr("Template")},
+      520, panel);
   panel_layout->addWidget(table_, 1);
   auto* preview = new QHBoxLayout;
   template_ = new QLabel(panel);
@@ -291,13 +286,7 @@ void HullClickPage::ShowTemplate() {
                                    .arg(QString::fromStdString(c.reason).toHtmlEscaped()));
 }
 
-void HullClickPage::SetMessage(const QString& text, bool error) {
-  message_->setText(text);
-  QPalette p = message_->palette();
-  p.setColor(QPalette::WindowText,
-             error ? ColorsFor(CurrentPalette()).target_lost : palette().color(QPalette::WindowText));
-  message_->setPalette(p);
-}
+void HullClickPage::SetMessage(const QString& text, bool error) { ShowPageMessage(message_, text, error); }
 
 QString HullClickPage::message() const { return message_->text(); }
 

@@ -5,6 +5,7 @@
 #include "gui/calibration/calibration_format.h"
 #include "gui/calibration/calibration_inputs.h"
 #include "gui/calibration/click_image_view.h"
+#include "gui/calibration/point_table.h"
 #include "gui/display_colors.h"
 #include "gui/image_convert.h"
 
@@ -61,15 +62,9 @@ PointsPage::PointsPage(PairCalibrationState* state, Side side, QWidget* parent)
   for (QPushButton* b : {load_survey, load_points, add, remove, clear}) buttons->addWidget(b);
   buttons->addStretch(1);
   panel_layout->addLayout(buttons);
-  table_ = new QTableWidget(0, 7, panel);
-  table_->setHorizontalHeaderLabels(
-      {tr("Name"), tr("X m"), tr("Y m"), tr("Z m"), tr("u px"), tr("v px"), tr("Residual px")});
-  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  table_->setSelectionMode(QAbstractItemView::SingleSelection);
-  table_->verticalHeader()->setVisible(false);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
-  table_->setMinimumWidth(560);
+  table_ = MakePointTable(
+      {tr("Name"), tr("X m"), tr("Y m"), tr("Z m"), tr("u px"), tr("v px"), tr("Residual px")},
+      560, panel);
   panel_layout->addWidget(table_, 1);
   refine_ = new QCheckBox(tr("Refine each click to the corner (sub-pixel)"), panel);
   refine_->setChecked(true);
@@ -425,13 +420,7 @@ void PointsPage::ClearSelectedPixel() {
   Recalibrate();
 }
 
-void PointsPage::SetMessage(const QString& text, bool error) {
-  message_->setText(text);
-  QPalette p = message_->palette();
-  p.setColor(QPalette::WindowText,
-             error ? ColorsFor(CurrentPalette()).target_lost : palette().color(QPalette::WindowText));
-  message_->setPalette(p);
-}
+void PointsPage::SetMessage(const QString& text, bool error) { ShowPageMessage(message_, text, error); }
 
 QString PointsPage::message() const { return message_->text(); }
 

@@ -6,6 +6,8 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
+
+#include "../shared_data.h"
 #include <opencv2/aruco/charuco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -18,12 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string SharedData(const std::string& set) {
-  for (const std::string& root : {std::string(LOOKOUT_SHARED_DATA_DIR), std::string("/work/shared/data")}) {
-    if (fs::is_directory(fs::path(root) / set)) return (fs::path(root) / set).string();
-  }
-  return "";
-}
+using testing::SharedData;
 
 std::vector<cv::Mat> LoadSide(const std::string& dir, const std::string& side) {
   std::vector<cv::Mat> images;

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../shared_data.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,13 +30,7 @@ double Median(std::vector<double> v) {
 }
 double Max(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
 
-// ../shared/data next to the source tree, else /work/shared/data; empty when neither exists.
-std::string SharedData(const std::string& set) {
-  for (const std::string& root : {std::string(LOOKOUT_SHARED_DATA_DIR), std::string("/work/shared/data")}) {
-    if (fs::is_directory(fs::path(root) / set)) return (fs::path(root) / set).string();
-  }
-  return "";
-}
+using testing::SharedData;
 
 // Real USV frames (WaSR examples) against the IMU horizon masks: 0 above, 1 below. The masks
 // come from the IMU, not from hand annotation, so a few pixels of disagreement are theirs.
