@@ -1,6 +1,6 @@
 # lookout_core: C++17, OpenCV, Eigen. No Qt at all (GUIDE §1); .ci/run proves it by building
 # this library and its tests with LOOKOUT_BUILD_GUI=OFF, where Qt is never searched for.
-set(core_dirs util geometry image detect stereo sim io horizon calib track pipeline eval)
+set(core_dirs util geometry image detect stereo sim io live horizon calib track pipeline eval)
 set(core_srcs)
 foreach(dir ${core_dirs})
   file(GLOB dir_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cc)

@@ -58,6 +58,7 @@ FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipState&
                                    const PipelineOptions& options) {
   options.Check();
   State& s = *state_;
+  if (frame.left.empty() || frame.right.empty()) return CoastFrame(frame, own_ship, options);
   ShipMotion motion = s.motion.Estimate(frame, own_ship.attitude, options.motion);
   RigPose pose{motion.attitude, {}};
   for (int c = 0; c < 2; ++c) {
@@ -89,6 +90,26 @@ FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipState&
   s.last_options = options.measurement;
   s.last_time_s = result.time_s;
   s.has_frame = true;
+  return result;
+}
+
+// One camera lost (live input): nothing can be measured, the targets coast on their tracks.
+FrameResult Pipeline::CoastFrame(const StereoFrame& frame, const OwnShipState& own_ship,
+                                 const PipelineOptions& options) {
+  State& s = *state_;
+  FrameResult result;
+  result.frame_index = frame.index;
+  result.time_s = frame.left.empty() ? frame.right_time_s : frame.left_time_s;
+  const std::vector<ManualMeasurement> no_manual;
+  TrackerInput input;
+  input.time_s = result.time_s;
+  input.own_speed_kn = own_ship.speed_kn;
+  input.points = &result.points;
+  input.manual = &no_manual;
+  TrackerOutput tracked = s.tracker.Update(input, options.tracking);
+  result.clusters = std::move(tracked.clusters);
+  result.targets = std::move(tracked.targets);
+  s.last_time_s = result.time_s;
   return result;
 }
 

@@ -37,6 +37,7 @@ class Pipeline {
   explicit Pipeline(const StereoRig& rig, std::unique_ptr<HullPointTracker> hull = nullptr);
   ~Pipeline();
 
+  // A frame with one image empty (a live camera lost) is not measured: the targets coast.
   FrameResult ProcessFrame(const StereoFrame& frame, const OwnShipState& own_ship,
                            const PipelineOptions& options);
 
@@ -53,6 +54,8 @@ class Pipeline {
   void Reset();
 
  private:
+  FrameResult CoastFrame(const StereoFrame& frame, const OwnShipState& own_ship,
+                         const PipelineOptions& options);
   struct State;
   std::unique_ptr<State> state_;
 };

@@ -19,12 +19,19 @@ namespace {
 class PipelineProcessor : public FrameProcessor {
  public:
   PipelineProcessor(const StereoRig& rig, std::unique_ptr<HullPointTracker> hull,
-                    std::vector<OwnShipState> own_ship, OwnShipState fallback)
-      : pipeline_(rig, std::move(hull)), own_ship_(std::move(own_ship)), fallback_(fallback) {
+                    std::vector<OwnShipState> own_ship, OwnShipState fallback,
+                    std::string rig_path)
+      : pipeline_(rig, std::move(hull)),
+        own_ship_(std::move(own_ship)),
+        fallback_(fallback),
+        image_size_(rig.camera(Side::kLeft).intrinsics.width_px,
+                    rig.camera(Side::kLeft).intrinsics.height_px),
+        rig_path_(std::move(rig_path)) {
     SetOptions(std::make_shared<const PipelineOptions>());
   }
 
   FrameResult Process(const StereoFrame& frame) override {
+    CheckImageSize(frame);
     const auto index = static_cast<size_t>(frame.index);
     const OwnShipState own =
         frame.index >= 0 && index < own_ship_.size() ? own_ship_[index] : fallback_;
@@ -41,9 +48,21 @@ class PipelineProcessor : public FrameProcessor {
   const StereoRectification* rectification() const override { return &pipeline_.rectification(); }
 
  private:
+  // Live cameras can deliver any size; the rig's model holds for one only.
+  void CheckImageSize(const StereoFrame& frame) const {
+    for (const cv::Mat* image : {&frame.left, &frame.right}) {
+      LOOKOUT_CHECK(image->empty() || image->size() == image_size_)
+          << "frame " << frame.index << ": the " << (image == &frame.left ? "left" : "right")
+          << " image is " << image->cols << "x" << image->rows << " px, but " << rig_path_
+          << " is calibrated for " << image_size_.width << "x" << image_size_.height << " px";
+    }
+  }
+
   Pipeline pipeline_;
   std::vector<OwnShipState> own_ship_;  // per frame index
   OwnShipState fallback_;               // frames without one: stopped
+  cv::Size image_size_;
+  std::string rig_path_;
 };
 
 }  // namespace
@@ -84,7 +103,16 @@ std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& re
   OwnShipState fallback;
   if (attitude == AttitudeFrom::kLevel) fallback.attitude = Attitude{};
   return std::make_unique<PipelineProcessor>(rig, MakeHullPointTracker(rig, rig_path),
-                                             std::move(own_ship), fallback);
+                                             std::move(own_ship), fallback, rig_path);
+}
+
+std::unique_ptr<FrameProcessor> MakeLiveProcessor(const std::string& rig_path,
+                                                  AttitudeFrom attitude) {
+  const StereoRig rig = LoadRig(rig_path);
+  OwnShipState stopped;
+  if (attitude == AttitudeFrom::kLevel) stopped.attitude = Attitude{};
+  return std::make_unique<PipelineProcessor>(rig, MakeHullPointTracker(rig, rig_path),
+                                             std::vector<OwnShipState>{}, stopped, rig_path);
 }
 
 std::unique_ptr<HullPointTracker> MakeHullPointTracker(const StereoRig& rig, const std::string& rig_path) {

@@ -27,6 +27,13 @@ std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& re
                                                        AttitudeFrom attitude,
                                                        const std::string& rig_path);
 
+// The Pipeline for live cameras (issue 8): the rig from `rig_path` with its hull points, own
+// ship stopped, attitude from the images or level (kTruth means kImages: there is no truth).
+// Frames whose images differ in size from the rig's cameras fail with a message naming both.
+// Throws lookout::Error naming the file when the rig or a template does not load.
+std::unique_ptr<FrameProcessor> MakeLiveProcessor(const std::string& rig_path,
+                                                  AttitudeFrom attitude = AttitudeFrom::kImages);
+
 // The tracker of a rig's hull points, templates read beside the rig file; null when the rig
 // has none.
 std::unique_ptr<HullPointTracker> MakeHullPointTracker(const StereoRig& rig, const std::string& rig_path);

@@ -1,0 +1,141 @@
+#include "core/live/frame_grabber.h"
+
+#include "core/util/check.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+namespace lookout {
+namespace {
+
+// Every pipeline ends in BGR at an appsink that keeps only the newest image: a slow reader
+// gets fresh frames, not a growing backlog.
+constexpr const char* kAppSinkTail =
+    " ! videoconvert ! video/x-raw,format=BGR ! appsink sync=false max-buffers=1 drop=true";
+
+class CaptureGrabber : public FrameGrabber {
+ public:
+  CaptureGrabber(cv::VideoCapture capture, double pace_fps)
+      : capture_(std::move(capture)), pace_fps_(pace_fps) {}
+
+  bool Grab(cv::Mat* bgr) override {
+    if (!capture_.read(*bgr) || bgr->empty()) return false;
+    if (bgr->type() == CV_8UC1) cv::cvtColor(*bgr, *bgr, cv::COLOR_GRAY2BGR);
+    if (pace_fps_ > 0.0) Pace();
+    return bgr->type() == CV_8UC3;
+  }
+
+ private:
+  // A file read as a camera delivers at its own frame rate, not as fast as it decodes.
+  void Pace() {
+    const auto period = std::chrono::duration<double>(1.0 / pace_fps_);
+    const auto now = std::chrono::steady_clock::now();
+    if (next_ == std::chrono::steady_clock::time_point{} || now > next_ + period) next_ = now;
+    std::this_thread::sleep_until(next_);
+    next_ += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+  }
+
+  cv::VideoCapture capture_;
+  double pace_fps_;
+  std::chrono::steady_clock::time_point next_{};
+};
+
+std::string Quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+cv::VideoCapture OpenV4l2(const SourceSpec& spec) {
+  std::error_code error;
+  LOOKOUT_CHECK(std::filesystem::exists(spec.target, error))
+      << "camera '" << spec.text << "': no such device " << spec.target
+      << " (is the camera plugged in? `ls /dev/video*` lists the ones there are)";
+  cv::VideoCapture capture(spec.target, cv::CAP_V4L2);
+  LOOKOUT_CHECK(capture.isOpened()) << "camera '" << spec.text << "': " << spec.target
+                                    << " exists but does not open as a V4L2 capture device "
+                                       "(in use by another program, or no permission?)";
+  const auto set = [&](const char* key, int property) {
+    const auto it = spec.params.find(key);
+    if (it != spec.params.end()) capture.set(property, std::stod(it->second));
+  };
+  set("width", cv::CAP_PROP_FRAME_WIDTH);
+  set("height", cv::CAP_PROP_FRAME_HEIGHT);
+  set("fps", cv::CAP_PROP_FPS);
+  return capture;
+}
+
+}  // namespace
+
+void GrabberOptions::Check() const {
+  LOOKOUT_CHECK(std::isfinite(rtsp_latency_ms) && rtsp_latency_ms >= 0.0 && rtsp_latency_ms <= 5000.0)
+      << "rtsp_latency_ms must be in [0, 5000], got " << rtsp_latency_ms;
+  LOOKOUT_CHECK(std::isfinite(stall_timeout_s) && stall_timeout_s >= 0.2 && stall_timeout_s <= 60.0)
+      << "stall_timeout_s must be in [0.2, 60], got " << stall_timeout_s;
+}
+
+std::string RtspPipeline(const std::string& url, const GrabberOptions& options) {
+  const long timeout_us = std::lround(options.stall_timeout_s * 1e6);
+  std::ostringstream pipeline;
+  pipeline << "rtspsrc location=" << Quoted(url)
+           << " latency=" << std::lround(options.rtsp_latency_ms)
+           << " protocols=" << (options.rtsp_over_tcp ? "tcp" : "udp")
+           << " timeout=" << timeout_us << " tcp-timeout=" << timeout_us
+           << " ! decodebin" << kAppSinkTail;
+  return pipeline.str();
+}
+
+std::unique_ptr<FrameGrabber> OpenGrabber(const SourceSpec& spec, const GrabberOptions& options) {
+  options.Check();
+  cv::VideoCapture capture;
+  double pace_fps = 0.0;
+  switch (spec.kind) {
+    case SourceKind::kV4l2:
+      capture = OpenV4l2(spec);
+      break;
+    case SourceKind::kRtsp:
+      capture.open(RtspPipeline(spec.target, options), cv::CAP_GSTREAMER);
+      LOOKOUT_CHECK(capture.isOpened())
+          << "camera '" << spec.text << "': no stream (server unreachable, wrong path, or a "
+             "codec GStreamer cannot decode)";
+      break;
+    case SourceKind::kGstreamer: {
+      std::string pipeline = spec.target;
+      if (pipeline.find("appsink") == std::string::npos) pipeline += kAppSinkTail;
+      capture.open(pipeline, cv::CAP_GSTREAMER);
+      LOOKOUT_CHECK(capture.isOpened()) << "camera '" << spec.text
+                                        << "': the GStreamer pipeline does not start";
+      break;
+    }
+    case SourceKind::kFile: {
+      std::error_code error;
+      LOOKOUT_CHECK(std::filesystem::is_regular_file(spec.target, error))
+          << "camera '" << spec.text << "': no such file " << spec.target;
+      capture.open(spec.target, cv::CAP_FFMPEG);
+      LOOKOUT_CHECK(capture.isOpened()) << "camera '" << spec.text << "': " << spec.target
+                                        << " does not open as a video";
+      pace_fps = capture.get(cv::CAP_PROP_FPS);
+      if (!(pace_fps > 0.0 && pace_fps < 1000.0)) pace_fps = 10.0;
+      break;
+    }
+    case SourceKind::kFfmpeg:
+      capture.open(spec.target, cv::CAP_FFMPEG,
+                   {cv::CAP_PROP_OPEN_TIMEOUT_MSEC, static_cast<int>(options.stall_timeout_s * 1000),
+                    cv::CAP_PROP_READ_TIMEOUT_MSEC, static_cast<int>(options.stall_timeout_s * 1000)});
+      LOOKOUT_CHECK(capture.isOpened()) << "camera '" << spec.text
+                                        << "': FFmpeg cannot open the stream";
+      break;
+  }
+  return std::make_unique<CaptureGrabber>(std::move(capture), pace_fps);
+}
+
+}  // namespace lookout

@@ -1,0 +1,137 @@
+#include "core/live/live_recorder.h"
+#include "core/util/check.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <thread>
+#include <unistd.h>
+
+namespace lookout {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kFps = 10.0;
+
+class LiveRecorderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("lookout_live_recorder_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static RecordingInfo Info() {
+    RecordingInfo info;
+    info.source = "test:live_recorder";
+    info.fps = kFps;
+    info.width_px = 64;
+    info.height_px = 48;
+    return info;
+  }
+  // Pair k on the live clock, starting at 12.5 s (the recording starts its times at 0).
+  static StereoFrame Pair(int k) {
+    StereoFrame frame;
+    frame.left = cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(k % 256));
+    frame.right = cv::Mat(48, 64, CV_8UC3, cv::Scalar::all((k + 7) % 256));
+    frame.left_time_s = 12.5 + k / kFps;
+    frame.right_time_s = frame.left_time_s + 0.004;
+    return frame;
+  }
+  // Submits pairs at the camera rate, as a live source would.
+  static void SubmitPaced(LiveRecorder* recorder, int first, int count) {
+    for (int k = first; k < first + count; ++k) {
+      recorder->Submit(Pair(k));
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+
+  std::string dir() const { return dir_.string(); }
+  fs::path dir_;
+};
+
+TEST_F(LiveRecorderTest, WritesEveryPairWithTimesFromTheFirst) {
+  {
+    LiveRecorder recorder(dir(), Info(), "calibration: test\n");
+    SubmitPaced(&recorder, 0, 30);
+    StereoFrame lost_right = Pair(30);
+    lost_right.right = cv::Mat();
+    EXPECT_FALSE(recorder.Submit(lost_right));
+    recorder.Stop();
+    const RecorderStatus status = recorder.status();
+    EXPECT_FALSE(status.recording);
+    EXPECT_EQ(status.frames_written, 30);
+    EXPECT_EQ(status.frames_dropped, 0);
+    EXPECT_EQ(status.single_frames, 1);
+    EXPECT_TRUE(status.stopped_because.empty()) << status.stopped_because;
+    EXPECT_NEAR(status.elapsed_s, 2.9, 1e-9);
+    EXPECT_GT(status.free_bytes, 0u);
+    EXPECT_FALSE(recorder.Submit(Pair(31)));
+  }
+  RecordingReader reader(dir());
+  ASSERT_EQ(reader.frame_count(), 30);
+  EXPECT_TRUE(reader.warnings().empty());
+  const StereoFrame frame = reader.Read(17);
+  EXPECT_NEAR(frame.left_time_s, 1.7, 1e-6);
+  EXPECT_NEAR(frame.right_time_s, 1.704, 1e-6);
+  EXPECT_EQ(frame.left.at<cv::Vec3b>(5, 5)[0], 17);
+  EXPECT_EQ(frame.right.at<cv::Vec3b>(5, 5)[0], 24);
+}
+
+// The disk fills up during the recording: it stops by itself with a message naming the
+// directory, and what was written before stays readable.
+TEST_F(LiveRecorderTest, StopsCleanlyWhenTheDiskFillsUp) {
+  std::atomic<uint64_t> free_bytes{uint64_t{1} << 30};
+  RecorderOptions options;
+  options.min_free_mb = 100.0;
+  options.free_bytes = [&](const std::string&) { return free_bytes.load(); };
+  LiveRecorder recorder(dir(), Info(), "calibration: test\n", options);
+  SubmitPaced(&recorder, 0, 25);
+  free_bytes = uint64_t{50} << 20;
+  SubmitPaced(&recorder, 25, 20);
+  const RecorderStatus status = recorder.status();
+  EXPECT_FALSE(status.recording);
+  EXPECT_NE(status.stopped_because.find("nearly full"), std::string::npos) << status.stopped_because;
+  EXPECT_NE(status.stopped_because.find(dir()), std::string::npos) << status.stopped_because;
+  EXPECT_NE(status.stopped_because.find("50 MB free"), std::string::npos) << status.stopped_because;
+  // Space is checked once a recorded second: frames 20..29 may still have gone in.
+  EXPECT_GE(status.frames_written, 25);
+  EXPECT_LE(status.frames_written, 31);
+  RecordingReader reader(dir());
+  EXPECT_EQ(reader.frame_count(), status.frames_written);
+  EXPECT_EQ(reader.Read(reader.frame_count() - 1).left.at<cv::Vec3b>(0, 0)[0],
+            reader.frame_count() - 1);
+}
+
+// A writer that cannot keep up never holds up the caller: beyond the backlog, pairs are
+// dropped and counted.
+TEST_F(LiveRecorderTest, ABurstBeyondTheBacklogIsDroppedNotWaitedFor) {
+  RecorderOptions options;
+  options.max_backlog_s = 0.5;  // 5 pairs at 10 fps
+  LiveRecorder recorder(dir(), Info(), "calibration: test\n", options);
+  const auto start = std::chrono::steady_clock::now();
+  int taken = 0;
+  for (int k = 0; k < 200; ++k) taken += recorder.Submit(Pair(k)) ? 1 : 0;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+  recorder.Stop();
+  const RecorderStatus status = recorder.status();
+  EXPECT_EQ(status.frames_written, taken);
+  EXPECT_EQ(status.frames_dropped, 200 - taken);
+  EXPECT_GT(status.frames_dropped, 0);
+}
+
+TEST_F(LiveRecorderTest, ADirectoryThatCannotBeCreatedIsNamed) {
+  try {
+    LiveRecorder recorder("/proc/lookout/cannot", Info(), "calibration: test\n");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/proc/lookout/cannot"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace lookout
