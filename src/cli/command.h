@@ -43,5 +43,6 @@ void AddEvaluateCommand(CLI::App& app, const GlobalOptions& global);
 void AddProcessCommand(CLI::App& app, const GlobalOptions& global);
 void AddHorizonCommand(CLI::App& app, const GlobalOptions& global);
 void AddCalibrateCommand(CLI::App& app, const GlobalOptions& global);
+void AddRecordCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace lookout::cli

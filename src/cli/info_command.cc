@@ -18,7 +18,8 @@ void RunInfo(const std::string& dir, const GlobalOptions& global) {
        << "  source:      " << info.source << "\n"
        << "  created:     " << info.created_utc << "\n"
        << "  frames:      " << reader.frame_count() << " stereo pairs, " << info.width_px << "x"
-       << info.height_px << " at " << info.fps << " fps (" << duration_s << " s)\n"
+       << info.height_px << " at " << info.fps << " fps (" << duration_s << " s), "
+       << info.video_codec << "\n"
        << "  rig:         baseline " << rig.BaselineM() << " m, height " << rig.HeightM()
        << " m, horizontal view " << rig.left.intrinsics.HfovDeg() << " deg\n"
        << "  truth:       " << (reader.HasTruth() ? "yes (truth.jsonl)" : "no") << "\n";
@@ -31,6 +32,7 @@ void RunInfo(const std::string& dir, const GlobalOptions& global) {
         {"width_px", info.width_px},
         {"height_px", info.height_px},
         {"fps", info.fps},
+        {"video_codec", info.video_codec},
         {"duration_s", duration_s},
         {"baseline_m", rig.BaselineM()},
         {"height_m", rig.HeightM()},

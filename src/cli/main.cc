@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   lookout::cli::AddProcessCommand(app, global);
   lookout::cli::AddHorizonCommand(app, global);
   lookout::cli::AddCalibrateCommand(app, global);
+  lookout::cli::AddRecordCommand(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -19,12 +19,20 @@ struct RecordingInfo {
   double fps = 10.0;               // nominal frame rate
   int width_px = 0;
   int height_px = 0;
+  // How the videos are coded. "ffv1": lossless (simulations, calibration). "utvideo":
+  // lossless, about 5x faster to write than FFV1, files as large. "h264": intra-only x264
+  // (ultrafast, 4:4:4, full range) at `h264_crf`, about 6x faster than FFV1 and 10x smaller:
+  // what live cameras, already H.264, are recorded in.
+  std::string video_codec = "ffv1";
+  int h264_crf = 14;  // recording.yaml does not keep it
 };
 
 // A stereo recording is a directory (see docs/ARCHITECTURE.md, "Recording format"):
-//   left.mkv, right.mkv   FFV1 in Matroska, lossless, playable by ffmpeg and VLC
+//   left.mkv, right.mkv   FFV1 (or UT Video, or intra-only H.264) in Matroska, every frame a
+//                         keyframe, playable by ffmpeg and VLC
 //   frames.csv            index,left_time_s,right_time_s (one line per pair, flushed per frame)
-//   recording.yaml        format_version, source, created_utc, fps, width_px, height_px
+//   recording.yaml        format_version, source, created_utc, fps, width_px, height_px,
+//                         video_codec
 //   calibration.yaml      the rig calibration (core/geometry/rig_io.h)
 //   truth.jsonl           optional, one JSON object per frame (simulator ground truth)
 //   scenario.yaml         optional, the scenario that produced it

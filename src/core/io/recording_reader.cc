@@ -51,6 +51,7 @@ RecordingInfo ReadInfo(const std::string& path) {
   if (!(info.fps > 0.0)) fields.Fail("fps", "must be positive");
   info.width_px = fields.Int("width_px", 0, 1, 1 << 16);
   info.height_px = fields.Int("height_px", 0, 1, 1 << 16);
+  info.video_codec = fields.String("video_codec", info.video_codec);
   return info;
 }
 
@@ -140,7 +141,7 @@ class VideoStream {
     const bool opened = capture_.open(path_, cv::CAP_FFMPEG);
     LOOKOUT_CHECK(opened && capture_.isOpened())
         << "the " << side_ << " video '" << path_
-        << "' cannot be opened: it is not an FFV1/Matroska video or it is damaged";
+        << "' cannot be opened: it is not a Matroska video (FFV1, UT Video or H.264) or it is damaged";
     next_index_ = 0;
   }
 

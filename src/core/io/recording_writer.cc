@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <system_error>
 
@@ -51,27 +52,25 @@ std::string AvErrorText(int error) {
 }
 
 // One FFV1 video in Matroska, written frame by frame and flushed after each frame.
-class Ffv1VideoWriter {
+class MatroskaVideoWriter {
  public:
-  Ffv1VideoWriter(const std::string& path, int width_px, int height_px, double fps) : path_(path) {
+  MatroskaVideoWriter(const std::string& path, const RecordingInfo& info)
+      : path_(path), codec_name_(info.video_codec) {
     try {
-      Open(width_px, height_px, fps);
+      Open(info);
     } catch (...) {
       Free();
       throw;
     }
   }
-  ~Ffv1VideoWriter() { Free(); }
-  Ffv1VideoWriter(const Ffv1VideoWriter&) = delete;
-  Ffv1VideoWriter& operator=(const Ffv1VideoWriter&) = delete;
+  ~MatroskaVideoWriter() { Free(); }
+  MatroskaVideoWriter(const MatroskaVideoWriter&) = delete;
+  MatroskaVideoWriter& operator=(const MatroskaVideoWriter&) = delete;
 
   // Encodes one BGR image (already checked to match the size) and flushes it to the file.
   void Write(const cv::Mat& bgr) {
     Check(av_frame_make_writable(frame_), "prepare a frame");
-    // BGR0 has BGR's byte order plus an unused byte, so this copy is the only conversion.
-    cv::Mat bgr0(frame_->height, frame_->width, CV_8UC4, frame_->data[0],
-                 static_cast<size_t>(frame_->linesize[0]));
-    cv::cvtColor(bgr, bgr0, cv::COLOR_BGR2BGRA);
+    FillFrame(bgr);
     frame_->pts = next_pts_++;
     Check(avcodec_send_frame(codec_, frame_), "encode a frame");
     WritePackets();
@@ -92,10 +91,8 @@ class Ffv1VideoWriter {
   }
 
  private:
-  void Open(int width_px, int height_px, double fps) {
-    const AVCodec* codec = avcodec_find_encoder(AV_CODEC_ID_FFV1);
-    LOOKOUT_CHECK(codec != nullptr)
-        << "cannot write '" << path_ << "': this FFmpeg has no FFV1 encoder";
+  void Open(const RecordingInfo& info) {
+    const AVCodec* codec = FindEncoder();
     Check(avformat_alloc_output_context2(&format_, nullptr, "matroska", path_.c_str()),
           "set up Matroska for");
     stream_ = avformat_new_stream(format_, nullptr);
@@ -103,17 +100,31 @@ class Ffv1VideoWriter {
     codec_ = avcodec_alloc_context3(codec);
     LOOKOUT_CHECK(codec_ != nullptr) << "out of memory setting up '" << path_ << "'";
 
-    const AVRational frame_rate = av_d2q(fps, 1 << 20);
-    codec_->width = width_px;
-    codec_->height = height_px;
-    codec_->pix_fmt = AV_PIX_FMT_BGR0;
+    const AVRational frame_rate = av_d2q(info.fps, 1 << 20);
+    codec_->width = info.width_px;
+    codec_->height = info.height_px;
     codec_->time_base = av_inv_q(frame_rate);
     codec_->framerate = frame_rate;
     codec_->gop_size = 1;  // every frame a keyframe: any frame decodes on its own
-    codec_->level = 3;     // FFV1 version 3: slices (threaded coding) and per-slice CRCs
+    codec_->max_b_frames = 0;
     codec_->thread_count = 0;
     codec_->thread_type = FF_THREAD_SLICE;
-    av_opt_set_int(codec_->priv_data, "slicecrc", 1, 0);
+    if (codec_name_ == "ffv1") {
+      codec_->pix_fmt = AV_PIX_FMT_BGR0;
+      codec_->level = 3;  // FFV1 version 3: slices (threaded coding) and per-slice CRCs
+      av_opt_set_int(codec_->priv_data, "slicecrc", 1, 0);
+    } else if (codec_name_ == "utvideo") {
+      codec_->pix_fmt = AV_PIX_FMT_GBRP;
+    } else {
+      // Full-range BT.601 4:4:4, what cv::COLOR_BGR2YCrCb computes: no chroma subsampling,
+      // since matching compares colours pixel by pixel (Eq. 3-2).
+      codec_->pix_fmt = AV_PIX_FMT_YUVJ444P;
+      codec_->color_range = AVCOL_RANGE_JPEG;
+      codec_->colorspace = AVCOL_SPC_BT470BG;
+      av_opt_set(codec_->priv_data, "preset", "ultrafast", 0);
+      av_opt_set(codec_->priv_data, "tune", "zerolatency", 0);  // each frame's packet at once
+      av_opt_set_int(codec_->priv_data, "crf", info.h264_crf, 0);
+    }
     if (format_->oformat->flags & AVFMT_GLOBALHEADER) {
       codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     }
@@ -131,9 +142,41 @@ class Ffv1VideoWriter {
     LOOKOUT_CHECK(frame_ != nullptr && packet_ != nullptr)
         << "out of memory setting up '" << path_ << "'";
     frame_->format = codec_->pix_fmt;
-    frame_->width = width_px;
-    frame_->height = height_px;
+    frame_->width = info.width_px;
+    frame_->height = info.height_px;
     Check(av_frame_get_buffer(frame_, 0), "allocate a frame for");
+  }
+
+  const AVCodec* FindEncoder() const {
+    const AVCodec* codec = codec_name_ == "ffv1"      ? avcodec_find_encoder(AV_CODEC_ID_FFV1)
+                           : codec_name_ == "utvideo" ? avcodec_find_encoder(AV_CODEC_ID_UTVIDEO)
+                                                      : avcodec_find_encoder_by_name("libx264");
+    LOOKOUT_CHECK(codec != nullptr) << "cannot write '" << path_ << "': this FFmpeg has no "
+                                    << codec_name_ << " encoder";
+    return codec;
+  }
+
+  // Converts BGR into the encoder's pixel format, straight into the frame's planes.
+  void FillFrame(const cv::Mat& bgr) {
+    const auto plane = [&](int i) {
+      return cv::Mat(frame_->height, frame_->width, CV_8UC1, frame_->data[i],
+                     static_cast<size_t>(frame_->linesize[i]));
+    };
+    if (codec_->pix_fmt == AV_PIX_FMT_BGR0) {
+      // BGR0 has BGR's byte order plus an unused byte, so this copy is the only conversion.
+      cv::Mat bgr0(frame_->height, frame_->width, CV_8UC4, frame_->data[0],
+                   static_cast<size_t>(frame_->linesize[0]));
+      cv::cvtColor(bgr, bgr0, cv::COLOR_BGR2BGRA);
+    } else if (codec_->pix_fmt == AV_PIX_FMT_GBRP) {
+      cv::Mat planes[3] = {plane(1), plane(0), plane(2)};  // B, G, R
+      cv::split(bgr, planes);
+      // split() writes into the given Mats only when they already have the right size.
+    } else {
+      cv::Mat ycrcb;
+      cv::cvtColor(bgr, ycrcb, cv::COLOR_BGR2YCrCb);
+      cv::Mat planes[3] = {plane(0), plane(2), plane(1)};  // Y, Cr (V), Cb (U)
+      cv::split(ycrcb, planes);
+    }
   }
 
   void WritePackets() {
@@ -167,6 +210,7 @@ class Ffv1VideoWriter {
   }
 
   std::string path_;
+  std::string codec_name_;
   AVFormatContext* format_ = nullptr;
   AVStream* stream_ = nullptr;  // owned by format_
   AVCodecContext* codec_ = nullptr;
@@ -213,6 +257,7 @@ std::string InfoYaml(const RecordingInfo& info) {
   out << YAML::Key << "fps" << YAML::Value << ShortestDecimal(info.fps);
   out << YAML::Key << "width_px" << YAML::Value << info.width_px;
   out << YAML::Key << "height_px" << YAML::Value << info.height_px;
+  out << YAML::Key << "video_codec" << YAML::Value << info.video_codec;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
@@ -220,8 +265,8 @@ std::string InfoYaml(const RecordingInfo& info) {
 }  // namespace
 
 struct RecordingWriter::Impl {
-  std::unique_ptr<Ffv1VideoWriter> left;
-  std::unique_ptr<Ffv1VideoWriter> right;
+  std::unique_ptr<MatroskaVideoWriter> left;
+  std::unique_ptr<MatroskaVideoWriter> right;
   std::ofstream frames_csv;
   std::ofstream truth;  // opened by the first AppendTruth()
 };
@@ -234,6 +279,12 @@ RecordingWriter::RecordingWriter(const std::string& dir, const RecordingInfo& in
   LOOKOUT_CHECK(info_.width_px > 0 && info_.height_px > 0)
       << "recording '" << dir_ << "': image size must be positive, got " << info_.width_px << "x"
       << info_.height_px;
+  LOOKOUT_CHECK(info_.video_codec == "ffv1" || info_.video_codec == "utvideo" ||
+                info_.video_codec == "h264")
+      << "recording '" << dir_ << "': video_codec must be ffv1, utvideo or h264, got '"
+      << info_.video_codec << "'";
+  LOOKOUT_CHECK(info_.h264_crf >= 0 && info_.h264_crf <= 51)
+      << "recording '" << dir_ << "': h264_crf must be in [0, 51], got " << info_.h264_crf;
   if (info_.created_utc.empty()) info_.created_utc = NowUtcIso8601();
 
   std::error_code error;
@@ -254,10 +305,8 @@ RecordingWriter::RecordingWriter(const std::string& dir, const RecordingInfo& in
   impl_->frames_csv.flush();
   LOOKOUT_CHECK(impl_->frames_csv.good()) << "cannot write '" << frames_path << "'";
 
-  impl_->left = std::make_unique<Ffv1VideoWriter>(JoinPath(dir_, recording_files::kLeftVideo),
-                                                  info_.width_px, info_.height_px, info_.fps);
-  impl_->right = std::make_unique<Ffv1VideoWriter>(JoinPath(dir_, recording_files::kRightVideo),
-                                                   info_.width_px, info_.height_px, info_.fps);
+  impl_->left = std::make_unique<MatroskaVideoWriter>(JoinPath(dir_, recording_files::kLeftVideo), info_);
+  impl_->right = std::make_unique<MatroskaVideoWriter>(JoinPath(dir_, recording_files::kRightVideo), info_);
 }
 
 RecordingWriter::~RecordingWriter() {
@@ -282,8 +331,16 @@ void RecordingWriter::Write(const StereoFrame& frame) {
         << " is " << image->cols << "x" << image->rows << ", the recording is " << expected.width
         << "x" << expected.height;
   }
-  impl_->left->Write(frame.left);
-  impl_->right->Write(frame.right);
+  // Both cameras encoded at once: a pair takes as long as one image, not two.
+  auto right = std::async(std::launch::async, [&] { impl_->right->Write(frame.right); });
+  std::string left_failure;
+  try {
+    impl_->left->Write(frame.left);
+  } catch (const std::exception& e) {
+    left_failure = e.what();
+  }
+  right.get();  // rethrows the right video's failure
+  if (!left_failure.empty()) throw Error(left_failure);
   // After the videos: a kill in between leaves a frame without a row, which the reader
   // rebuilds, never a row without a frame.
   impl_->frames_csv << FormatFrameIndexLine(frames_written_,
@@ -319,7 +376,7 @@ void RecordingWriter::Close() {
   if (impl_->truth.is_open()) impl_->truth.close();
   // Close both even if the first fails, then report the first failure.
   std::string failure;
-  for (std::unique_ptr<Ffv1VideoWriter>* video : {&impl_->left, &impl_->right}) {
+  for (std::unique_ptr<MatroskaVideoWriter>* video : {&impl_->left, &impl_->right}) {
     try {
       if (*video) (*video)->Close();
     } catch (const std::exception& e) {
