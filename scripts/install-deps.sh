@@ -13,8 +13,11 @@ packages=(
   qtbase5-dev qtbase5-dev-tools libqt5opengl5-dev libvtk9-dev libvtk9-qt-dev
   # video codecs for recordings (FFV1 in Matroska), the libav the writer uses, tools to inspect them
   ffmpeg libavformat-dev libavcodec-dev libavutil-dev
-  # GStreamer back-end for live cameras
-  gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-libav
+  # GStreamer back-end for live cameras (rtspsrc, decoders); -ugly has x264enc, -rtsp and the
+  # -dev packages the loopback RTSP server the live tests stream from
+  gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-plugins-ugly gstreamer1.0-libav
+  gstreamer1.0-tools gstreamer1.0-rtsp libgstrtspserver-1.0-dev libgstreamer1.0-dev
+  libgstreamer-plugins-base1.0-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
 )
