@@ -9,6 +9,9 @@ find_package(CLI11 REQUIRED)
 # Recordings are written with libav directly for kill-safety (src/core/io/recording_writer.cc).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+# Live cameras: RTSP and GStreamer pipelines read through appsink directly, with timeouts and
+# bus errors OpenCV's GStreamer capture does not look at (src/core/live/gst_grabber.cc).
+pkg_check_modules(GSTREAMER REQUIRED IMPORTED_TARGET gstreamer-1.0 gstreamer-app-1.0 gstreamer-video-1.0)
 
 if(LOOKOUT_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Concurrent Test)

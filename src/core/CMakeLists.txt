@@ -10,7 +10,7 @@ endforeach()
 lookout_add_library(NAME lookout_core ALIAS lookout::core
   SRCS ${core_srcs}
   PUBLIC_LINK ${OpenCV_LIBS} Eigen3::Eigen Threads::Threads yaml-cpp
-  PRIVATE_LINK nlohmann_json::nlohmann_json PkgConfig::LIBAV)
+  PRIVATE_LINK nlohmann_json::nlohmann_json PkgConfig::LIBAV PkgConfig::GSTREAMER)
 target_include_directories(lookout_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(lookout_core PRIVATE
   LOOKOUT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/resources"

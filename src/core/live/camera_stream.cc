@@ -118,9 +118,12 @@ void CameraStream::Run() {
       image = cv::Mat();
       sink_(std::move(timed));
     }
+    const std::string why = grabber->LastError();
     grabber.reset();
     if (stopping()) break;
-    SetState(CameraState::kLost, first ? "opened, but no image came" : "the stream stopped or stalled");
+    SetState(CameraState::kLost, !why.empty() ? why
+                                 : first      ? "opened, but no image came"
+                                              : "the stream stopped or stalled");
     if (!WaitRetry(retry_s)) break;
     retry_s = std::min(2.0 * retry_s, reconnect_.max_retry_s);
   }

@@ -1,5 +1,7 @@
 #include "core/live/frame_grabber.h"
 
+#include "core/live/gst_grabber.h"
+
 #include "core/util/check.h"
 
 #include <chrono>
@@ -81,6 +83,8 @@ void GrabberOptions::Check() const {
       << "rtsp_latency_ms must be in [0, 5000], got " << rtsp_latency_ms;
   LOOKOUT_CHECK(std::isfinite(stall_timeout_s) && stall_timeout_s >= 0.2 && stall_timeout_s <= 60.0)
       << "stall_timeout_s must be in [0.2, 60], got " << stall_timeout_s;
+  LOOKOUT_CHECK(std::isfinite(open_timeout_s) && open_timeout_s >= 0.2 && open_timeout_s <= 120.0)
+      << "open_timeout_s must be in [0.2, 120], got " << open_timeout_s;
 }
 
 std::string RtspPipeline(const std::string& url, const GrabberOptions& options) {
@@ -103,18 +107,11 @@ std::unique_ptr<FrameGrabber> OpenGrabber(const SourceSpec& spec, const GrabberO
       capture = OpenV4l2(spec);
       break;
     case SourceKind::kRtsp:
-      capture.open(RtspPipeline(spec.target, options), cv::CAP_GSTREAMER);
-      LOOKOUT_CHECK(capture.isOpened())
-          << "camera '" << spec.text << "': no stream (server unreachable, wrong path, or a "
-             "codec GStreamer cannot decode)";
-      break;
+      return OpenGstGrabber(RtspPipeline(spec.target, options), spec.text, options);
     case SourceKind::kGstreamer: {
       std::string pipeline = spec.target;
       if (pipeline.find("appsink") == std::string::npos) pipeline += kAppSinkTail;
-      capture.open(pipeline, cv::CAP_GSTREAMER);
-      LOOKOUT_CHECK(capture.isOpened()) << "camera '" << spec.text
-                                        << "': the GStreamer pipeline does not start";
-      break;
+      return OpenGstGrabber(pipeline, spec.text, options);
     }
     case SourceKind::kFile: {
       std::error_code error;

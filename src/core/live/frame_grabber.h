@@ -16,17 +16,20 @@ class FrameGrabber {
   virtual ~FrameGrabber() = default;
   // Waits for the next image; false when the stream ended or failed (the caller reopens).
   virtual bool Grab(cv::Mat* bgr) = 0;
+  // Why the last Grab() failed, when the grabber knows; empty otherwise.
+  virtual std::string LastError() const { return {}; }
 };
 
 struct GrabberOptions {
   double rtsp_latency_ms = 100.0;   // rtspsrc jitter buffer: higher rides out network jitter
   bool rtsp_over_tcp = true;        // interleaved RTP over the RTSP connection: no lost packets
-  double stall_timeout_s = 3.0;     // no data this long: the stream counts as failed
+  double stall_timeout_s = 3.0;     // no image this long: the stream counts as failed
+  double open_timeout_s = 10.0;     // connecting, up to the first image
   void Check() const;
 };
 
-// Opens `spec` with OpenCV (GStreamer for rtsp:// and gst:, V4L2, FFmpeg for files and other
-// URLs). Throws lookout::Error naming the spec and what is wrong: a device that does not
+// Opens `spec`: rtsp:// and gst: through GStreamer's appsink (gst_grabber.h), V4L2 and
+// FFmpeg (files, other URLs) through OpenCV. Throws lookout::Error naming the spec and what is wrong: a device that does not
 // exist or cannot be opened, a stream that does not answer, a file that is not a video.
 std::unique_ptr<FrameGrabber> OpenGrabber(const SourceSpec& spec, const GrabberOptions& options);
 
