@@ -44,5 +44,6 @@ void AddProcessCommand(CLI::App& app, const GlobalOptions& global);
 void AddHorizonCommand(CLI::App& app, const GlobalOptions& global);
 void AddCalibrateCommand(CLI::App& app, const GlobalOptions& global);
 void AddRecordCommand(CLI::App& app, const GlobalOptions& global);
+void AddWatchCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace lookout::cli

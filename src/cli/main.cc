@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   lookout::cli::AddHorizonCommand(app, global);
   lookout::cli::AddCalibrateCommand(app, global);
   lookout::cli::AddRecordCommand(app, global);
+  lookout::cli::AddWatchCommand(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

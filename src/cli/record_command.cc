@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli/command.h"
+#include "cli/live_common.h"
 #include "core/live/live_recorder.h"
 #include "core/live/live_stereo_source.h"
 #include "core/util/check.h"
@@ -32,71 +33,8 @@ struct RecordArgs {
   RecorderOptions recorder;
 };
 
-std::atomic<bool> g_interrupted{false};
-extern "C" void OnInterrupt(int) { g_interrupted = true; }
-
 double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::string CameraLine(const CameraStatus& camera, double now_s) {
-  std::ostringstream text;
-  text << camera.name << " " << CameraStateName(camera.state);
-  if (camera.state == CameraState::kStreaming) {
-    text << " " << std::fixed << std::setprecision(1) << camera.fps << " fps";
-  } else if (camera.state == CameraState::kLost) {
-    text << " for " << std::fixed << std::setprecision(0) << now_s - camera.since_s << " s ("
-         << camera.error << "), retry in " << std::setprecision(1) << camera.retry_in_s << " s";
-  }
-  return text.str();
-}
-
-std::string StatusLine(const LiveStatus& live, const RecorderStatus* recorder, double now_s) {
-  std::ostringstream text;
-  text << CameraLine(live.cameras[0], now_s) << " | " << CameraLine(live.cameras[1], now_s)
-       << " | offset " << std::fixed << std::setprecision(1) << live.pairing.offset_s * 1e3
-       << " ms";
-  if (recorder) {
-    text << " | recorded " << recorder->frames_written << " pairs (" << std::setprecision(1)
-         << recorder->elapsed_s << " s), dropped " << recorder->frames_dropped << ", "
-         << (recorder->free_bytes >> 20) << " MB free";
-  }
-  return text.str();
-}
-
-// The calibration written into the recording: the rig file, or a note saying where it goes.
-std::string CalibrationYaml(const std::string& rig_path, const std::string& output) {
-  if (rig_path.empty()) {
-    return "# Recorded by `lookout record` without --rig. Calibrate the pair and write the rig\n"
-           "# here (lookout calibrate ... -o " + output + "/calibration.yaml) to process it.\n";
-  }
-  std::ifstream file(rig_path, std::ios::binary);
-  LOOKOUT_CHECK(file) << "--rig: cannot read " << rig_path;
-  std::ostringstream contents;
-  contents << file.rdbuf();
-  return contents.str();
-}
-
-// Waits until a few pairs came, for the image size and the frame rate; nullopt on Ctrl-C.
-std::optional<StereoFrame> FirstPair(LiveStereoSource* source, double timeout_s, bool quiet) {
-  const Clock::time_point start = Clock::now();
-  Clock::time_point last_line = start;
-  int pairs = 0;
-  StereoFrame frame;
-  while (!g_interrupted) {
-    LOOKOUT_CHECK(SecondsSince(start) < timeout_s)
-        << "no stereo pair within " << timeout_s << " s: "
-        << StatusLine(source->status(), nullptr, SecondsSince(start));
-    if (source->NextFor(&frame, std::chrono::milliseconds(100)) && !frame.left.empty() &&
-        !frame.right.empty() && ++pairs >= 5) {
-      return frame;
-    }
-    if (!quiet && SecondsSince(last_line) > 1.0) {
-      last_line = Clock::now();
-      std::cerr << "connecting: " << StatusLine(source->status(), nullptr, SecondsSince(start)) << "\n";
-    }
-  }
-  return std::nullopt;
 }
 
 void RunRecord(RecordArgs args, const GlobalOptions& global) {
@@ -106,19 +44,16 @@ void RunRecord(RecordArgs args, const GlobalOptions& global) {
   CheckNamingFlags([&] { args.recorder.Check(); });
   LOOKOUT_CHECK(args.duration_s >= 0.0 && std::isfinite(args.duration_s))
       << "--duration-s must be >= 0, got " << args.duration_s;
-  const std::string calibration = CalibrationYaml(args.rig, args.output);
+  const std::string calibration = CalibrationYamlFor(args.rig, args.output);
 
-  std::signal(SIGINT, OnInterrupt);
-  std::signal(SIGTERM, OnInterrupt);
+  CatchInterrupts();
   LiveStereoSource source(args.live);
-  const std::optional<StereoFrame> first = FirstPair(&source, args.connect_timeout_s, global.json);
+  const std::optional<StereoFrame> first = WaitForPairs(&source, args.connect_timeout_s, global.json);
   if (!first) throw Error("interrupted before the cameras delivered a pair; nothing recorded");
 
   RecordingInfo info;
   info.source = "live:" + args.live.left + " | " + args.live.right;
-  const PairingStats pairing = source.status().pairing;
-  const double period_s = std::max(pairing.period_s[0], pairing.period_s[1]);
-  info.fps = args.fps > 0.0 ? args.fps : period_s > 0.0 ? std::round(100.0 / period_s) / 100.0 : 10.0;
+  info.fps = PairRate(source, args.fps);
   info.video_codec = args.codec;
   info.h264_crf = args.crf;
   info.width_px = first->left.cols;
@@ -132,7 +67,7 @@ void RunRecord(RecordArgs args, const GlobalOptions& global) {
   const Clock::time_point start = Clock::now();
   Clock::time_point last_line = start;
   int64_t size_mismatches = 0;
-  while (!g_interrupted && (args.duration_s <= 0.0 || SecondsSince(start) < args.duration_s)) {
+  while (!Interrupted() && (args.duration_s <= 0.0 || SecondsSince(start) < args.duration_s)) {
     StereoFrame frame;
     if (source.NextFor(&frame, std::chrono::milliseconds(100))) {
       if (!frame.left.empty() && !frame.right.empty() &&
@@ -147,7 +82,7 @@ void RunRecord(RecordArgs args, const GlobalOptions& global) {
     if (!status.recording) break;  // stopped by itself: the disk, a write error
     if (!global.json && SecondsSince(last_line) >= 1.0) {
       last_line = Clock::now();
-      std::cerr << StatusLine(source.status(), &status, SecondsSince(start)) << "\n";
+      std::cerr << LiveStatusLine(source, &status) << "\n";
     }
   }
   recorder.Stop();

@@ -18,34 +18,77 @@ namespace {
 
 // Every pipeline ends in BGR at an appsink that keeps only the newest image: a slow reader
 // gets fresh frames, not a growing backlog.
+using Clock = std::chrono::steady_clock;
+
 constexpr const char* kAppSinkTail =
     " ! videoconvert ! video/x-raw,format=BGR ! appsink sync=false max-buffers=1 drop=true";
 
 class CaptureGrabber : public FrameGrabber {
  public:
-  CaptureGrabber(cv::VideoCapture capture, double pace_fps)
-      : capture_(std::move(capture)), pace_fps_(pace_fps) {}
+  explicit CaptureGrabber(cv::VideoCapture capture) : capture_(std::move(capture)) {}
 
   bool Grab(cv::Mat* bgr) override {
     if (!capture_.read(*bgr) || bgr->empty()) return false;
     if (bgr->type() == CV_8UC1) cv::cvtColor(*bgr, *bgr, cv::COLOR_GRAY2BGR);
-    if (pace_fps_ > 0.0) Pace();
     return bgr->type() == CV_8UC3;
   }
 
- private:
-  // A file read as a camera delivers at its own frame rate, not as fast as it decodes.
-  void Pace() {
-    const auto period = std::chrono::duration<double>(1.0 / pace_fps_);
-    const auto now = std::chrono::steady_clock::now();
-    if (next_ == std::chrono::steady_clock::time_point{} || now > next_ + period) next_ = now;
-    std::this_thread::sleep_until(next_);
-    next_ += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+ protected:
+  cv::VideoCapture capture_;
+};
+
+// A video file as a camera: each frame delivered when it is due on the file clock
+// (GrabberOptions::file_epoch); frames already past are skipped.
+class FileGrabber : public CaptureGrabber {
+ public:
+  FileGrabber(cv::VideoCapture capture, Clock::time_point epoch)
+      : CaptureGrabber(std::move(capture)), epoch_(epoch) {
+    fps_ = capture_.get(cv::CAP_PROP_FPS);
+    if (!(fps_ > 0.0 && fps_ < 1000.0)) fps_ = 10.0;
+    const double count = capture_.get(cv::CAP_PROP_FRAME_COUNT);
+    frame_count_ = count >= 1.0 && count < 1e9 ? static_cast<int64_t>(count) : 0;
+    next_ = DueNow();
+    SeekTo(next_);
   }
 
-  cv::VideoCapture capture_;
-  double pace_fps_;
-  std::chrono::steady_clock::time_point next_{};
+  bool Grab(cv::Mat* bgr) override {
+    while (true) {
+      // Behind (slow decoding): skip to the frame that is due. grab() without retrieve()
+      // spares the conversion; seeking would be slower (OpenCV's frame-exact seek decodes
+      // forward from an earlier position).
+      while (DueNow() > next_) {
+        if (!capture_.grab()) return false;
+        ++next_;
+      }
+      if (!CaptureGrabber::Grab(bgr)) return false;
+      const Clock::time_point due = DueTime(next_++);
+      // Delivered more than half a frame late it would pair with the other file's next frame.
+      if (Clock::now() > due + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(0.5 / fps_))) {
+        continue;
+      }
+      std::this_thread::sleep_until(due);
+      return true;
+    }
+  }
+
+ private:
+  Clock::time_point DueTime(int64_t index) const {
+    return epoch_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(index / fps_));
+  }
+  int64_t DueNow() const {
+    return static_cast<int64_t>(std::floor(std::chrono::duration<double>(Clock::now() - epoch_).count() * fps_));
+  }
+  void SeekTo(int64_t index) {
+    next_ = index;
+    const int64_t in_file = frame_count_ > 0 ? index % frame_count_ : index;
+    if (in_file > 0) capture_.set(cv::CAP_PROP_POS_FRAMES, static_cast<double>(in_file));
+  }
+
+  Clock::time_point epoch_;
+  double fps_ = 10.0;
+  int64_t frame_count_ = 0;  // 0: unknown (the file does not say)
+  int64_t next_ = 0;         // on the file clock; the file loops every frame_count_ frames
 };
 
 std::string Quoted(const std::string& text) {
@@ -101,7 +144,6 @@ std::string RtspPipeline(const std::string& url, const GrabberOptions& options) 
 std::unique_ptr<FrameGrabber> OpenGrabber(const SourceSpec& spec, const GrabberOptions& options) {
   options.Check();
   cv::VideoCapture capture;
-  double pace_fps = 0.0;
   switch (spec.kind) {
     case SourceKind::kV4l2:
       capture = OpenV4l2(spec);
@@ -120,9 +162,9 @@ std::unique_ptr<FrameGrabber> OpenGrabber(const SourceSpec& spec, const GrabberO
       capture.open(spec.target, cv::CAP_FFMPEG);
       LOOKOUT_CHECK(capture.isOpened()) << "camera '" << spec.text << "': " << spec.target
                                         << " does not open as a video";
-      pace_fps = capture.get(cv::CAP_PROP_FPS);
-      if (!(pace_fps > 0.0 && pace_fps < 1000.0)) pace_fps = 10.0;
-      break;
+      const Clock::time_point epoch =
+          options.file_epoch == Clock::time_point{} ? Clock::now() : options.file_epoch;
+      return std::make_unique<FileGrabber>(std::move(capture), epoch);
     }
     case SourceKind::kFfmpeg:
       capture.open(spec.target, cv::CAP_FFMPEG,
@@ -132,7 +174,7 @@ std::unique_ptr<FrameGrabber> OpenGrabber(const SourceSpec& spec, const GrabberO
                                         << "': FFmpeg cannot open the stream";
       break;
   }
-  return std::make_unique<CaptureGrabber>(std::move(capture), pace_fps);
+  return std::make_unique<CaptureGrabber>(std::move(capture));
 }
 
 }  // namespace lookout

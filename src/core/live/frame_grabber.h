@@ -2,6 +2,7 @@
 
 #include "core/live/source_spec.h"
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -25,6 +26,10 @@ struct GrabberOptions {
   bool rtsp_over_tcp = true;        // interleaved RTP over the RTSP connection: no lost packets
   double stall_timeout_s = 3.0;     // no image this long: the stream counts as failed
   double open_timeout_s = 10.0;     // connecting, up to the first image
+  // A file: camera plays as if it had been recording since this instant: frame k is due at
+  // epoch + k / fps, from wherever the file is opened (or reopened at its end: it loops), so
+  // two files of one recording stay in step as two real cameras would. Default: at opening.
+  std::chrono::steady_clock::time_point file_epoch{};
   void Check() const;
 };
 

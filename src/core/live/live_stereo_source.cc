@@ -31,8 +31,7 @@ void LiveOptions::Check() const {
 }
 
 LiveStereoSource::LiveStereoSource(const LiveOptions& options)
-    : LiveStereoSource(options, OpenerFor(options.left, options.grabber),
-                       OpenerFor(options.right, options.grabber)) {}
+    : LiveStereoSource(options, nullptr, nullptr) {}
 
 LiveStereoSource::LiveStereoSource(const LiveOptions& options, CameraStream::Opener left,
                                    CameraStream::Opener right)
@@ -40,6 +39,12 @@ LiveStereoSource::LiveStereoSource(const LiveOptions& options, CameraStream::Ope
       epoch_(CameraStream::Clock::now()),
       pairer_(options.pair_tolerance_s) {
   options_.Check();
+  // Video files played as cameras run on the live clock, so both stay in step.
+  if (options_.grabber.file_epoch == CameraStream::Clock::time_point{}) {
+    options_.grabber.file_epoch = epoch_;
+  }
+  if (!left) left = OpenerFor(options_.left, options_.grabber);
+  if (!right) right = OpenerFor(options_.right, options_.grabber);
   CameraStream::Opener openers[2] = {std::move(left), std::move(right)};
   const std::string specs[2] = {options_.left, options_.right};
   for (Side side : {Side::kLeft, Side::kRight}) {
@@ -131,6 +136,10 @@ std::string LiveStereoSource::Describe() const {
   std::ostringstream text;
   text << "live cameras " << options_.left << " | " << options_.right;
   return text.str();
+}
+
+double LiveStereoSource::NowS() const {
+  return std::chrono::duration<double>(CameraStream::Clock::now() - epoch_).count();
 }
 
 LiveStatus LiveStereoSource::status() const {

@@ -60,6 +60,8 @@ class LiveStereoSource : public FrameSource {
   // Ends both camera threads and wakes Next(). Idempotent.
   void Stop();
   LiveStatus status() const;
+  // Seconds on the live clock that frame and status times are given on.
+  double NowS() const;
   const LiveOptions& options() const { return options_; }
 
  private:

@@ -1,0 +1,178 @@
+// lookout watch LEFT RIGHT --rig RIG: the whole pipeline on live cameras, headless (issue 8):
+// a target line each second, optionally a tracks file and a recording of the watch.
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "cli/command.h"
+#include "cli/live_common.h"
+#include "core/io/track_csv.h"
+#include "core/pipeline/options_io.h"
+#include "core/pipeline/recording_processor.h"
+#include "core/pipeline/track_rows.h"
+#include "core/util/check.h"
+
+namespace lookout::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct WatchArgs {
+  LiveOptions live;
+  std::string rig;
+  std::string tracks;        // empty: no tracks file
+  std::string record;        // empty: no recording
+  std::string options_file;
+  std::string attitude = "auto";
+  double duration_s = 0.0;   // 0: until Ctrl-C
+  double connect_timeout_s = 15.0;
+  double tolerance_ms = 0.0;
+  std::string codec = "h264";
+};
+
+// "#3 1234 m 012.3° 8.1 kn CPA 420 m in 6.5 min" for each target being tracked.
+std::string TargetsLine(const FrameResult& result) {
+  std::ostringstream text;
+  text.setf(std::ios::fixed);
+  int shown = 0;
+  for (const Target& t : result.targets) {
+    if (t.state != TrackState::kTracking) continue;
+    text << (shown++ ? "  " : "") << "#" << t.id << " " << std::setprecision(0) << t.range_m
+         << " m " << std::setprecision(1) << t.bearing_deg << " deg";
+    if (std::isfinite(t.speed_kn)) text << " " << t.speed_kn << " kn";
+    if (std::isfinite(t.cpa_m) && std::isfinite(t.tcpa_s) && t.tcpa_s > 0.0) {
+      text << " CPA " << std::setprecision(0) << t.cpa_m << " m in " << std::setprecision(1)
+           << t.tcpa_s / 60.0 << " min";
+    }
+  }
+  return shown ? text.str() : "no targets tracked";
+}
+
+void RunWatch(WatchArgs args, const GlobalOptions& global) {
+  args.live.pair_tolerance_s = args.tolerance_ms / 1e3;
+  CheckNamingFlags([&] { args.live.Check(); });
+  LOOKOUT_CHECK(!args.rig.empty()) << "--rig is needed: the cameras' calibration";
+  const PipelineOptions options =
+      args.options_file.empty() ? PipelineOptions{} : LoadPipelineOptions(args.options_file);
+  std::unique_ptr<FrameProcessor> processor = MakeLiveProcessor(
+      args.rig, args.attitude == "level" ? AttitudeFrom::kLevel : AttitudeFrom::kImages);
+  processor->SetOptions(std::make_shared<const PipelineOptions>(options));
+  std::ofstream tracks;
+  if (!args.tracks.empty()) {
+    tracks.open(args.tracks);
+    LOOKOUT_CHECK(tracks) << args.tracks << ": cannot write the tracks file";
+    WriteTrackCsvHeader(tracks);
+  }
+
+  CatchInterrupts();
+  LiveStereoSource source(args.live);
+  const std::optional<StereoFrame> first = WaitForPairs(&source, args.connect_timeout_s, global.json);
+  if (!first) throw Error("interrupted before the cameras delivered a pair");
+  std::unique_ptr<LiveRecorder> recorder;
+  if (!args.record.empty()) {
+    RecordingInfo info;
+    info.source = "live:" + args.live.left + " | " + args.live.right;
+    info.fps = PairRate(source, 0.0);
+    info.width_px = first->left.cols;
+    info.height_px = first->left.rows;
+    info.video_codec = args.codec;
+    recorder = std::make_unique<LiveRecorder>(args.record, info,
+                                              CalibrationYamlFor(args.rig, args.record));
+  }
+
+  const Clock::time_point start = Clock::now();
+  const auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  double last_line_s = 0.0, process_ms = 0.0;
+  int64_t frames = 0, failed = 0;
+  std::string last_failure;
+  std::map<int, Target> last_of;
+  while (!Interrupted() && (args.duration_s <= 0.0 || seconds() < args.duration_s)) {
+    StereoFrame frame;
+    if (!source.NextFor(&frame, std::chrono::milliseconds(100))) continue;
+    if (recorder) recorder->Submit(frame);
+    try {
+      const FrameResult result = processor->Process(frame);
+      ++frames;
+      process_ms += result.times.total_ms;
+      for (const Target& t : result.targets) {
+        last_of[t.id] = t;
+        if (tracks.is_open()) WriteTrackCsvRow(tracks, ToTrackRow(result, t));
+      }
+      if (!global.json && seconds() - last_line_s >= 1.0) {
+        last_line_s = seconds();
+        const RecorderStatus recording = recorder ? recorder->status() : RecorderStatus{};
+        std::cerr << LiveStatusLine(source, recorder ? &recording : nullptr) << "\n  "
+                  << TargetsLine(result) << "\n";
+      }
+    } catch (const Error& e) {
+      ++failed;  // one bad frame (another image size, say) must not end the watch
+      last_failure = e.what();
+    }
+  }
+  if (recorder) recorder->Stop();
+  const LiveStatus live = source.status();
+  source.Stop();
+  if (tracks.is_open() && !tracks.flush()) throw Error(args.tracks + ": write failed (disk full?)");
+
+  std::ostringstream text;
+  text << "watched " << frames << " stereo frames in " << std::fixed << std::setprecision(1)
+       << seconds() << " s (" << (frames ? process_ms / frames : 0.0) << " ms each), "
+       << live.single_frames << " with one camera lost, " << live.dropped
+       << " dropped while processing, " << live.cameras[0].reconnects + live.cameras[1].reconnects
+       << " reconnections\n";
+  if (failed) text << "  " << failed << " frames failed; the last: " << last_failure << "\n";
+  nlohmann::json targets = nlohmann::json::array();
+  for (const auto& [id, t] : last_of) {
+    text << "  #" << id << " " << TrackStateName(t.state) << ", last at " << std::setprecision(0)
+         << t.range_m << " m, bearing " << std::setprecision(1) << t.bearing_deg << " deg\n";
+    targets.push_back({{"id", id}, {"state", TrackStateName(t.state)}, {"range_m", t.range_m},
+                       {"bearing_deg", t.bearing_deg}});
+  }
+  if (recorder) {
+    const RecorderStatus status = recorder->status();
+    text << "  recorded " << status.frames_written << " pairs to " << args.record << "\n";
+    if (!status.stopped_because.empty()) text << "  " << status.stopped_because << "\n";
+  }
+  Emit(global,
+       {{"frames", frames},
+        {"failed_frames", failed},
+        {"ms_per_frame", frames ? process_ms / frames : 0.0},
+        {"single_frames", live.single_frames},
+        {"dropped", live.dropped},
+        {"offset_ms", live.pairing.offset_s * 1e3},
+        {"targets", targets}},
+       text.str());
+}
+
+}  // namespace
+
+void AddWatchCommand(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<WatchArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "watch",
+      "Run the whole pipeline on two live cameras (same sources as `record`): a status and "
+      "target line each second, optionally a tracks file and a recording; Ctrl-C stops");
+  cmd->add_option("left", args->live.left, "Left (port) camera source")->required();
+  cmd->add_option("right", args->live.right, "Right (starboard) camera source")->required();
+  cmd->add_option("--rig", args->rig, "The cameras' rig calibration")->required();
+  cmd->add_option("-o,--tracks", args->tracks, "Write the tracks file (as `lookout process`)");
+  cmd->add_option("--record", args->record, "Also record the cameras into this directory");
+  cmd->add_option("--codec", args->codec, "Recording video coding: h264, utvideo or ffv1")
+      ->check(CLI::IsMember({"h264", "utvideo", "ffv1"}));
+  cmd->add_option("--options", args->options_file, "Pipeline options file");
+  cmd->add_option("--attitude", args->attitude, "auto (sea-sky line, hull points) or level")
+      ->check(CLI::IsMember({"auto", "level"}));
+  cmd->add_option("--duration-s", args->duration_s, "Stop after this many seconds (0: Ctrl-C)");
+  cmd->add_option("--connect-timeout-s", args->connect_timeout_s,
+                  "Give up when no pair came within this time (default 15)");
+  cmd->add_option("--tolerance-ms", args->tolerance_ms,
+                  "Pair images at most this far apart (default: half a frame period)");
+  cmd->callback([args, &global] { RunWatch(*args, global); });
+}
+
+}  // namespace lookout::cli
