@@ -417,3 +417,64 @@ TEST(Cli, CalibratePointsThenRig) {
   const CliRun no_size = Lookout("calibrate points --points " + (dir / "few.csv").string() + " -o x.yaml");
   EXPECT_NE(no_size.err.find("--width-px and --height-px"), std::string::npos) << no_size.err;
 }
+
+// Live cameras without a camera: the two videos of a simulated recording played as cameras
+// (file:), recorded and watched as a user would, with a stationary ship at a known range.
+TEST(Cli, RecordAndWatchTwoFileCameras) {
+  const fs::path dir = TempDir("live");
+  std::ofstream(dir / "s.yaml")
+      << "duration_s: 8\nfps: 10\nrig: {camera: {width_px: 480, height_px: 320, hfov_deg: 30}}\n"
+         "own_ship: {speed_kn: 0}\n"
+         "targets: [{name: anchored, type: cargo, length_m: 100, start: {x_m: -60, z_m: 800},"
+         " course_deg: 90, speed_kn: 0}]\n";
+  ASSERT_EQ(Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string()).exit_code, 0);
+  const std::string cameras = "file:" + (dir / "rec" / "left.mkv").string() + " file:" +
+                              (dir / "rec" / "right.mkv").string();
+
+  const CliRun recorded = Lookout("record " + cameras + " -o " + (dir / "live").string() +
+                                  " --duration-s 3 --rig " + (dir / "rec" / "calibration.yaml").string() +
+                                  " --json");
+  ASSERT_EQ(recorded.exit_code, 0) << recorded.err;
+  const nlohmann::json record = nlohmann::json::parse(recorded.out);
+  EXPECT_NEAR(record["frames_written"].get<double>(), 30.0, 8.0) << recorded.out;
+  EXPECT_EQ(record["frames_dropped"], 0);
+  EXPECT_NEAR(record["fps"].get<double>(), 10.0, 0.5);
+  EXPECT_NEAR(record["offset_ms"].get<double>(), 0.0, 20.0);
+  const CliRun info = Lookout("info " + (dir / "live").string() + " --json");
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const nlohmann::json described = nlohmann::json::parse(info.out);
+  EXPECT_EQ(described["frames"], record["frames_written"]);
+  EXPECT_EQ(described["video_codec"], "h264");
+  EXPECT_EQ(described["width_px"], 480);
+
+  const CliRun watched = Lookout("watch " + cameras + " --rig " +
+                                 (dir / "rec" / "calibration.yaml").string() +
+                                 " --duration-s 5 --attitude level -o " +
+                                 (dir / "tracks.csv").string() + " --json");
+  ASSERT_EQ(watched.exit_code, 0) << watched.err;
+  const nlohmann::json watch = nlohmann::json::parse(watched.out);
+  // How many of the 50 frames get processed depends on the machine's speed and load (the
+  // newest frame is taken); any run must process some.
+  EXPECT_GE(watch["frames"].get<int>(), 10) << watched.out;
+  EXPECT_EQ(watch["failed_frames"], 0) << watched.out;
+  ASSERT_GE(watch["targets"].size(), 1u) << watched.out;
+  // The ship is at (-60, 800): range 802 m.
+  bool found = false;
+  for (const nlohmann::json& target : watch["targets"]) {
+    if (target["state"] == "tracking") {
+      EXPECT_NEAR(target["range_m"].get<double>(), 802.0, 0.05 * 802.0) << watched.out;
+      found = true;
+    }
+  }
+  EXPECT_TRUE(found) << watched.out;
+}
+
+TEST(Cli, RecordNamesAMissingCamera) {
+  const fs::path dir = TempDir("live_missing");
+  const CliRun run = Lookout("record v4l2:///dev/video98 v4l2:///dev/video99 -o " +
+                             (dir / "rec").string() + " --connect-timeout-s 1.5");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find("/dev/video98"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("no such device"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(dir / "rec" / "left.mkv"));
+}
