@@ -69,21 +69,7 @@ FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipState&
   result.times.total_ms += motion.time_ms;
   result.motion = std::move(motion);
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<ManualMeasurement> manual = s.FollowManual(options.measurement);
-  TrackerInput input;
-  input.time_s = result.time_s;
-  input.own_speed_kn = own_ship.speed_kn;
-  input.points = &result.points;
-  input.manual = &manual;
-  TrackerOutput tracked = s.tracker.Update(input, options.tracking);
-  // Manual targets the tracker dropped (lost too long) stop being followed.
-  for (auto it = s.manual.begin(); it != s.manual.end();) {
-    const bool alive = std::any_of(tracked.targets.begin(), tracked.targets.end(),
-                                   [&](const Target& t) { return t.id == it->first; });
-    it = alive ? std::next(it) : s.manual.erase(it);
-  }
-  result.clusters = std::move(tracked.clusters);
-  result.targets = std::move(tracked.targets);
+  Track(s.FollowManual(options.measurement), own_ship, options, &result);
   result.times.track_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   result.times.total_ms += result.times.track_ms;
@@ -100,17 +86,35 @@ FrameResult Pipeline::CoastFrame(const StereoFrame& frame, const OwnShipState& o
   FrameResult result;
   result.frame_index = frame.index;
   result.time_s = frame.left.empty() ? frame.right_time_s : frame.left_time_s;
-  const std::vector<ManualMeasurement> no_manual;
-  TrackerInput input;
-  input.time_s = result.time_s;
-  input.own_speed_kn = own_ship.speed_kn;
-  input.points = &result.points;
-  input.manual = &no_manual;
-  TrackerOutput tracked = s.tracker.Update(input, options.tracking);
-  result.clusters = std::move(tracked.clusters);
-  result.targets = std::move(tracked.targets);
+  std::vector<ManualMeasurement> manual_unseen;
+  for (const auto& followed : s.manual) {
+    ManualMeasurement m;
+    m.id = followed.first;
+    manual_unseen.push_back(m);
+  }
+  Track(manual_unseen, own_ship, options, &result);
   s.last_time_s = result.time_s;
   return result;
+}
+
+// The tracker's step on this frame's points and manual measurements (ch. 6.3).
+void Pipeline::Track(const std::vector<ManualMeasurement>& manual, const OwnShipState& own_ship,
+                     const PipelineOptions& options, FrameResult* result) {
+  State& s = *state_;
+  TrackerInput input;
+  input.time_s = result->time_s;
+  input.own_speed_kn = own_ship.speed_kn;
+  input.points = &result->points;
+  input.manual = &manual;
+  TrackerOutput tracked = s.tracker.Update(input, options.tracking);
+  // Manual targets the tracker dropped (lost too long) stop being followed.
+  for (auto it = s.manual.begin(); it != s.manual.end();) {
+    const bool alive = std::any_of(tracked.targets.begin(), tracked.targets.end(),
+                                   [&](const Target& t) { return t.id == it->first; });
+    it = alive ? std::next(it) : s.manual.erase(it);
+  }
+  result->clusters = std::move(tracked.clusters);
+  result->targets = std::move(tracked.targets);
 }
 
 int Pipeline::AcquireManualTarget(const Eigen::Vector2d& left_px) {

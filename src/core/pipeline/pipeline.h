@@ -56,6 +56,8 @@ class Pipeline {
  private:
   FrameResult CoastFrame(const StereoFrame& frame, const OwnShipState& own_ship,
                          const PipelineOptions& options);
+  void Track(const std::vector<ManualMeasurement>& manual, const OwnShipState& own_ship,
+             const PipelineOptions& options, FrameResult* result);
   struct State;
   std::unique_ptr<State> state_;
 };

@@ -61,5 +61,55 @@ TEST(Pipeline, ManualTargetFollowsASimulatedShip) {
   }
 }
 
+// A live camera lost for half a second: the frames with one image are not measured, the
+// targets coast on their tracks (a manual one too), and measuring resumes with both images.
+TEST(Pipeline, TargetsCoastWhileOneCameraIsLost) {
+  const Scenario scenario = ParseScenario(
+      "duration_s: 4\nfps: 10\nseed: 6\n"
+      "rig: {camera: {width_px: 720, height_px: 480, hfov_deg: 43}}\n"
+      "targets: [{name: ferry, type: ferry, length_m: 100, start: {x_m: -150, z_m: 900},"
+      " course_deg: 90, speed_kn: 14}]\n",
+      "coast.yaml");
+  const StereoSimulator sim(scenario);
+  Pipeline pipeline(sim.scene().rig());
+  const PipelineOptions options;
+  const auto own_ship = [&](const StereoFrame& f) {
+    return OwnShipState{sim.scene().AttitudeAt(f.left_time_s), 0.0};
+  };
+  FrameResult result;
+  for (int f = 0; f < 25; ++f) {
+    const SimulatedFrame frame = sim.Render(f);
+    result = pipeline.ProcessFrame(frame.frame, own_ship(frame.frame), options);
+  }
+  ASSERT_FALSE(result.targets.empty());
+  const SimulatedFrame picked = sim.Render(24);
+  const auto box = nlohmann::json::parse(picked.truth_json)["targets"][0]["views"]["left"]["box_px"];
+  const int manual = pipeline.AcquireManualTarget(
+      {0.5 * (box[0].get<double>() + box[2].get<double>()), 0.5 * (box[1].get<double>() + box[3].get<double>())});
+  ASSERT_GT(manual, 0);
+  const std::vector<Target> before = result.targets;
+  for (int f = 25; f < 30; ++f) {
+    SimulatedFrame frame = sim.Render(f);
+    frame.frame.right = cv::Mat();  // the right camera is lost
+    result = pipeline.ProcessFrame(frame.frame, own_ship(frame.frame), options);
+    EXPECT_TRUE(result.points.empty());
+    EXPECT_NEAR(result.time_s, frame.frame.left_time_s, 1e-9);
+    ASSERT_EQ(result.targets.size(), before.size()) << "frame " << f;
+  }
+  for (int f = 30; f < 40; ++f) {
+    const SimulatedFrame frame = sim.Render(f);
+    result = pipeline.ProcessFrame(frame.frame, own_ship(frame.frame), options);
+  }
+  EXPECT_FALSE(result.points.empty());
+  bool manual_alive = false;
+  for (const Target& t : result.targets) manual_alive |= t.id == manual;
+  EXPECT_TRUE(manual_alive);
+  const double truth_range =
+      nlohmann::json::parse(sim.Render(39).truth_json)["targets"][0]["range_m"].get<double>();
+  bool near_truth = false;
+  for (const Target& t : result.targets) near_truth |= std::abs(t.range_m - truth_range) < 0.05 * truth_range;
+  EXPECT_TRUE(near_truth) << "truth " << truth_range << " m";
+}
+
 }  // namespace
 }  // namespace lookout
