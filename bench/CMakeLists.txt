@@ -26,3 +26,17 @@ if(LOOKOUT_BUILD_GUI)
     lookout_target_defaults(${name})
   endforeach()
 endif()
+
+# Live cameras on loopback: the RTSP test server (tests/live) runs in a child process so that
+# live_bench's CPU use is the receiving side's only.
+if(TARGET lookout_rtsp_test_server)
+  add_executable(rtsp_test_server_main rtsp_test_server_main.cc)
+  target_link_libraries(rtsp_test_server_main PRIVATE lookout_rtsp_test_server)
+  lookout_target_defaults(rtsp_test_server_main)
+  add_executable(live_bench live_bench.cc)
+  target_link_libraries(live_bench PRIVATE lookout::core lookout_rtsp_test_server Threads::Threads)
+  target_compile_definitions(live_bench PRIVATE
+    LOOKOUT_RTSP_SERVER_MAIN="$<TARGET_FILE:rtsp_test_server_main>")
+  add_dependencies(live_bench rtsp_test_server_main)
+  lookout_target_defaults(live_bench)
+endif()

@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(cli)
+add_subdirectory(live)
 if(LOOKOUT_BUILD_GUI)
   add_subdirectory(gui)
 endif()

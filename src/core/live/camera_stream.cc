@@ -51,6 +51,11 @@ double CameraStream::Now() const {
   return std::chrono::duration<double>(Clock::now() - epoch_).count();
 }
 
+CameraState CameraStream::state() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return status_.state;
+}
+
 CameraStatus CameraStream::status() const {
   std::lock_guard<std::mutex> lock(mutex_);
   CameraStatus status = status_;
@@ -79,6 +84,7 @@ bool CameraStream::WaitRetry(double seconds) {
 void CameraStream::Run() {
   double retry_s = reconnect_.first_retry_s;
   bool ever_streamed = false;
+  std::string lost_because;  // why the stream was lost, until it streams again
   const auto stopping = [this] {
     std::lock_guard<std::mutex> lock(mutex_);
     return stop_;
@@ -88,7 +94,9 @@ void CameraStream::Run() {
     try {
       grabber = opener_();
     } catch (const std::exception& e) {
-      SetState(CameraState::kLost, e.what());
+      // After a loss, why it was lost stays first: the failed reopening comes second.
+      SetState(CameraState::kLost, lost_because.empty() ? std::string(e.what())
+                                                        : lost_because + "; reopening: " + e.what());
       if (!WaitRetry(retry_s)) break;
       retry_s = std::min(2.0 * retry_s, reconnect_.max_retry_s);
       continue;
@@ -96,13 +104,16 @@ void CameraStream::Run() {
     bool first = true;
     cv::Mat image;
     while (!stopping() && grabber->Grab(&image)) {
-      const double now = Now();
+      const auto captured = grabber->CaptureTime();
+      const double now =
+          captured ? std::chrono::duration<double>(*captured - epoch_).count() : Now();
       if (first) {
         SetState(CameraState::kStreaming);
         std::lock_guard<std::mutex> lock(mutex_);
         if (ever_streamed) ++status_.reconnects;
         ever_streamed = true;
         first = false;
+        lost_because.clear();
         retry_s = reconnect_.first_retry_s;
       }
       TimedImage timed;
@@ -121,9 +132,10 @@ void CameraStream::Run() {
     const std::string why = grabber->LastError();
     grabber.reset();
     if (stopping()) break;
-    SetState(CameraState::kLost, !why.empty() ? why
-                                 : first      ? "opened, but no image came"
-                                              : "the stream stopped or stalled");
+    lost_because = !why.empty() ? why
+                   : first      ? "opened, but no image came"
+                                : "the stream stopped or stalled";
+    SetState(CameraState::kLost, lost_because);
     if (!WaitRetry(retry_s)) break;
     retry_s = std::min(2.0 * retry_s, reconnect_.max_retry_s);
   }

@@ -39,8 +39,9 @@ struct ReconnectOptions {
   void Check() const;
 };
 
-// Reads one camera on a thread of its own (issue 8): each image is stamped with the live
-// clock as it arrives and handed to `sink` (on this thread). A stream that fails, ends or
+// Reads one camera on a thread of its own (issue 8): each image is stamped with its capture
+// time on the live clock (the grabber's, else its arrival) and handed to `sink` (on this
+// thread). A stream that fails, ends or
 // does not open is reopened with back-off until Stop(); nothing here ever throws to the
 // caller, the status says what is wrong.
 class CameraStream {
@@ -60,6 +61,7 @@ class CameraStream {
   // ends within GrabberOptions::stall_timeout_s).
   void Stop();
   CameraStatus status() const;
+  CameraState state() const;
 
  private:
   void Run();

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -19,6 +20,12 @@ class FrameGrabber {
   virtual bool Grab(cv::Mat* bgr) = 0;
   // Why the last Grab() failed, when the grabber knows; empty otherwise.
   virtual std::string LastError() const { return {}; }
+  // When the last grabbed image was captured, when the source says (GStreamer's timestamps:
+  // for RTSP the jitter buffer's, from the packets' arrival and the sender's clock, before
+  // decoding); nullopt: the caller stamps the image as it comes out of Grab().
+  virtual std::optional<std::chrono::steady_clock::time_point> CaptureTime() const {
+    return std::nullopt;
+  }
 };
 
 struct GrabberOptions {

@@ -79,11 +79,13 @@ class GstGrabber : public FrameGrabber {
     first_ = nullptr;
     if (sample == nullptr) return false;
     const bool converted = ToMat(sample, bgr);
+    capture_time_ = SampleClockTime(sample);
     gst_sample_unref(sample);
     return converted;
   }
 
   std::string LastError() const override { return last_error_; }
+  std::optional<Clock::time_point> CaptureTime() const override { return capture_time_; }
 
  private:
   // The next image, or null with last_error_ set: an error or end-of-stream on the bus, or
@@ -129,6 +131,28 @@ class GstGrabber : public FrameGrabber {
     return text;
   }
 
+  // The sample's timestamp on the pipeline clock (base time + running time). GStreamer's
+  // system clock is CLOCK_MONOTONIC, which is what steady_clock reads on Linux; any other
+  // clock, or a time that is not plausible, gives nullopt (stamped on arrival instead).
+  std::optional<Clock::time_point> SampleClockTime(GstSample* sample) const {
+    GstBuffer* buffer = gst_sample_get_buffer(sample);
+    const GstSegment* segment = gst_sample_get_segment(sample);
+    if (buffer == nullptr || segment == nullptr || !GST_BUFFER_PTS_IS_VALID(buffer)) return std::nullopt;
+    GstClock* clock = gst_element_get_clock(pipeline_);
+    if (clock == nullptr) return std::nullopt;
+    GstClockType type = GST_CLOCK_TYPE_REALTIME;
+    if (GST_IS_SYSTEM_CLOCK(clock)) g_object_get(clock, "clock-type", &type, nullptr);
+    gst_object_unref(clock);
+    if (type != GST_CLOCK_TYPE_MONOTONIC) return std::nullopt;
+    const guint64 running = gst_segment_to_running_time(segment, GST_FORMAT_TIME, GST_BUFFER_PTS(buffer));
+    if (running == GST_CLOCK_TIME_NONE) return std::nullopt;
+    const Clock::time_point at(std::chrono::duration_cast<Clock::duration>(
+        std::chrono::nanoseconds(gst_element_get_base_time(pipeline_) + running)));
+    const auto age = Clock::now() - at;
+    if (age < -std::chrono::milliseconds(50) || age > std::chrono::seconds(5)) return std::nullopt;
+    return at;
+  }
+
   bool ToMat(GstSample* sample, cv::Mat* bgr) {
     GstVideoInfo info;
     GstCaps* caps = gst_sample_get_caps(sample);
@@ -169,6 +193,7 @@ class GstGrabber : public FrameGrabber {
   GstBus* bus_ = nullptr;
   GstSample* first_ = nullptr;  // pulled by the constructor, handed out by the first Grab()
   std::string last_error_;
+  std::optional<Clock::time_point> capture_time_;
 };
 
 }  // namespace

@@ -54,6 +54,7 @@ LiveStereoSource::LiveStereoSource(const LiveOptions& options, CameraStream::Ope
         [this, side](TimedImage&& image) { OnImage(side, std::move(image)); }, options_.reconnect,
         epoch_);
   }
+  for (int s = 0; s < 2; ++s) running_[s] = cameras_[s].get();
 }
 
 LiveStereoSource::~LiveStereoSource() { Stop(); }
@@ -76,9 +77,13 @@ void LiveStereoSource::OnImage(Side side, TimedImage&& image) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (stopped_) return;
   last_image_s_[s] = image.time_s;
+  // Lost by its own account (the stream ended or failed: at once) or silent too long.
+  const CameraStream* other_camera = running_[other].load();
+  const bool other_down = other_camera != nullptr && other_camera->state() == CameraState::kLost;
   const bool other_lost =
-      last_image_s_[other] < 0.0 ? image.time_s > options_.lost_after_s
-                                 : image.time_s - last_image_s_[other] > options_.lost_after_s;
+      other_down || (last_image_s_[other] < 0.0
+                         ? image.time_s > options_.lost_after_s
+                         : image.time_s - last_image_s_[other] > options_.lost_after_s);
   if (other_lost) {
     // Shown alone; what the pairer holds of either side is stale by now.
     pairer_.Clear(Side::kLeft);

@@ -4,6 +4,7 @@
 #include "core/live/camera_stream.h"
 #include "core/live/stereo_pairer.h"
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -21,7 +22,8 @@ struct LiveOptions {
   // Known extra delay of the right stream (a longer cable, a slower encoder): subtracted from
   // its arrival times before pairing.
   double right_delay_s = 0.0;
-  // A camera without an image this long is lost: the other one's images go on alone.
+  // A camera that lost its stream, or has not delivered for this long, is lost: the other
+  // one's images go on alone.
   double lost_after_s = 1.0;
   GrabberOptions grabber;
   ReconnectOptions reconnect;
@@ -80,6 +82,8 @@ class LiveStereoSource : public FrameSource {
   int64_t single_frames_ = 0;
   int64_t dropped_ = 0;
   std::unique_ptr<CameraStream> cameras_[2];
+  // The same, for the camera threads: set once both exist (a camera may deliver before).
+  std::atomic<const CameraStream*> running_[2] = {nullptr, nullptr};
 };
 
 }  // namespace lookout
