@@ -2,6 +2,7 @@
 lookout_add_library(NAME lookout_gui ALIAS lookout::gui
   SRCS
     application.cc
+    camera_probe.cc
     calibration/calibration_format.cc
     calibration/calibration_inputs.cc
     calibration/camera_pair_wizard.cc
@@ -17,12 +18,19 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     calibration/points_page.cc
     calibration/rig_result_page.cc
     calibration/source_page.cc
+    connect_cameras_dialog.cc
     demo_recording.cc
     display_colors.cc
     display_format.cc
     event_loop_probe.cc
+    dispose_later.h
     image_convert.cc
+    live_bar.cc
+    live_recording.cc
+    live_session.cc
+    live_status_readout.cc
     main_window.cc
+    main_window_live.cc
     main_window_menus.cc
     media_icons.cc
     options_panel.cc
@@ -33,6 +41,7 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     plan_view.cc
     playback_bar.cc
     playback_session.cc
+    processing_session.cc
     recent_recordings.cc
     screenshot_mode.cc
     status_readout.cc

@@ -1,6 +1,7 @@
 #include "gui/application.h"
 
 #include "gui/demo_recording.h"
+#include "gui/live_session.h"
 #include "gui/main_window.h"
 #include "gui/palette.h"
 #include "gui/screenshot_mode.h"
@@ -26,7 +27,10 @@ void PrintError(const QString& message) {
 }
 
 struct CommandLine {
-  QString recording;   // empty: the demo
+  QString recording;  // empty: the demo (unless live)
+  bool live = false;  // --live LEFT_SPEC RIGHT_SPEC
+  QString left_spec, right_spec;
+  QString rig;         // --rig; empty: the rig used last
   QString screenshot;  // empty: interactive
   int after_frames = 1;
   std::optional<Palette> palette;
@@ -40,13 +44,30 @@ std::optional<CommandLine> ParseCommandLine(const QApplication& app) {
   parser.setApplicationDescription(
       QCoreApplication::translate("main",
                                   "Lookout: stereo-vision lookout assistant. Plays a "
-                                  "stereo recording; without one, the bundled demo."));
+                                  "stereo recording; without one, the bundled demo. With "
+                                  "--live, shows two live cameras instead."));
   parser.addHelpOption();
   parser.addVersionOption();
   parser.addPositionalArgument(
       QStringLiteral("recording"),
-      QCoreApplication::translate("main", "Recording folder (holding recording.yaml)."),
-      QStringLiteral("[RECORDING]"));
+      QCoreApplication::translate("main",
+                                  "Recording folder (holding recording.yaml); with --live the "
+                                  "two cameras' source specs, left then right."),
+      QStringLiteral("[RECORDING | LEFT_SPEC RIGHT_SPEC]"));
+  const QCommandLineOption live_option(
+      QStringLiteral("live"),
+      QCoreApplication::translate(
+          "main",
+          "Connect live cameras LEFT_SPEC RIGHT_SPEC: v4l2:///dev/video0, "
+          "rtsp://host/stream, gst:PIPELINE, file:VIDEO (see File ▸ Connect cameras…)."));
+  const QCommandLineOption rig_option(
+      QStringLiteral("rig"),
+      QCoreApplication::translate("main",
+                                  "With --live: the cameras' rig calibration <file> "
+                                  "(default: the one used last)."),
+      QStringLiteral("file"));
+  parser.addOption(live_option);
+  parser.addOption(rig_option);
   const QCommandLineOption screenshot_option(
       QStringLiteral("screenshot"),
       QCoreApplication::translate("main",
@@ -79,12 +100,42 @@ std::optional<CommandLine> ParseCommandLine(const QApplication& app) {
   line.levelled = parser.isSet(levelled_option);
   line.options_panel = parser.isSet(options_panel_option);
   const QStringList positional = parser.positionalArguments();
-  if (positional.size() > 1) {
+  line.live = parser.isSet(live_option);
+  if (line.live) {
+    if (positional.size() != 2) {
+      PrintError(QStringLiteral("--live wants two camera specs, LEFT_SPEC RIGHT_SPEC, got %1")
+                     .arg(positional.size()));
+      return std::nullopt;
+    }
+    line.left_spec = positional[0];
+    line.right_spec = positional[1];
+    line.rig = parser.value(rig_option);
+    if (line.rig.isEmpty()) line.rig = QSettings().value(settings::kLiveRig).toString();
+    if (line.rig.isEmpty()) {
+      PrintError(
+          QStringLiteral("--live needs the cameras' rig calibration: add --rig RIG.yaml "
+                         "(none was used before to fall back on)"));
+      return std::nullopt;
+    }
+    if (!QFileInfo(line.rig).isFile()) {
+      PrintError(QStringLiteral("the rig file %1 does not exist").arg(line.rig));
+      return std::nullopt;
+    }
+    line.rig = QFileInfo(line.rig).absoluteFilePath();
+  } else if (parser.isSet(rig_option)) {
+    PrintError(QStringLiteral("--rig only makes sense with --live"));
+    return std::nullopt;
+  }
+  if (!line.live && positional.size() > 1) {
     PrintError(QStringLiteral("expected at most one recording, got %1").arg(positional.size()));
     return std::nullopt;
   }
-  if (!positional.isEmpty()) line.recording = QDir(positional.front()).absolutePath();
+  if (!line.live && !positional.isEmpty()) line.recording = QDir(positional.front()).absolutePath();
   line.screenshot = parser.value(screenshot_option);
+  if (line.live && !line.screenshot.isEmpty()) {
+    PrintError(QStringLiteral("--screenshot plays a recording; it does not combine with --live"));
+    return std::nullopt;
+  }
   bool ok = false;
   line.after_frames = parser.value(after_frames_option).toInt(&ok);
   if (!ok || line.after_frames < 1) {
@@ -146,6 +197,10 @@ int RunApplication(int argc, char** argv) {
   if (line->options_panel) window.ShowOptionsPanel(true);
   window.show();
 
+  if (line->live) {
+    window.ConnectLive({line->left_spec, line->right_spec, line->rig});
+    return QApplication::exec();
+  }
   QString recording = line->recording;
   if (recording.isEmpty()) {
     const DemoResult demo = EnsureDemoRecording(&window);

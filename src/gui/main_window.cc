@@ -3,6 +3,9 @@
 #include "core/pipeline/frame_processor.h"
 #include "core/pipeline/recording_processor.h"
 #include "gui/event_loop_probe.h"
+#include "gui/live_bar.h"
+#include "gui/live_session.h"
+#include "gui/live_status_readout.h"
 #include "gui/options_panel.h"
 #include "gui/plan_view.h"
 #include "gui/playback_bar.h"
@@ -16,6 +19,7 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QCloseEvent>
+#include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -40,6 +44,8 @@ MainWindow::MainWindow(PlaybackSession::ProcessorFactory factory, QWidget* paren
   ConnectViews();
   present_timer_.setSingleShot(true);
   connect(&present_timer_, &QTimer::timeout, this, &MainWindow::Present);
+  live_timer_.setInterval(kLiveStatusIntervalMs);
+  connect(&live_timer_, &QTimer::timeout, this, &MainWindow::PollLive);
   probe_->Start();
 
   QSize size(1600, 900);
@@ -51,8 +57,8 @@ MainWindow::MainWindow(PlaybackSession::ProcessorFactory factory, QWidget* paren
 
 MainWindow::~MainWindow() {
   // Join the worker threads while the window they report to is still whole.
-  for (PlaybackSession* session : findChildren<PlaybackSession*>()) session->RequestStop();
-  for (PlaybackSession* session : findChildren<PlaybackSession*>()) delete session;
+  for (ProcessingSession* session : findChildren<ProcessingSession*>()) session->RequestStop();
+  for (ProcessingSession* session : findChildren<ProcessingSession*>()) delete session;
 }
 
 void MainWindow::CreateWidgets() {
@@ -63,8 +69,11 @@ void MainWindow::CreateWidgets() {
   video_ = new VideoView(central);
   video_->SetPlaceholder(tr("No recording open.\nFile ▸ Open recording… (Ctrl+O)"));
   bar_ = new PlaybackBar(central);
+  live_bar_ = new LiveBar(central);
+  live_bar_->hide();  // in the playback bar's place while live
   layout->addWidget(video_, 1);
   layout->addWidget(bar_);
+  layout->addWidget(live_bar_);
   setCentralWidget(central);
 
   plan_ = new PlanView(this);
@@ -96,6 +105,7 @@ void MainWindow::CreateWidgets() {
   options_ = options_panel_->applied();
 
   status_ = new StatusReadout(statusBar(), probe_);
+  live_status_ = new LiveStatusReadout(statusBar());
 }
 
 void MainWindow::ConnectViews() {
@@ -130,16 +140,20 @@ void MainWindow::ConnectViews() {
   connect(bar_, &PlaybackBar::PlayPauseClicked, this, &MainWindow::TogglePlay);
   connect(bar_, &PlaybackBar::StepClicked, this, &MainWindow::Step);
   connect(bar_, &PlaybackBar::SeekRequested, this, [this](qint64 index) {
-    if (current_) current_->Seek(index);
+    if (playback()) playback()->Seek(index);
   });
   connect(bar_, &PlaybackBar::RateChanged, this, [this](double rate) {
-    if (current_) current_->SetRate(rate);
+    if (playback()) playback()->SetRate(rate);
     QSettings().setValue(settings::kPlaybackRate, rate);
   });
   connect(bar_, &PlaybackBar::LoopChanged, this, [this](bool loop) {
-    if (current_) current_->SetLoop(loop);
+    if (playback()) playback()->SetLoop(loop);
     QSettings().setValue(settings::kPlaybackLoop, loop);
   });
+  connect(live_bar_, &LiveBar::RecordRequested, this, [this](const QString& parent) {
+    StartRecording(NewRecordingDir(parent, QDateTime::currentDateTime()));
+  });
+  connect(live_bar_, &LiveBar::StopRequested, this, &MainWindow::StopRecording);
 }
 
 void MainWindow::OpenRecording(const QString& dir) {
@@ -151,33 +165,23 @@ void MainWindow::OpenRecording(const QString& dir) {
       return MakeRecordingProcessor(recording, AttitudeFrom::kImages, rig);
     };
   }
-  pending_ = new PlaybackSession(dir, factory, this);
-  Attach(pending_);
-  pending_->SetPaced(!fast_);
-  pending_->SetRate(bar_->rate());
-  pending_->SetLoop(bar_->loop());
-  pending_->SetOptions(options_);
-  pending_->Start();
+  auto* session = new PlaybackSession(dir, factory, this);
+  pending_ = session;
+  Attach(session);
+  session->SetPaced(!fast_);
+  session->SetRate(bar_->rate());
+  session->SetLoop(bar_->loop());
+  session->SetOptions(options_);
+  session->Start();
 }
 
 void MainWindow::Attach(PlaybackSession* s) {
   // Every signal comes from a worker thread: queued, and ignored once `s` is not current.
   const auto queued = Qt::QueuedConnection;
+  AttachCommon(s);
   connect(
       s, &PlaybackSession::Opened, this,
       [this, s](const RecordingSummary& summary) { OnOpened(s, summary); }, queued);
-  connect(
-      s, &PlaybackSession::OpenFailed, this,
-      [this, s](const QString& message) {
-        if (s == pending_) pending_ = nullptr;
-        Retire(s);
-        ReportError(message);
-      },
-      queued);
-  connect(
-      s, &PlaybackSession::FrameReady, this,
-      [this, s](std::shared_ptr<const DisplayFrame> frame) { OnFrame(s, std::move(frame)); },
-      queued);
   connect(
       s, &PlaybackSession::PlayingChanged, this,
       [this, s](bool playing) {
@@ -196,20 +200,36 @@ void MainWindow::Attach(PlaybackSession* s) {
         emit EndReached();
       },
       queued);
+}
+
+void MainWindow::AttachCommon(ProcessingSession* s) {
+  const auto queued = Qt::QueuedConnection;
   connect(
-      s, &PlaybackSession::ErrorOccurred, this,
+      s, &ProcessingSession::OpenFailed, this,
+      [this, s](const QString& message) {
+        if (s == pending_) pending_ = nullptr;
+        Retire(s);
+        ReportError(message);
+      },
+      queued);
+  connect(
+      s, &ProcessingSession::FrameReady, this,
+      [this, s](std::shared_ptr<const DisplayFrame> frame) { OnFrame(s, std::move(frame)); },
+      queued);
+  connect(
+      s, &ProcessingSession::ErrorOccurred, this,
       [this, s](const QString& message) {
         if (s == current_) ReportError(message);
       },
       queued);
   connect(
-      s, &PlaybackSession::TargetAcquired, this,
+      s, &ProcessingSession::TargetAcquired, this,
       [this, s](int id, const QPointF& px) {
         if (s == current_) OnTargetAcquired(id, px);
       },
       queued);
   connect(
-      s, &PlaybackSession::Finished, this,
+      s, &ProcessingSession::Finished, this,
       [this, s] {
         s->setProperty("finished", true);
         if (s != current_ && s != pending_) s->deleteLater();
@@ -217,7 +237,7 @@ void MainWindow::Attach(PlaybackSession* s) {
       queued);
 }
 
-void MainWindow::Retire(PlaybackSession* session) {
+void MainWindow::Retire(ProcessingSession* session) {
   if (!session) return;
   if (session == current_) current_ = nullptr;
   if (session == pending_) pending_ = nullptr;
@@ -225,12 +245,12 @@ void MainWindow::Retire(PlaybackSession* session) {
   if (session->property("finished").toBool()) session->deleteLater();
 }
 
-void MainWindow::OnOpened(PlaybackSession* session, const RecordingSummary& summary) {
-  if (session != pending_) return;
+PlaybackSession* MainWindow::playback() const { return qobject_cast<PlaybackSession*>(current_); }
+
+void MainWindow::MakeCurrent(ProcessingSession* session) {
   Retire(current_);
   current_ = session;
   pending_ = nullptr;
-  summary_ = summary;
   playing_ = false;
   newest_.reset();
   shown_.reset();
@@ -243,6 +263,18 @@ void MainWindow::OnOpened(PlaybackSession* session, const RecordingSummary& summ
   status_->Clear();
   probe_->Reset();  // the figures are about playing, not about starting up
   statusBar()->clearMessage();
+  SetLiveMode(live() != nullptr);
+  if (!session) {
+    summary_ = RecordingSummary();
+    setWindowTitle(tr("Lookout"));
+    status_->SetRecording(QString(), QString());
+  }
+}
+
+void MainWindow::OnOpened(PlaybackSession* session, const RecordingSummary& summary) {
+  if (session != pending_) return;
+  MakeCurrent(session);
+  summary_ = summary;
   if (!summary.warnings.isEmpty())
     statusBar()->showMessage(summary.warnings.join(QStringLiteral("; ")));
   const QString name = QFileInfo(summary.dir).fileName();
@@ -260,7 +292,7 @@ void MainWindow::OnOpened(PlaybackSession* session, const RecordingSummary& summ
   emit RecordingOpened(summary.dir);
 }
 
-void MainWindow::OnFrame(PlaybackSession* session, std::shared_ptr<const DisplayFrame> frame) {
+void MainWindow::OnFrame(ProcessingSession* session, std::shared_ptr<const DisplayFrame> frame) {
   if (session != current_) return;  // a late frame of a recording being closed
   newest_ = std::move(frame);
   status_->CountFrame();
@@ -309,26 +341,26 @@ void MainWindow::ShowOptionsPanel(bool show) {
 
 void MainWindow::SetFastPlayback(bool fast) {
   fast_ = fast;
-  if (current_) current_->SetPaced(!fast);
-  if (pending_) pending_->SetPaced(!fast);
+  if (playback()) playback()->SetPaced(!fast);
+  if (auto* opening = qobject_cast<PlaybackSession*>(pending_)) opening->SetPaced(!fast);
 }
 
 void MainWindow::PauseAfter(qint64 index) {
-  if (current_) current_->PauseAfter(index);
+  if (playback()) playback()->PauseAfter(index);
 }
 
 void MainWindow::Play() {
-  if (current_) current_->Play();
+  if (playback()) playback()->Play();
 }
 
 void MainWindow::Pause() {
-  if (current_) current_->Pause();
+  if (playback()) playback()->Pause();
 }
 
 void MainWindow::TogglePlay() { playing_ ? Pause() : Play(); }
 
 void MainWindow::Step(int delta) {
-  if (current_) current_->Step(delta);
+  if (playback()) playback()->Step(delta);
 }
 
 void MainWindow::ChooseRecording() {
@@ -364,13 +396,20 @@ void MainWindow::ReportError(const QString& message) {
 void MainWindow::ApplyRig(const QString& rig_path) {
   applied_rig_ = rig_path;
   statusBar()->showMessage(tr("Rig %1 applied").arg(QDir::toNativeSeparators(rig_path)), 5000);
-  if (current_) OpenRecording(summary_.dir);
+  if (LiveSession* cameras = live()) {
+    LiveConnection again = cameras->connection();
+    again.rig_path = rig_path;
+    ConnectLive(again);
+  } else if (playback()) {
+    OpenRecording(summary_.dir);
+  }
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   // Ask the threads to stop now; the destructor joins them (at most one frame's work).
-  for (PlaybackSession* session : findChildren<PlaybackSession*>()) session->RequestStop();
+  for (ProcessingSession* session : findChildren<ProcessingSession*>()) session->RequestStop();
   present_timer_.stop();
+  live_timer_.stop();
   QMainWindow::closeEvent(event);
 }
 

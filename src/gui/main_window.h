@@ -19,6 +19,11 @@ class QDockWidget;
 namespace lookout::gui {
 
 class EventLoopProbe;
+class LiveBar;
+class LiveSession;
+class LiveStatusReadout;
+struct LiveConnection;
+struct LiveSummary;
 class OptionsPanel;
 class PlanView;
 class PlaybackBar;
@@ -29,14 +34,18 @@ class TargetTable;
 class VideoView;
 
 // The watch officer's display. Assembles the video view with its overlays, the plan view and
-// the target table (docks), the playback bar, menus and status bar, and connects them to the
-// PlaybackSession of the open recording. Results arrive queued from the worker threads; the
-// window keeps the newest and presents it at most every kPresentIntervalMs.
+// the target table (docks), the playback bar (the live bar while live), menus and status bar,
+// and connects them to the session on screen: the PlaybackSession of the open recording or
+// the LiveSession of the connected cameras (main_window_live.cc). Results arrive queued from
+// the worker threads; the window keeps the newest and presents it at most every
+// kPresentIntervalMs.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
   static constexpr int kPresentIntervalMs = 20;
+  // How often the live status (cameras, pairing, recording) is polled.
+  static constexpr int kLiveStatusIntervalMs = 250;
 
   // `factory` builds the processing per recording; empty: the recording's own
   // (MakeRecordingProcessor). Tests pass stand-ins.
@@ -46,6 +55,15 @@ class MainWindow : public QMainWindow {
   // Opens a recording directory asynchronously: RecordingOpened() or ErrorReported() follows;
   // on failure the recording open before stays.
   void OpenRecording(const QString& dir);
+  // Connects live cameras asynchronously (main_window_live.cc): LiveOpened() or
+  // ErrorReported() follows; once their rig loaded and they started, they replace what was on
+  // screen. The rig is remembered (settings::kLiveRig).
+  void ConnectLive(const LiveConnection& connection);
+  // Starts recording the live cameras into `dir` (empty: a new folder of
+  // DefaultRecordingsParent() named by the time); StopRecording() ends it. Both only ask the
+  // source thread: RecordingFinished() follows once the files are closed.
+  void StartRecording(const QString& dir = {});
+  void StopRecording();
   // Unpaced playback: every frame processed, as fast as possible (screenshots, tests).
   void SetFastPlayback(bool fast);
   // Playing stops right after frame `index` (screenshots).
@@ -71,6 +89,10 @@ class MainWindow : public QMainWindow {
   // The frame on screen, and the newest one received (may be newer, until presented).
   const DisplayFrame* shown_frame() const { return shown_.get(); }
   const RecordingSummary& summary() const { return summary_; }
+  // The live session on screen, or null (then a recording is, or nothing).
+  LiveSession* live() const;
+  // The status bar's live figures, uncut (empty unless live).
+  QString live_status_text() const;
   bool playing() const { return playing_; }
   QString last_error() const { return last_error_; }
   // The rig applied from a calibration wizard (empty: each recording's own calibration.yaml).
@@ -89,12 +111,18 @@ class MainWindow : public QMainWindow {
   // recording; they return what they opened.
   QWidget* OpenCameraPairWizard();
   QWidget* OpenHullPointsWizard();
+  // File ▸ Connect cameras…: non-modal; Connect calls ConnectLive().
+  QWidget* OpenConnectDialog();
   // Every recording is processed with the rig file `rig_path` from now on, instead of its own
   // calibration.yaml; the open recording is opened again with it.
   void ApplyRig(const QString& rig_path);
 
  signals:
   void RecordingOpened(const QString& dir);
+  void LiveOpened();
+  // A recording of the live cameras was closed: asked to stop (`why` empty) or stopped by
+  // itself (a full disk, a write error: `why` says so).
+  void RecordingFinished(const QString& dir, const QString& why);
   void FrameProcessed(qint64 index);  // a result arrived
   void FrameShown(qint64 index);      // ... and is on screen
   void PlayingChanged(bool playing);
@@ -109,17 +137,29 @@ class MainWindow : public QMainWindow {
   void CreateWidgets();
   void CreateMenus();  // main_window_menus.cc
   void ConnectViews();
+  // The signals every session has (frames, errors, acquisition, the end); Attach() adds a
+  // recording's, AttachLive() a live session's.
+  void AttachCommon(ProcessingSession* session);
   void Attach(PlaybackSession* session);
+  void AttachLive(LiveSession* session);
+  // `session` opened: it replaces the one on screen, whose views are cleared.
+  void MakeCurrent(ProcessingSession* session);
   void OnOpened(PlaybackSession* session, const RecordingSummary& summary);
-  void OnFrame(PlaybackSession* session, std::shared_ptr<const DisplayFrame> frame);
+  void OnLiveOpened(LiveSession* session, const LiveSummary& summary);
+  void OnFrame(ProcessingSession* session, std::shared_ptr<const DisplayFrame> frame);
   void OnTargetAcquired(int id, const QPointF& left_px);
   void Present();
   // Stops `session` and deletes it once its threads have ended.
-  void Retire(PlaybackSession* session);
+  void Retire(ProcessingSession* session);
+  // The recording on screen, or null (live, or nothing).
+  PlaybackSession* playback() const;
+  void SetLiveMode(bool live);
+  // The live status timer: status bar, live bar, the video's waiting text, recorder stops.
+  void PollLive();
 
   PlaybackSession::ProcessorFactory factory_;
-  PlaybackSession* current_ = nullptr;  // the recording on screen
-  PlaybackSession* pending_ = nullptr;  // being opened
+  ProcessingSession* current_ = nullptr;  // the recording or the cameras on screen
+  ProcessingSession* pending_ = nullptr;  // being opened
   bool fast_ = false;
   bool error_dialogs_ = true;
   bool playing_ = false;
@@ -141,6 +181,10 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const PipelineOptions> options_;
   PlaybackBar* bar_ = nullptr;
   StatusReadout* status_ = nullptr;
+  LiveBar* live_bar_ = nullptr;
+  LiveStatusReadout* live_status_ = nullptr;
+  QTimer live_timer_;
+  QString recording_dir_;  // of the recording started last, until it is reported finished
   EventLoopProbe* probe_ = nullptr;
   RecentRecordings* recent_ = nullptr;
   QAction* acquire_action_ = nullptr;

@@ -67,6 +67,17 @@ void MainWindow::CreateMenus() {
   recent_ = new RecentRecordings(file->addMenu(tr("Open &recent")), this);
   connect(recent_, &RecentRecordings::OpenRequested, this, &MainWindow::OpenRecording);
   file->addSeparator();
+  QAction* connect_cameras = file->addAction(tr("Connect &cameras…"));
+  connect_cameras->setObjectName(QStringLiteral("connect_cameras_action"));
+  connect_cameras->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_O);
+  connect(connect_cameras, &QAction::triggered, this, &MainWindow::OpenConnectDialog);
+  QAction* disconnect_cameras = file->addAction(tr("&Disconnect cameras"));
+  connect(disconnect_cameras, &QAction::triggered, this, [this] {
+    if (live()) MakeCurrent(nullptr);
+  });
+  connect(file, &QMenu::aboutToShow, this,
+          [this, disconnect_cameras] { disconnect_cameras->setEnabled(live() != nullptr); });
+  file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"));
   quit->setShortcut(QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
@@ -203,9 +214,10 @@ void MainWindow::CreateMenus() {
 }
 
 QWidget* MainWindow::OpenCameraPairWizard() {
-  auto* wizard = new CameraPairWizard(current_ ? summary_.dir : QString(), this);
+  auto* wizard = new CameraPairWizard(playback() ? summary_.dir : QString(), this);
   wizard->setAttribute(Qt::WA_DeleteOnClose);
   connect(wizard, &CameraPairWizard::RigApplied, this, &MainWindow::ApplyRig);
+  connect(wizard, &CameraPairWizard::ConnectCamerasRequested, this, &MainWindow::OpenConnectDialog);
   wizard->show();
   return wizard;
 }
@@ -213,9 +225,9 @@ QWidget* MainWindow::OpenCameraPairWizard() {
 QWidget* MainWindow::OpenHullPointsWizard() {
   // The rig the open recording is processed with: an applied one, else its own.
   const QString rig = !applied_rig_.isEmpty() ? applied_rig_
-                      : current_ ? QDir(summary_.dir).filePath(QStringLiteral("calibration.yaml"))
-                                 : QString();
-  auto* wizard = new HullPointsWizard(current_ ? summary_.dir : QString(), rig, this);
+                      : playback() ? QDir(summary_.dir).filePath(QStringLiteral("calibration.yaml"))
+                                   : QString();
+  auto* wizard = new HullPointsWizard(playback() ? summary_.dir : QString(), rig, this);
   wizard->setAttribute(Qt::WA_DeleteOnClose);
   connect(wizard, &HullPointsWizard::RigApplied, this, &MainWindow::ApplyRig);
   wizard->show();

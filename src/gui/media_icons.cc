@@ -44,6 +44,12 @@ QIcon MediaIcon(MediaGlyph glyph, const QColor& color) {
       p.drawPolygon(head, 3);
       break;
     }
+    case MediaGlyph::kRecord:
+      p.drawEllipse(QRectF(11.0, 11.0, 26.0, 26.0));
+      break;
+    case MediaGlyph::kStop:
+      p.drawRoundedRect(QRectF(12.0, 12.0, 24.0, 24.0), 2.0, 2.0);
+      break;
   }
   p.end();
   QIcon icon(pixmap);

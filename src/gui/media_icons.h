@@ -5,7 +5,7 @@
 
 namespace lookout::gui {
 
-enum class MediaGlyph { kPlay, kPause, kStepForward, kStepBackward, kLoop };
+enum class MediaGlyph { kPlay, kPause, kStepForward, kStepBackward, kLoop, kRecord, kStop };
 
 // Media-control icons drawn in `color` (the palette's button text), so they stay visible in
 // the dusk and night palettes (the style's stock icons are dark pixmaps); faded when disabled.

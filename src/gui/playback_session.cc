@@ -3,9 +3,6 @@
 #include "core/io/recording.h"
 #include "core/io/recording_source.h"
 #include "core/pipeline/frame_processor.h"
-#include "core/pipeline/processing_loop.h"
-#include "gui/image_convert.h"
-#include "gui/overlay_geometry.h"
 
 #include <exception>
 #include <string>
@@ -31,30 +28,17 @@ RecordingSummary Summarize(const QString& dir, const RecordingReader& reader) {
 }  // namespace
 
 PlaybackSession::PlaybackSession(const QString& dir, ProcessorFactory factory, QObject* parent)
-    : QObject(parent), dir_(dir), factory_(std::move(factory)) {
+    : ProcessingSession(parent), dir_(dir), factory_(std::move(factory)) {
   qRegisterMetaType<RecordingSummary>();
-  qRegisterMetaType<std::shared_ptr<const DisplayFrame>>();
 }
 
-PlaybackSession::~PlaybackSession() {
-  RequestStop();
-  if (playback_thread_.joinable()) playback_thread_.join();
-}
+PlaybackSession::~PlaybackSession() { StopAndJoin(); }
 
-void PlaybackSession::Start() {
-  if (playback_thread_.joinable()) return;
-  playback_thread_ = std::thread([this] { PlaybackThreadMain(); });
-}
-
-void PlaybackSession::RequestStop() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  stop_requested_ = true;
-  stop_ = true;
+void PlaybackSession::StopSource() {
   if (playback_) playback_->Stop();
-  slot_.Close();  // wakes a playback blocked on a full slot and the processing loop
 }
 
-void PlaybackSession::PlaybackThreadMain() {
+void PlaybackSession::SourceMain() {
   std::unique_ptr<RecordingSource> source;
   std::unique_ptr<FrameProcessor> processor;
   try {
@@ -67,7 +51,6 @@ void PlaybackSession::PlaybackThreadMain() {
     return;
   }
   const RecordingSummary summary = Summarize(dir_, source->reader());
-  rectification_ = processor->rectification();
 
   PlaybackEvents events;
   events.playing_changed = [this](bool playing) { emit PlayingChanged(playing); };
@@ -75,65 +58,31 @@ void PlaybackSession::PlaybackThreadMain() {
   events.error = [this](const std::string& message) {
     emit ErrorOccurred(tr("%1: %2").arg(dir_, QString::fromStdString(message)));
   };
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (stop_requested_) {
-      emit Finished();
-      return;
-    }
-    playback_ = std::make_unique<PacedPlayback>(std::move(source), std::move(events));
-    playback_->SetPaced(paced_);
-    playback_->SetLoop(loop_playback_);
-    playback_->SetRate(rate_);
-    processor_ = processor.get();
-    processor_->SetOptions(options_);
-    loop_ = std::make_unique<ProcessingLoop>(std::move(processor), &slot_);
+  auto playback = std::make_unique<PacedPlayback>(std::move(source), std::move(events));
+  PacedPlayback* running = playback.get();
+  const bool begun = BeginProcessing(std::move(processor), [&] {
+    // Under the lock the controls take: none set meanwhile is lost.
+    playback->SetPaced(paced_);
+    playback->SetLoop(loop_playback_);
+    playback->SetRate(rate_);
+    playback_ = std::move(playback);
+  });
+  if (!begun) {
+    emit Finished();
+    return;
   }
   emit Opened(summary);
-
-  std::thread processing([this] {
-    loop_->Run(
-        [this] { return stop_.load(); },
-        [this](PlaybackFrame&& frame, FrameResult&& result) {
-          Deliver(std::move(frame), std::move(result));
-        },
-        [this](const std::string& message) {
-          emit ErrorOccurred(tr("Processing %1: %2").arg(dir_, QString::fromStdString(message)));
-        });
+  RunProcessing([this, running] {
+    running->Run([this](PlaybackFrame&& frame) {
+      return paced_ ? slot().Put(std::move(frame)) : slot().PutWhenEmpty(std::move(frame));
+    });
   });
-  playback_->Run([this](PlaybackFrame&& frame) {
-    return paced_ ? slot_.Put(std::move(frame)) : slot_.PutWhenEmpty(std::move(frame));
-  });
-  // Shutdown order (GUIDE §3): the source has stopped; close the slot so the consumer
-  // wakes, join it, then let the owner destroy.
-  stop_ = true;
-  slot_.Close();
-  processing.join();
   emit Finished();
 }
 
-void PlaybackSession::Deliver(PlaybackFrame&& frame, FrameResult&& result) {
-  // Conversion and overlay mapping happen here, on the processing thread: the GUI only paints.
-  auto display = std::make_shared<DisplayFrame>();
-  display->index = frame.frame.index;
-  display->time_s = frame.frame.left_time_s;
-  display->left = MatToQImage(frame.frame.left);
-  display->right = MatToQImage(frame.frame.right);
-  display->overlay = MakeOverlayGeometry(result, rectification_);
-  display->result = std::make_shared<const FrameResult>(std::move(result));
-  display->read_at = frame.read_at;
-  display->dropped_frames = slot_.dropped();
-  emit FrameReady(std::move(display));
-}
-
 void PlaybackSession::WithPlayback(const std::function<void(PacedPlayback&)>& control) {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> lock(mutex());
   if (playback_) control(*playback_);
-}
-
-void PlaybackSession::PostCommand(std::function<void(FrameProcessor&)> command) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (loop_) loop_->Post(std::move(command));
 }
 
 void PlaybackSession::Play() {
@@ -169,28 +118,6 @@ void PlaybackSession::SetPaced(bool paced) {
 
 void PlaybackSession::PauseAfter(qint64 index) {
   WithPlayback([index](PacedPlayback& p) { p.PauseAfter(index); });
-}
-
-void PlaybackSession::AcquireTarget(const QPointF& left_px) {
-  PostCommand([this, left_px](FrameProcessor& processor) {
-    const int id = processor.AcquireManualTarget(Eigen::Vector2d(left_px.x(), left_px.y()));
-    emit TargetAcquired(id, left_px);
-  });
-}
-
-void PlaybackSession::CancelTarget(int id) {
-  PostCommand([id](FrameProcessor& processor) { processor.CancelTarget(id); });
-}
-
-void PlaybackSession::SetOptions(std::shared_ptr<const PipelineOptions> options) {
-  if (!options) return;
-  std::lock_guard<std::mutex> lock(mutex_);
-  options_ = options;
-  if (processor_) processor_->SetOptions(std::move(options));
-}
-
-void PlaybackSession::CancelAllTargets() {
-  PostCommand([](FrameProcessor& processor) { processor.CancelAllTargets(); });
 }
 
 }  // namespace lookout::gui

@@ -15,6 +15,17 @@ inline constexpr double kPlaybackRateDefault = 1.0;
 inline constexpr const char* kPlaybackLoop = "player/loop";
 inline constexpr bool kPlaybackLoopDefault = false;
 
+// Live cameras (File ▸ Connect cameras…): the specs last connected per side, recently used
+// specs (a string list, newest first) for both fields, the rig file last used (also the
+// default of `--live` without --rig), and the folder new recordings go into; default:
+// ~/Lookout/recordings (DefaultRecordingsParent() in gui/live_bar.h).
+inline constexpr const char* kLiveLeftSpec = "live/left_spec";
+inline constexpr const char* kLiveRightSpec = "live/right_spec";
+inline constexpr const char* kRecentCameraSpecs = "live/recent_specs";
+inline constexpr int kRecentCameraSpecsMax = 8;
+inline constexpr const char* kLiveRig = "live/rig";
+inline constexpr const char* kRecordingsParent = "live/recordings_parent";
+
 // Colour palette: "day", "dusk" or "night" (gui/palette.h).
 inline constexpr const char* kPalette = "view/palette";
 inline constexpr const char* kPaletteDefault = "day";

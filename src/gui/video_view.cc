@@ -39,7 +39,14 @@ void VideoView::Clear() {
 }
 
 void VideoView::SetPlaceholder(const QString& text) {
+  if (text == placeholder_) return;
   placeholder_ = text;
+  update();
+}
+
+void VideoView::SetLostNote(bool left, const QString& text) {
+  if (lost_note_[left ? 0 : 1] == text) return;
+  lost_note_[left ? 0 : 1] = text;
   update();
 }
 
@@ -93,30 +100,32 @@ std::vector<VideoView::Pane> VideoView::Panes() const {
   }
   for (const auto& [left, area] : areas) {
     const QImage& image = left ? frame_->left : frame_->right;
-    if (image.isNull() || area.isEmpty()) continue;
+    // A lost camera's pane (live, issue 8) takes the other image's size for its placeholder.
+    const QSize size = image.isNull() ? (left ? frame_->right : frame_->left).size() : image.size();
+    if (size.isEmpty() || area.isEmpty()) continue;
     // Fit the image into the pane, then zoom about the pane's centre and pan.
-    const double fit = std::min(area.width() / image.width(), area.height() / image.height());
+    const double fit = std::min(area.width() / size.width(), area.height() / size.height());
     QTransform t;
     t.translate(area.center().x() + pan_.x(), area.center().y() + pan_.y());
     t.scale(fit * zoom_, fit * zoom_);
-    t.translate(-image.width() / 2.0, -image.height() / 2.0);
+    t.translate(-size.width() / 2.0, -size.height() / 2.0);
     // Levelled (Fig. 7-1b): turn the image about the sea-sky line's middle so the line lies
     // level, at the image's middle row, whatever the ship's roll and pitch.
     const std::optional<QLineF>& horizon = frame_->overlay.horizon[left ? 0 : 1];
-    if (levelled_ && horizon) {
+    if (levelled_ && horizon && !image.isNull()) {
       const QPointF middle = horizon->pointAt(0.5);
-      t.translate(middle.x(), image.height() / 2.0);
+      t.translate(middle.x(), size.height() / 2.0);
       t.rotate(horizon->angle());  // angle(): counter-clockwise on screen; rotate(): clockwise
       t.translate(-middle.x(), -middle.y());
     }
-    panes.push_back({left, area, t});
+    panes.push_back({left, area, t, image.isNull(), size});
   }
   return panes;
 }
 
 std::optional<QPointF> VideoView::LeftImageToWidget(const QPointF& image_px) const {
   for (const Pane& pane : Panes()) {
-    if (pane.left) return pane.to_widget.map(image_px);
+    if (pane.left && !pane.lost) return pane.to_widget.map(image_px);
   }
   return std::nullopt;
 }
@@ -124,6 +133,7 @@ std::optional<QPointF> VideoView::LeftImageToWidget(const QPointF& image_px) con
 std::optional<std::pair<VideoView::Pane, QPointF>> VideoView::Hit(const QPointF& pos) const {
   for (const Pane& pane : Panes()) {
     if (!pane.area.contains(pos)) continue;
+    if (pane.lost) return std::nullopt;
     const QImage& image = pane.left ? frame_->left : frame_->right;
     const QPointF px = pane.to_widget.inverted().map(pos);
     if (px.x() < -0.5 || px.y() < -0.5 || px.x() > image.width() - 0.5 ||
@@ -147,6 +157,11 @@ void VideoView::paintEvent(QPaintEvent* /*event*/) {
   }
   for (const Pane& pane : panes) {
     const QImage& image = pane.left ? frame_->left : frame_->right;
+    const QRectF shown = pane.to_widget.mapRect(QRectF(QPointF(-0.5, -0.5), pane.size)) & pane.area;
+    if (pane.lost) {
+      PaintLost(painter, shown, pane.left, colors);
+      continue;
+    }
     painter.save();
     painter.setClipRect(pane.area);
     painter.setTransform(pane.to_widget);
@@ -164,14 +179,33 @@ void VideoView::paintEvent(QPaintEvent* /*event*/) {
     painter.setFont(font);
     const QRect box = painter.fontMetrics().boundingRect(caption).adjusted(-6, -3, 6, 3);
     // At the image's top-left corner, or the pane's when zoomed past it.
-    const QRectF shown =
-        pane.to_widget.mapRect(QRectF(QPointF(-0.5, -0.5), image.size())) & pane.area;
     const QRect placed(shown.topLeft().toPoint() + QPoint(6, 6), box.size());
     painter.fillRect(placed, colors.label_background);
     painter.setPen(colors.label_text);
     painter.drawText(placed, Qt::AlignCenter, caption);
     painter.setFont(this->font());
   }
+}
+
+void VideoView::PaintLost(QPainter& painter, const QRectF& shown, bool left,
+                          const DisplayColors& colors) const {
+  painter.save();
+  painter.fillRect(shown, colors.video_surround);
+  painter.setPen(QPen(colors.target_lost, 2.0, Qt::DashLine));
+  painter.drawRect(shown.adjusted(1, 1, -1, -1));
+  QFont font = painter.font();
+  font.setBold(true);
+  font.setPointSizeF(font.pointSizeF() * 1.6);
+  painter.setFont(font);
+  painter.setPen(colors.target_lost);
+  const QRectF upper(shown.left(), shown.top(), shown.width(), shown.height() / 2.0);
+  painter.drawText(upper.adjusted(12, 0, -12, -6), Qt::AlignHCenter | Qt::AlignBottom,
+                   left ? tr("LEFT CAMERA LOST") : tr("RIGHT CAMERA LOST"));
+  painter.setFont(this->font());
+  const QRectF lower(shown.left(), upper.bottom(), shown.width(), shown.height() / 2.0);
+  painter.drawText(lower.adjusted(16, 6, -16, -8),
+                   Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap, lost_note_[left ? 0 : 1]);
+  painter.restore();
 }
 
 void VideoView::wheelEvent(QWheelEvent* event) {

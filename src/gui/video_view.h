@@ -1,5 +1,6 @@
 #pragma once
 
+#include "gui/display_colors.h"
 #include "gui/display_frame.h"
 #include "gui/video_overlays.h"
 
@@ -9,6 +10,8 @@
 #include <QPointF>
 #include <QTransform>
 #include <QWidget>
+
+class QPainter;
 
 namespace lookout::gui {
 
@@ -29,6 +32,9 @@ class VideoView : public QWidget {
   void Clear();
   // Text shown while there is no frame.
   void SetPlaceholder(const QString& text);
+  // What is known about a lost camera (since when, why, the next retry), shown in its pane
+  // under "LEFT/RIGHT CAMERA LOST" while frames come without its image (live, issue 8).
+  void SetLostNote(bool left, const QString& text);
 
   void SetVideoLayout(VideoLayout layout);
   VideoLayout video_layout() const { return layout_; }
@@ -70,14 +76,20 @@ class VideoView : public QWidget {
     bool left = true;
     QRectF area;           // widget coordinates
     QTransform to_widget;  // image pixels -> widget
+    bool lost = false;     // no image: that camera is lost (the other's size is used)
+    QSize size;            // image pixels
   };
   std::vector<Pane> Panes() const;
   // The pane under `pos` and the image pixel there.
   std::optional<std::pair<Pane, QPointF>> Hit(const QPointF& pos) const;
   void Click(const QPointF& pos, Qt::KeyboardModifiers modifiers);
+  // A lost camera's pane: its place kept, with a clear notice (the other camera goes on).
+  void PaintLost(QPainter& painter, const QRectF& shown, bool left,
+                 const DisplayColors& colors) const;
 
   std::shared_ptr<const DisplayFrame> frame_;
   QString placeholder_;
+  QString lost_note_[2];  // by side
   VideoLayout layout_ = VideoLayout::kBoth;
   OverlaySwitches overlays_;
   int selected_id_ = 0;

@@ -29,3 +29,8 @@ lookout_add_gui_test(NAME gui_demo_recording_test SRCS demo_recording_test.cc LI
 lookout_add_gui_test(NAME gui_options_panel_test SRCS options_panel_test.cc LINK lookout::gui)
 lookout_add_gui_test(NAME gui_calibration_wizard_test SRCS calibration_wizard_test.cc LINK lookout::gui)
 lookout_add_gui_test(NAME gui_hull_points_wizard_test SRCS hull_points_wizard_test.cc LINK lookout::gui nlohmann_json::nlohmann_json)
+lookout_add_gui_test(NAME gui_live_window_test SRCS live_window_test.cc LINK lookout::gui)
+lookout_add_gui_test(NAME gui_connect_cameras_dialog_test SRCS connect_cameras_dialog_test.cc LINK lookout::gui)
+# Real-time cameras: a test processing flat out beside them starves their threads, and the
+# pairing then drops images the live tests count on.
+set_tests_properties(gui_live_window_test gui_connect_cameras_dialog_test PROPERTIES RUN_SERIAL TRUE)

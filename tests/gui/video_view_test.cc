@@ -1,6 +1,7 @@
 // VideoView with a hand-built frame: where the left image lies on screen, clicks on a target
 // box select it, armed or Shift clicks ask for a manual target at the image pixel under the
-// cursor, zoom keeps the pixel under the cursor, overlays draw in the palette's colours.
+// cursor, zoom keeps the pixel under the cursor, overlays draw in the palette's colours, a lost
+// live camera's pane keeps its place with a notice.
 
 #include "gui/video_view.h"
 
@@ -49,6 +50,7 @@ class VideoViewTest : public QObject {
   void ZoomKeepsThePixelUnderTheCursor();
   void DrawsTheTargetBoxAndMatches();
   void LevelledViewTurnsTheSeaSkyLineLevel();
+  void LostCameraKeepsItsPaneWithANotice();
 
  private:
   std::unique_ptr<VideoView> view_;
@@ -76,6 +78,34 @@ void VideoViewTest::LevelledViewTurnsTheSeaSkyLineLevel() {
   QCOMPARE(acquire.count(), 1);
   const QPointF picked = acquire[0][0].toPointF();
   QVERIFY(std::abs(picked.x() - 300) < 1.5 && std::abs(picked.y() - 200) < 1.5);
+}
+
+// Live, with the right camera lost (issue 8): the left image is where it was with both, the
+// right pane is drawn in the lost colour with its note and takes no clicks.
+void VideoViewTest::LostCameraKeepsItsPaneWithANotice() {
+  const QPointF with_both = *view_->LeftImageToWidget({200, 150});
+  auto frame = std::make_shared<DisplayFrame>(*MakeFrame());
+  frame->right = QImage();
+  view_->SetFrame(frame);
+  view_->SetLostNote(false, QStringLiteral("since 12:00:00 — no such device"));
+  const QPointF alone = *view_->LeftImageToWidget({200, 150});
+  QVERIFY(std::hypot(alone.x() - with_both.x(), alone.y() - with_both.y()) < 1e-6);
+  const QImage shot = view_->grab().toImage();
+  const QColor lost = ColorsFor(Palette::kDay).target_lost;
+  int lost_pixels[2] = {0, 0};  // by half of the view
+  for (int y = 0; y < shot.height(); ++y) {
+    for (int x = 0; x < shot.width(); ++x) {
+      if (testing::ColorDistance(shot.pixelColor(x, y), lost) < 60)
+        ++lost_pixels[x * 2 / shot.width()];
+    }
+  }
+  QVERIFY2(lost_pixels[1] > 500 && lost_pixels[0] == 0,
+           qPrintable(QStringLiteral("%1 / %2").arg(lost_pixels[0]).arg(lost_pixels[1])));
+  QSignalSpy clicked(view_.get(), &VideoView::TargetClicked);
+  QTest::mouseClick(view_.get(), Qt::LeftButton, {},
+                    QPoint(view_->width() * 3 / 4, view_->height() / 2));
+  QCOMPARE(clicked.count(), 0);
+  shot.save(QDir(testing::OutputDir()).filePath(QStringLiteral("video_view_right_lost.png")));
 }
 
 void VideoViewTest::init() {

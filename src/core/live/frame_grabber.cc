@@ -57,10 +57,10 @@ class FileGrabber : public CaptureGrabber {
       // spares the conversion; seeking would be slower (OpenCV's frame-exact seek decodes
       // forward from an earlier position).
       while (DueNow() > next_) {
-        if (!capture_.grab()) return false;
+        if (!capture_.grab() && !Rewind()) return false;
         ++next_;
       }
-      if (!CaptureGrabber::Grab(bgr)) return false;
+      if (!CaptureGrabber::Grab(bgr) && !(Rewind() && CaptureGrabber::Grab(bgr))) return false;
       const Clock::time_point due = DueTime(next_++);
       // Delivered more than half a frame late it would pair with the other file's next frame.
       if (Clock::now() > due + std::chrono::duration_cast<Clock::duration>(
@@ -78,6 +78,12 @@ class FileGrabber : public CaptureGrabber {
   }
   int64_t DueNow() const {
     return static_cast<int64_t>(std::floor(std::chrono::duration<double>(Clock::now() - epoch_).count() * fps_));
+  }
+  // At the end of the file: it starts over, as a camera that goes on (the file loops).
+  bool Rewind() {
+    if (frame_count_ <= 0 || !capture_.set(cv::CAP_PROP_POS_FRAMES, 0.0)) return false;
+    next_ = (next_ / frame_count_ + (next_ % frame_count_ != 0 ? 1 : 0)) * frame_count_;
+    return true;
   }
   void SeekTo(int64_t index) {
     next_ = index;

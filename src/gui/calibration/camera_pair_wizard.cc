@@ -14,6 +14,8 @@ CameraPairWizard::CameraPairWizard(const QString& recording_dir, QWidget* parent
   setWizardStyle(QWizard::ClassicStyle);
   setOption(QWizard::NoBackButtonOnStartPage, true);
   source_ = new SourcePage(&state_, this);
+  connect(source_, &SourcePage::ConnectCamerasRequested, this,
+          &CameraPairWizard::ConnectCamerasRequested);
   if (!recording_dir.isEmpty()) source_->SetRecording(recording_dir);
   setPage(kSource, source_);
   for (Side side : {Side::kLeft, Side::kRight}) {

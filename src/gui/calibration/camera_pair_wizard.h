@@ -35,6 +35,8 @@ class CameraPairWizard : public QWizard {
  signals:
   // The user applied the rig saved at `rig_path` (MainWindow::ApplyRig).
   void RigApplied(const QString& rig_path);
+  // The source page's "Connect cameras…" (to record the cameras for calibrating them).
+  void ConnectCamerasRequested();
 
  private:
   PairCalibrationState state_;

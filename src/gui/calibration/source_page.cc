@@ -32,8 +32,19 @@ SourcePage::SourcePage(PairCalibrationState* state, QWidget* parent)
                                        "left*/right* names)"),
                                     source);
   recording_radio_ = new QRadioButton(tr("A recording (frames of both cameras)"), source);
-  auto* live = new QRadioButton(tr("Live cameras (not available yet)"), source);
-  live->setEnabled(false);
+  // Live cameras: the board and the points are taken from a recording of them, made first.
+  auto* live = new QWidget(source);
+  auto* live_layout = new QHBoxLayout(live);
+  live_layout->setContentsMargins(0, 0, 0, 0);
+  auto* live_text = new QLabel(tr("Live cameras: connect and record them showing the board and "
+                                  "the surveyed points, then choose that recording above."),
+                               live);
+  live_text->setWordWrap(true);
+  auto* connect_cameras = new QPushButton(tr("Connect cameras…"), live);
+  connect_cameras->setObjectName(QStringLiteral("connect_cameras"));
+  connect(connect_cameras, &QPushButton::clicked, this, &SourcePage::ConnectCamerasRequested);
+  live_layout->addWidget(live_text, 1);
+  live_layout->addWidget(connect_cameras);
   folders_radio_->setChecked(true);
   source_layout->addWidget(folders_radio_);
   auto* folder_form = new QFormLayout;

@@ -17,8 +17,8 @@ class QSpinBox;
 namespace lookout::gui {
 
 // First page of the camera pair wizard: where the images come from (image folders per camera
-// or a recording; live cameras are not supported yet) and the calibration board. Leaving it
-// writes PairCalibrationState::inputs.
+// or a recording; live cameras through a recording of them, File ▸ Connect cameras…) and the
+// calibration board. Leaving it writes PairCalibrationState::inputs.
 class SourcePage : public QWizardPage {
   Q_OBJECT
 
@@ -36,6 +36,10 @@ class SourcePage : public QWizardPage {
   bool validatePage() override;
   // The inputs as the page shows them.
   PairCalibrationInputs Collect() const;
+
+ signals:
+  // "Connect cameras…" was pressed (the main window opens its connect dialog).
+  void ConnectCamerasRequested();
 
  private:
   QWidget* MakeFolderRow(QLineEdit** edit, bool folder, const QString& title);

@@ -1,0 +1,62 @@
+#pragma once
+
+#include "core/io/stereo_frame.h"
+#include "core/live/live_recorder.h"
+
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+namespace lookout::gui {
+
+// The optional recording of a live session (issue 8). Started and stopped by request from the
+// GUI thread; created, fed and closed on the source thread, so the GUI thread never opens,
+// writes or closes a file. Plain C++: no Qt.
+class LiveRecording {
+ public:
+  LiveRecording() = default;
+  ~LiveRecording();  // Close()
+  LiveRecording(const LiveRecording&) = delete;
+  LiveRecording& operator=(const LiveRecording&) = delete;
+
+  // Source thread, before the first Feed(): what every recording is made of. `source` goes
+  // to recording.yaml (the camera specs), `calibration_yaml` is the rig file's contents, and
+  // the rig's hull-point templates are copied from `rig_dir`.
+  void SetRig(std::string source, std::string calibration_yaml, std::string rig_dir);
+  // Any thread: recording into `dir` starts with the next frame (ending one in progress).
+  void Start(std::string dir);
+  // Any thread: the recording ends with the next frame.
+  void Stop();
+
+  // Source thread: applies what was asked, then submits `frame` while recording (never
+  // blocks). `fps` gives the nominal rate, asked when a recording starts.
+  void Feed(const StereoFrame& frame, const std::function<double()>& fps);
+  // Source thread, at the end: stops the recorder and waits for its writer.
+  void Close();
+
+  // Any thread, short locks only: the recording in progress, or the last one (then
+  // `recording` is false); nullopt before the first. A recording that could not be created
+  // reads recording == false with the reason in stopped_because.
+  std::optional<RecorderStatus> status() const;
+  // Any thread: no recorder has files open (none started, or the last one is closed).
+  bool closed() const;
+
+ private:
+  void Open(const std::string& dir, const StereoFrame& frame, double fps);
+  // Hands the recorder to closer_, which flushes and closes it: the cameras are not held up.
+  void EndRecorder();
+
+  mutable std::mutex mutex_;
+  std::string source_, calibration_yaml_, rig_dir_;
+  std::optional<std::string> start_;  // the folder asked for, not applied yet
+  bool stop_ = false;
+  std::unique_ptr<LiveRecorder> recorder_;  // replaced on the source thread only
+  std::optional<RecorderStatus> last_;      // of the recording that ended
+  bool closing_ = false;                    // closer_ is still writing what was queued
+  std::thread closer_;                      // source thread only
+};
+
+}  // namespace lookout::gui

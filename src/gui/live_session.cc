@@ -1,0 +1,146 @@
+#include "gui/live_session.h"
+
+#include "core/geometry/rig_io.h"
+#include "core/pipeline/frame_processor.h"
+#include "core/pipeline/recording_processor.h"
+#include "core/util/check.h"
+
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <utility>
+
+namespace lookout::gui {
+namespace {
+
+// Long enough for a stop to be noticed at once, short enough not to spin.
+constexpr std::chrono::milliseconds kNextTimeout(100);
+// A camera of the wrong size fails every frame: say so once per this long.
+constexpr std::chrono::seconds kErrorRepeat(10);
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  LOOKOUT_CHECK(in) << path << ": cannot be read";
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Frame periods the nominal rate is the median of: enough that a camera's reconnection gap
+// among them does not move it (the pairer forgets its periods at each loss).
+constexpr size_t kRecentPeriods = 50;
+constexpr size_t kMinPeriods = 5;
+
+// The rate a new recording declares: the median period between the frames taken lately, else
+// the cameras' frame counts over their last seconds, else the recording format's default.
+double NominalFps(const std::deque<double>& periods, const LiveStatus& status) {
+  if (periods.size() >= kMinPeriods) return 1.0 / Median(periods);
+  for (const CameraStatus& camera : status.cameras) {
+    if (camera.fps > 0.0) return camera.fps;
+  }
+  return RecordingInfo{}.fps;
+}
+
+}  // namespace
+
+LiveSession::LiveSession(const LiveConnection& connection, ProcessorFactory factory,
+                         QObject* parent)
+    : ProcessingSession(parent), connection_(connection), factory_(std::move(factory)) {
+  qRegisterMetaType<LiveSummary>();
+  if (!factory_) factory_ = [](const std::string& rig) { return MakeLiveProcessor(rig); };
+  SetErrorRepeatInterval(kErrorRepeat);
+}
+
+LiveSession::~LiveSession() { StopAndJoin(); }
+
+QString LiveSession::label() const {
+  return tr("live cameras %1 | %2").arg(connection_.left, connection_.right);
+}
+
+void LiveSession::SourceMain() {
+  const std::string rig_path = connection_.rig_path.toStdString();
+  LiveOptions options;
+  options.left = connection_.left.toStdString();
+  options.right = connection_.right.toStdString();
+  std::unique_ptr<FrameProcessor> processor;
+  std::unique_ptr<LiveStereoSource> source;
+  LiveSummary summary;
+  summary.connection = connection_;
+  QDateTime epoch_wall;
+  try {
+    LOOKOUT_CHECK(!rig_path.empty()) << "no rig file (calibration.yaml) given for the cameras";
+    const Intrinsics rig_camera = LoadRig(rig_path).camera(Side::kLeft).intrinsics;
+    summary.width_px = rig_camera.width_px;
+    summary.height_px = rig_camera.height_px;
+    processor = factory_(rig_path);
+    recording_.SetRig("live:" + options.left + " | " + options.right, ReadFile(rig_path),
+                      std::filesystem::path(rig_path).parent_path().string());
+    epoch_wall = QDateTime::currentDateTime();
+    source = std::make_unique<LiveStereoSource>(options);  // the cameras open on their threads
+  } catch (const std::exception& e) {
+    emit OpenFailed(tr("Cannot start the %1: %2").arg(label(), QString::fromStdString(e.what())));
+    emit Finished();
+    return;
+  }
+  LiveStereoSource* running = source.get();
+  const bool begun = BeginProcessing(std::move(processor), [&] {
+    source_ = std::move(source);
+    epoch_wall_ = epoch_wall;
+  });
+  if (!begun) {
+    emit Finished();  // `source` stops its cameras here, on this thread
+    return;
+  }
+  emit Opened(summary);
+  RunProcessing([this, running] { Pump(running); });
+
+  // The cameras' and the recorder's threads end here, so no join ever reaches the GUI thread.
+  std::unique_ptr<LiveStereoSource> ending;
+  {
+    std::lock_guard<std::mutex> lock(mutex());
+    ending.swap(source_);
+  }
+  ending->Stop();
+  recording_.Close();
+  ending.reset();
+  emit Finished();
+}
+
+void LiveSession::Pump(LiveStereoSource* source) {
+  bool first = true;
+  std::deque<double> periods;
+  double last_time_s = -1.0;
+  while (!stop_requested()) {
+    StereoFrame frame;
+    if (!source->NextFor(&frame, kNextTimeout)) continue;
+    const double time_s = frame.left.empty() ? frame.right_time_s : frame.left_time_s;
+    if (last_time_s >= 0.0 && time_s > last_time_s) periods.push_back(time_s - last_time_s);
+    if (periods.size() > kRecentPeriods) periods.pop_front();
+    last_time_s = time_s;
+    recording_.Feed(frame, [&] { return NominalFps(periods, source->status()); });
+    PlaybackFrame taken;
+    taken.frame = std::move(frame);
+    taken.restart = std::exchange(first, false);
+    taken.read_at = std::chrono::steady_clock::now();
+    if (!slot().Put(std::move(taken))) return;  // closed: stopping
+  }
+}
+
+std::optional<LiveStatus> LiveSession::status() const {
+  std::lock_guard<std::mutex> lock(mutex());
+  if (!source_) return std::nullopt;
+  return source_->status();
+}
+
+QDateTime LiveSession::WallTime(double live_s) const {
+  std::lock_guard<std::mutex> lock(mutex());
+  return epoch_wall_.addMSecs(static_cast<qint64>(live_s * 1000.0));
+}
+
+void LiveSession::StartRecording(const QString& dir) { recording_.Start(dir.toStdString()); }
+
+void LiveSession::StopRecording() { recording_.Stop(); }
+
+}  // namespace lookout::gui

@@ -1,0 +1,112 @@
+#include "gui/processing_session.h"
+
+#include "core/pipeline/frame_processor.h"
+#include "core/pipeline/processing_loop.h"
+#include "gui/image_convert.h"
+#include "gui/overlay_geometry.h"
+
+#include <utility>
+
+namespace lookout::gui {
+
+ProcessingSession::ProcessingSession(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<std::shared_ptr<const DisplayFrame>>();
+}
+
+ProcessingSession::~ProcessingSession() = default;
+
+void ProcessingSession::Start() {
+  if (source_thread_.joinable()) return;
+  source_thread_ = std::thread([this] { SourceMain(); });
+}
+
+void ProcessingSession::StopAndJoin() {
+  RequestStop();
+  if (source_thread_.joinable()) source_thread_.join();
+}
+
+void ProcessingSession::RequestStop() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stop_ = true;
+  StopSource();
+  slot_.Close();  // wakes a source blocked on a full slot and the processing loop
+}
+
+bool ProcessingSession::BeginProcessing(std::unique_ptr<FrameProcessor> processor,
+                                        const std::function<void()>& publish) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (stop_) return false;
+  rectification_ = processor->rectification();
+  processor_ = processor.get();
+  processor_->SetOptions(options_);
+  loop_ = std::make_unique<ProcessingLoop>(std::move(processor), &slot_);
+  publish();
+  return true;
+}
+
+void ProcessingSession::RunProcessing(const std::function<void()>& produce) {
+  std::thread processing([this] {
+    loop_->Run([this] { return stop_.load(); },
+               [this](PlaybackFrame&& frame, FrameResult&& result) {
+                 Deliver(std::move(frame), std::move(result));
+               },
+               [this](const std::string& message) { ReportProcessingError(message); });
+  });
+  produce();
+  stop_ = true;
+  slot_.Close();
+  processing.join();
+}
+
+void ProcessingSession::Deliver(PlaybackFrame&& frame, FrameResult&& result) {
+  failing_ = false;
+  // Conversion and overlay mapping happen here, on the processing thread: the GUI only paints.
+  auto display = std::make_shared<DisplayFrame>();
+  display->index = frame.frame.index;
+  display->time_s = frame.frame.left.empty() ? frame.frame.right_time_s : frame.frame.left_time_s;
+  display->left = MatToQImage(frame.frame.left);  // null while that camera is lost
+  display->right = MatToQImage(frame.frame.right);
+  display->overlay = MakeOverlayGeometry(result, rectification_);
+  display->result = std::make_shared<const FrameResult>(std::move(result));
+  display->read_at = frame.read_at;
+  display->dropped_frames = slot_.dropped();
+  emit FrameReady(std::move(display));
+}
+
+void ProcessingSession::ReportProcessingError(const std::string& message) {
+  const auto now = std::chrono::steady_clock::now();
+  const bool repeat = failing_ && now - last_error_at_ < error_repeat_;
+  failing_ = true;
+  if (repeat) return;
+  last_error_at_ = now;
+  emit ErrorOccurred(tr("Processing %1: %2").arg(label(), QString::fromStdString(message)));
+}
+
+void ProcessingSession::PostCommand(std::function<void(FrameProcessor&)> command) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (loop_) loop_->Post(std::move(command));
+}
+
+void ProcessingSession::AcquireTarget(const QPointF& left_px) {
+  PostCommand([this, left_px](FrameProcessor& processor) {
+    const int id = processor.AcquireManualTarget(Eigen::Vector2d(left_px.x(), left_px.y()));
+    emit TargetAcquired(id, left_px);
+  });
+}
+
+void ProcessingSession::CancelTarget(int id) {
+  PostCommand([id](FrameProcessor& processor) { processor.CancelTarget(id); });
+}
+
+void ProcessingSession::CancelAllTargets() {
+  PostCommand([](FrameProcessor& processor) { processor.CancelAllTargets(); });
+}
+
+void ProcessingSession::SetOptions(std::shared_ptr<const PipelineOptions> options) {
+  if (!options) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  options_ = options;
+  if (processor_) processor_->SetOptions(std::move(options));
+}
+
+}  // namespace lookout::gui
