@@ -6,7 +6,7 @@ if(NOT GST_FOUND)
   return()
 endif()
 
-add_library(lookout_rtsp_test_server STATIC frame_code.cc rtsp_test_server.cc)
+add_library(lookout_rtsp_test_server STATIC demo_frames.cc frame_code.cc rtsp_test_server.cc)
 # Users include "live/rtsp_test_server.h".
 target_include_directories(lookout_rtsp_test_server PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(lookout_rtsp_test_server

@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "live/demo_frames.h"
 #include "live/frame_code.h"
 #include "live/rtsp_test_server.h"
 #include <fcntl.h>
@@ -54,30 +55,10 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// Four pairs of the demo scenario at 640x360, rendered once per process: a real scene for the
-// encoder, moving between frames.
-const std::pair<std::vector<cv::Mat>, std::vector<cv::Mat>>& DemoFrames() {
-  static const auto frames = [] {
-    Scenario scenario = LoadScenario(ResourcePath("scenarios/demo.yaml"));
-    scenario.rig.camera.width_px = 640;
-    scenario.rig.camera.height_px = 360;
-    scenario.supersampling = 1;
-    const StereoSimulator simulator(scenario);
-    std::pair<std::vector<cv::Mat>, std::vector<cv::Mat>> out;
-    for (int i = 0; i < 4; ++i) {
-      const SimulatedFrame f = simulator.Render(i * 25);
-      out.first.push_back(f.frame.left);
-      out.second.push_back(f.frame.right);
-    }
-    return out;
-  }();
-  return frames;
-}
-
 RtspTestServerOptions ServerOptions(double right_delay_s = 0.0) {
   RtspTestServerOptions options;
-  options.left_frames = DemoFrames().first;
-  options.right_frames = DemoFrames().second;
+  options.left_frames = DemoFrames(25).first;
+  options.right_frames = DemoFrames(25).second;
   options.fps = kFps;
   options.right_delay_s = right_delay_s;
   return options;

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "live/demo_frames.h"
 #include "live/frame_code.h"
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -30,26 +31,6 @@ using Clock = std::chrono::steady_clock;
 double Ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 Clock::duration Seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
-}
-
-// Four simulated stereo pairs of the demo scenario, two seconds apart, at 640x360: the ships
-// move between frames, so the encoder sees a real scene. Rendered once per process.
-const std::pair<std::vector<cv::Mat>, std::vector<cv::Mat>>& DemoFrames() {
-  static const auto frames = [] {
-    Scenario scenario = LoadScenario(ResourcePath("scenarios/demo.yaml"));
-    scenario.rig.camera.width_px = 640;
-    scenario.rig.camera.height_px = 360;
-    scenario.supersampling = 1;
-    const StereoSimulator simulator(scenario);
-    std::pair<std::vector<cv::Mat>, std::vector<cv::Mat>> out;
-    for (int i = 0; i < 4; ++i) {
-      const SimulatedFrame f = simulator.Render(i * 20);
-      out.first.push_back(f.frame.left);
-      out.second.push_back(f.frame.right);
-    }
-    return out;
-  }();
-  return frames;
 }
 
 // A quick stand-in for a sea view where the simulator is not needed: sky gradient, darker sea
@@ -72,8 +53,8 @@ cv::Mat SeaAndSky(cv::Size size) {
 
 RtspTestServerOptions DemoOptions() {
   RtspTestServerOptions options;
-  options.left_frames = DemoFrames().first;
-  options.right_frames = DemoFrames().second;
+  options.left_frames = DemoFrames(20).first;
+  options.right_frames = DemoFrames(20).second;
   return options;
 }
 
@@ -289,8 +270,8 @@ TEST(RtspTestServer, FullHdAndMjpegStreamsCarryTheCode) {
     RtspTestServerOptions options;
     for (int i = 0; i < 3; ++i) {
       cv::Mat left, right;
-      cv::resize(DemoFrames().first[i], left, c.size);
-      cv::resize(DemoFrames().second[i], right, c.size);
+      cv::resize(DemoFrames(20).first[i], left, c.size);
+      cv::resize(DemoFrames(20).second[i], right, c.size);
       options.left_frames.push_back(left);
       options.right_frames.push_back(right);
     }
