@@ -2,7 +2,8 @@
 # Builds Lookout and runs every test. Used by README's test command and by .ci/run.
 #   1. lookout_core and its tests alone, with the GUI off so Qt is never even searched for:
 #      the proof that the core layer is Qt-free (GUIDE §1);
-#   2. the whole tree (CLI, GUI, benchmarks) and all tests, GUI tests in a real X window.
+#   2. the whole tree (CLI, GUI, benchmarks) and the GUI tests, in a real X window (the others
+#      are the same code and ran in step 1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -19,7 +20,7 @@ ctest --test-dir build-core --output-on-failure -j"$jobs"
 cmake -S . -B build "${generator[@]}" -DLOOKOUT_BUILD_GUI=ON -DLOOKOUT_BUILD_BENCH=ON
 cmake --build build -j"$jobs"
 if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
-  xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir build --output-on-failure -j"$jobs"
+  xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir build -L gui --output-on-failure -j"$jobs"
 else
-  ctest --test-dir build --output-on-failure -j"$jobs"
+  ctest --test-dir build -L gui --output-on-failure -j"$jobs"
 fi

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <ostream>
 #include <unistd.h>
 
 #include <opencv2/imgproc.hpp>
@@ -33,6 +34,8 @@ struct CodecCase {
   const char* codec;
   double max_mean_error;  // grey levels, over all channels
 };
+// Names the case in test listings (instead of its bytes).
+void PrintTo(const CodecCase& c, std::ostream* out) { *out << c.codec; }
 
 class RecordingCodecTest : public ::testing::TestWithParam<CodecCase> {
  protected:
