@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -54,18 +53,6 @@ std::string LiveStatusLine(const LiveStereoSource& source, const RecorderStatus*
          << (recorder->free_bytes >> 20) << " MB free";
   }
   return text.str();
-}
-
-std::string CalibrationYamlFor(const std::string& rig_path, const std::string& recording_dir) {
-  if (rig_path.empty()) {
-    return "# Recorded without a rig file. Calibrate the pair and write the rig here\n"
-           "# (lookout calibrate ... -o " + recording_dir + "/calibration.yaml) to process it.\n";
-  }
-  std::ifstream file(rig_path, std::ios::binary);
-  LOOKOUT_CHECK(file) << "--rig: cannot read " << rig_path;
-  std::ostringstream contents;
-  contents << file.rdbuf();
-  return contents.str();
 }
 
 std::optional<StereoFrame> WaitForPairs(LiveStereoSource* source, double timeout_s, bool quiet) {

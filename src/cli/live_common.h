@@ -17,9 +17,6 @@ bool Interrupted();
 // 12.3 ms", with the recorder's figures when there is one.
 std::string LiveStatusLine(const LiveStereoSource& source, const RecorderStatus* recorder);
 
-// The rig file's contents for calibration.yaml, or a note saying where the rig goes.
-std::string CalibrationYamlFor(const std::string& rig_path, const std::string& recording_dir);
-
 // Waits for a second of pairs (image size, frame rate), printing what the cameras do each second
 // unless `quiet`; nullopt on Ctrl-C. Throws naming both cameras' states after `timeout_s`.
 std::optional<StereoFrame> WaitForPairs(LiveStereoSource* source, double timeout_s, bool quiet);

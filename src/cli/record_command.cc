@@ -10,6 +10,7 @@
 
 #include "cli/command.h"
 #include "cli/live_common.h"
+#include "core/geometry/rig_io.h"
 #include "core/live/live_recorder.h"
 #include "core/live/live_stereo_source.h"
 #include "core/util/check.h"
@@ -44,26 +45,22 @@ void RunRecord(RecordArgs args, const GlobalOptions& global) {
   CheckNamingFlags([&] { args.recorder.Check(); });
   LOOKOUT_CHECK(args.duration_s >= 0.0 && std::isfinite(args.duration_s))
       << "--duration-s must be >= 0, got " << args.duration_s;
-  const std::string calibration = CalibrationYamlFor(args.rig, args.output);
+  if (!args.rig.empty()) LoadRig(args.rig);  // a bad rig file is named before connecting
 
   CatchInterrupts();
   LiveStereoSource source(args.live);
   const std::optional<StereoFrame> first = WaitForPairs(&source, args.connect_timeout_s, global.json);
   if (!first) throw Error("interrupted before the cameras delivered a pair; nothing recorded");
 
-  RecordingInfo info;
-  info.source = "live:" + args.live.left + " | " + args.live.right;
-  info.fps = PairRate(source, args.fps);
-  info.video_codec = args.codec;
-  info.h264_crf = args.crf;
-  info.width_px = first->left.cols;
-  info.height_px = first->left.rows;
-  LOOKOUT_CHECK(first->right.size() == first->left.size())
-      << "the cameras deliver different sizes: left " << first->left.cols << "x"
-      << first->left.rows << ", right " << first->right.cols << "x" << first->right.rows
+  const cv::Size size = first->left.size();
+  const double fps = PairRate(source, args.fps);
+  LOOKOUT_CHECK(first->right.size() == size)
+      << "the cameras deliver different sizes: left " << size.width << "x" << size.height
+      << ", right " << first->right.cols << "x" << first->right.rows
       << " (a recording holds one size)";
-
-  LiveRecorder recorder(args.output, info, calibration, args.recorder);
+  LiveRecordingSpec spec{args.output, args.rig, args.codec, args.crf, args.recorder};
+  const std::unique_ptr<LiveRecorder> recorder =
+      StartLiveRecording(spec, args.live.left, args.live.right, size, fps);
   const Clock::time_point start = Clock::now();
   Clock::time_point last_line = start;
   int64_t size_mismatches = 0;
@@ -71,30 +68,29 @@ void RunRecord(RecordArgs args, const GlobalOptions& global) {
     StereoFrame frame;
     if (source.NextFor(&frame, std::chrono::milliseconds(100))) {
       if (!frame.left.empty() && !frame.right.empty() &&
-          (frame.left.cols != info.width_px || frame.left.rows != info.height_px ||
-           frame.right.size() != frame.left.size())) {
+          (frame.left.size() != size || frame.right.size() != size)) {
         ++size_mismatches;  // a camera that changed its resolution: not this recording's size
       } else {
-        recorder.Submit(frame);
+        recorder->Submit(frame);
       }
     }
-    const RecorderStatus status = recorder.status();
+    const RecorderStatus status = recorder->status();
     if (!status.recording) break;  // stopped by itself: the disk, a write error
     if (!global.json && SecondsSince(last_line) >= 1.0) {
       last_line = Clock::now();
       std::cerr << LiveStatusLine(source, &status) << "\n";
     }
   }
-  recorder.Stop();
+  recorder->Stop();
   const LiveStatus live = source.status();
   source.Stop();
-  const RecorderStatus status = recorder.status();
+  const RecorderStatus status = recorder->status();
   const double wall_s = SecondsSince(start);
 
   std::ostringstream text;
   text << std::fixed << std::setprecision(1);
-  text << "recorded " << status.frames_written << " stereo pairs (" << info.width_px << "x"
-       << info.height_px << ", " << info.fps << " fps nominal, " << info.video_codec << ", "
+  text << "recorded " << status.frames_written << " stereo pairs (" << size.width << "x"
+       << size.height << ", " << fps << " fps nominal, " << args.codec << ", "
        << status.elapsed_s << " s) to "
        << args.output << "\n"
        << "  dropped by the recorder: " << status.frames_dropped
@@ -119,9 +115,9 @@ void RunRecord(RecordArgs args, const GlobalOptions& global) {
         {"unpaired_right", live.pairing.unpaired[1]},
         {"offset_ms", live.pairing.offset_s * 1e3},
         {"offset_spread_ms", live.pairing.offset_spread_s * 1e3},
-        {"fps", info.fps},
-        {"width_px", info.width_px},
-        {"height_px", info.height_px},
+        {"fps", fps},
+        {"width_px", size.width},
+        {"height_px", size.height},
         {"elapsed_s", status.elapsed_s},
         {"wall_s", wall_s},
         {"reconnects_left", live.cameras[0].reconnects},

@@ -75,14 +75,12 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
   if (!first) throw Error("interrupted before the cameras delivered a pair");
   std::unique_ptr<LiveRecorder> recorder;
   if (!args.record.empty()) {
-    RecordingInfo info;
-    info.source = "live:" + args.live.left + " | " + args.live.right;
-    info.fps = PairRate(source, 0.0);
-    info.width_px = first->left.cols;
-    info.height_px = first->left.rows;
-    info.video_codec = args.codec;
-    recorder = std::make_unique<LiveRecorder>(args.record, info,
-                                              CalibrationYamlFor(args.rig, args.record));
+    LiveRecordingSpec spec;
+    spec.dir = args.record;
+    spec.rig_path = args.rig;
+    spec.codec = args.codec;
+    recorder = StartLiveRecording(spec, args.live.left, args.live.right, first->left.size(),
+                                  PairRate(source, 0.0));
   }
 
   const Clock::time_point start = Clock::now();

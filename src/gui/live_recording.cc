@@ -1,38 +1,16 @@
 #include "gui/live_recording.h"
 
 #include <exception>
-#include <filesystem>
 #include <utility>
 
 namespace lookout::gui {
-namespace {
-
-// Live cameras deliver H.264 already; intra-only H.264 writes several times faster than FFV1,
-// so recording leaves the CPU to the cameras and the pipeline (as `lookout record` does).
-constexpr const char* kLiveCodec = "h264";
-
-// The rig's hull-point templates (hull_<name>_<side>.png beside it) belong with its
-// calibration.yaml in a recording, or the recording cannot be processed with hull points.
-void CopyHullTemplates(const std::string& rig_dir, const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  for (const fs::directory_entry& entry : fs::directory_iterator(rig_dir, error)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("hull_", 0) == 0 && entry.path().extension() == ".png") {
-      fs::copy_file(entry.path(), fs::path(dir) / name, fs::copy_options::skip_existing, error);
-    }
-  }
-}
-
-}  // namespace
-
 LiveRecording::~LiveRecording() { Close(); }
 
-void LiveRecording::SetRig(std::string source, std::string calibration_yaml, std::string rig_dir) {
+void LiveRecording::SetRig(std::string left_spec, std::string right_spec, std::string rig_path) {
   std::lock_guard<std::mutex> lock(mutex_);
-  source_ = std::move(source);
-  calibration_yaml_ = std::move(calibration_yaml);
-  rig_dir_ = std::move(rig_dir);
+  left_spec_ = std::move(left_spec);
+  right_spec_ = std::move(right_spec);
+  rig_path_ = std::move(rig_path);
 }
 
 void LiveRecording::Start(std::string dir) {
@@ -63,23 +41,19 @@ void LiveRecording::Feed(const StereoFrame& frame, const std::function<double()>
 
 void LiveRecording::Open(const std::string& dir, const StereoFrame& frame, double fps) {
   const cv::Mat& image = frame.left.empty() ? frame.right : frame.left;
-  RecordingInfo info;
-  std::string calibration_yaml, rig_dir;
+  LiveRecordingSpec spec;
+  spec.dir = dir;
+  std::string left_spec, right_spec;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    info.source = source_;
-    calibration_yaml = calibration_yaml_;
-    rig_dir = rig_dir_;
+    spec.rig_path = rig_path_;
+    left_spec = left_spec_;
+    right_spec = right_spec_;
   }
-  info.fps = fps;
-  info.video_codec = kLiveCodec;
-  info.width_px = image.cols;
-  info.height_px = image.rows;
   std::unique_ptr<LiveRecorder> recorder;
   RecorderStatus failed;
   try {
-    recorder = std::make_unique<LiveRecorder>(dir, info, calibration_yaml);
-    CopyHullTemplates(rig_dir, dir);
+    recorder = StartLiveRecording(spec, left_spec, right_spec, image.size(), fps);
   } catch (const std::exception& e) {
     failed.dir = dir;
     failed.stopped_because = "cannot record into " + dir + ": " + e.what();

@@ -22,10 +22,9 @@ class LiveRecording {
   LiveRecording(const LiveRecording&) = delete;
   LiveRecording& operator=(const LiveRecording&) = delete;
 
-  // Source thread, before the first Feed(): what every recording is made of. `source` goes
-  // to recording.yaml (the camera specs), `calibration_yaml` is the rig file's contents, and
-  // the rig's hull-point templates are copied from `rig_dir`.
-  void SetRig(std::string source, std::string calibration_yaml, std::string rig_dir);
+  // Source thread, before the first Feed(): the camera specs and the rig file every
+  // recording is made of (core StartLiveRecording).
+  void SetRig(std::string left_spec, std::string right_spec, std::string rig_path);
   // Any thread: recording into `dir` starts with the next frame (ending one in progress).
   void Start(std::string dir);
   // Any thread: the recording ends with the next frame.
@@ -50,7 +49,7 @@ class LiveRecording {
   void EndRecorder();
 
   mutable std::mutex mutex_;
-  std::string source_, calibration_yaml_, rig_dir_;
+  std::string left_spec_, right_spec_, rig_path_;
   std::optional<std::string> start_;  // the folder asked for, not applied yet
   bool stop_ = false;
   std::unique_ptr<LiveRecorder> recorder_;  // replaced on the source thread only

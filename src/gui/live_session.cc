@@ -7,9 +7,6 @@
 
 #include <deque>
 #include <exception>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <utility>
 
 namespace lookout::gui {
@@ -19,14 +16,6 @@ namespace {
 constexpr std::chrono::milliseconds kNextTimeout(100);
 // A camera of the wrong size fails every frame: say so once per this long.
 constexpr std::chrono::seconds kErrorRepeat(10);
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  LOOKOUT_CHECK(in) << path << ": cannot be read";
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Frame periods the nominal rate is the median of: enough that a camera's reconnection gap
 // among them does not move it (the pairer forgets its periods at each loss).
@@ -75,8 +64,7 @@ void LiveSession::SourceMain() {
     summary.width_px = rig_camera.width_px;
     summary.height_px = rig_camera.height_px;
     processor = factory_(rig_path);
-    recording_.SetRig("live:" + options.left + " | " + options.right, ReadFile(rig_path),
-                      std::filesystem::path(rig_path).parent_path().string());
+    recording_.SetRig(options.left, options.right, rig_path);
     epoch_wall = QDateTime::currentDateTime();
     source = std::make_unique<LiveStereoSource>(options);  // the cameras open on their threads
   } catch (const std::exception& e) {

@@ -1,10 +1,12 @@
 #include "core/live/live_recorder.h"
 
+#include "core/geometry/rig_io.h"
 #include "core/util/check.h"
 
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace lookout {
@@ -22,7 +24,53 @@ std::string Megabytes(uint64_t bytes) {
   return text.str();
 }
 
+std::string ReadRigFile(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  LOOKOUT_CHECK(file) << "cannot read the rig file " << path;
+  std::ostringstream contents;
+  contents << file.rdbuf();
+  return contents.str();
+}
+
+// The hull-point templates the rig names, relative to its folder, into the recording.
+void CopyHullTemplates(const std::string& rig_path, const std::string& dir) {
+  namespace fs = std::filesystem;
+  const fs::path rig_dir = fs::path(rig_path).parent_path();
+  for (const HullPoint& point : LoadRig(rig_path).hull_points) {
+    for (const HullPoint::View* view : {&point.left, &point.right}) {
+      if (!view->seen || view->template_file.empty()) continue;
+      const fs::path to = fs::path(dir) / view->template_file;
+      std::error_code error;
+      fs::create_directories(to.parent_path(), error);
+      fs::copy_file(rig_dir / view->template_file, to, fs::copy_options::overwrite_existing, error);
+      LOOKOUT_CHECK(!error) << "cannot copy the hull-point template " << view->template_file
+                            << " of " << rig_path << " into " << dir << ": " << error.message();
+    }
+  }
+}
+
 }  // namespace
+
+std::unique_ptr<LiveRecorder> StartLiveRecording(const LiveRecordingSpec& spec,
+                                                 const std::string& left_spec,
+                                                 const std::string& right_spec,
+                                                 cv::Size image_size, double fps) {
+  RecordingInfo info;
+  info.source = "live:" + left_spec + " | " + right_spec;
+  info.fps = fps;
+  info.width_px = image_size.width;
+  info.height_px = image_size.height;
+  info.video_codec = spec.codec;
+  info.h264_crf = spec.h264_crf;
+  const std::string calibration =
+      spec.rig_path.empty()
+          ? "# Recorded without a rig file. Calibrate the pair and write the rig here\n"
+            "# (lookout calibrate ... -o " + spec.dir + "/calibration.yaml) to process it.\n"
+          : ReadRigFile(spec.rig_path);
+  auto recorder = std::make_unique<LiveRecorder>(spec.dir, info, calibration, spec.recorder);
+  if (!spec.rig_path.empty()) CopyHullTemplates(spec.rig_path, spec.dir);
+  return recorder;
+}
 
 void RecorderOptions::Check() const {
   LOOKOUT_CHECK(std::isfinite(max_backlog_s) && max_backlog_s > 0.0 && max_backlog_s <= 60.0)

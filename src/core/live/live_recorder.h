@@ -77,4 +77,22 @@ class LiveRecorder {
   std::thread thread_;
 };
 
+// What a recording of live cameras is made of; StartLiveRecording builds the rest.
+struct LiveRecordingSpec {
+  std::string dir;
+  std::string rig_path;        // empty: calibration.yaml says where the rig goes
+  std::string codec = "h264";  // live cameras send H.264 already, and FFV1 is too slow at 1080p
+  int h264_crf = 14;
+  RecorderOptions recorder;
+};
+
+// Starts recording live cameras: recording.yaml names their specs ("live:LEFT | RIGHT"),
+// `image_size` and `fps`; calibration.yaml is the rig file as it is, with its hull-point
+// templates copied beside it, so the recording processes as the cameras did. Throws
+// lookout::Error naming the directory or the rig file.
+std::unique_ptr<LiveRecorder> StartLiveRecording(const LiveRecordingSpec& spec,
+                                                 const std::string& left_spec,
+                                                 const std::string& right_spec,
+                                                 cv::Size image_size, double fps);
+
 }  // namespace lookout

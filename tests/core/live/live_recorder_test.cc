@@ -1,10 +1,12 @@
 #include "core/live/live_recorder.h"
+#include "core/geometry/rig_io.h"
 #include "core/util/check.h"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 #include <unistd.h>
 
@@ -122,6 +124,40 @@ TEST_F(LiveRecorderTest, ABurstBeyondTheBacklogIsDroppedNotWaitedFor) {
   EXPECT_EQ(status.frames_written, taken);
   EXPECT_EQ(status.frames_dropped, 200 - taken);
   EXPECT_GT(status.frames_dropped, 0);
+}
+
+// A live recording carries the rig file as it is and the hull-point templates it names, so
+// the recording processes with hull points as the cameras did.
+TEST_F(LiveRecorderTest, StartLiveRecordingCarriesTheRigAndItsHullTemplates) {
+  const fs::path rig_dir = dir_.string() + "_rig";
+  fs::create_directories(rig_dir / "templates");
+  StereoRig rig = MakeStandardRig(8.14, 20.0, Intrinsics::FromHfov(64, 48, 43.0));
+  HullPoint point;
+  point.name = "bow";
+  point.left.seen = true;
+  point.left.template_file = "templates/bow_left.png";
+  rig.hull_points.push_back(point);
+  SaveRig(rig, (rig_dir / "rig.yaml").string());
+  std::ofstream(rig_dir / "templates" / "bow_left.png") << "png bytes";
+
+  LiveRecordingSpec spec;
+  spec.dir = dir();
+  spec.rig_path = (rig_dir / "rig.yaml").string();
+  std::unique_ptr<LiveRecorder> recorder =
+      StartLiveRecording(spec, "rtsp://a/left", "rtsp://a/right", cv::Size(64, 48), 12.5);
+  SubmitPaced(recorder.get(), 0, 3);
+  recorder->Stop();
+  RecordingReader reader(dir());
+  EXPECT_EQ(reader.info().source, "live:rtsp://a/left | rtsp://a/right");
+  EXPECT_EQ(reader.info().video_codec, "h264");
+  EXPECT_EQ(reader.info().fps, 12.5);
+  EXPECT_EQ(reader.frame_count(), 3);
+  EXPECT_EQ(LoadRig(reader.CalibrationPath()).hull_points.size(), 1u);
+  std::ifstream copied(dir_ / "templates" / "bow_left.png");
+  std::string contents;
+  std::getline(copied, contents);
+  EXPECT_EQ(contents, "png bytes");
+  fs::remove_all(rig_dir);
 }
 
 TEST_F(LiveRecorderTest, ADirectoryThatCannotBeCreatedIsNamed) {
