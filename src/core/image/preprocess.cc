@@ -229,12 +229,9 @@ cv::Mat Smooth(const cv::Mat& image, const SmoothingOptions& options) {
   return Smooth(image, options, cv::Range::all());
 }
 
-cv::Mat AdjustColors(const cv::Mat& right, const cv::Scalar& left_mean,
-                     const cv::Scalar& right_mean) {
-  LOOKOUT_CHECK(!right.empty() && right.depth() == CV_8U && right.channels() <= 4)
-      << "AdjustColors: the right image must be 8-bit with 1 to 4 channels, got "
-      << (right.empty() ? std::string("an empty image") : cv::typeToString(right.type()));
-  const int channels = right.channels();
+cv::Mat ColorAdjustmentTable(const cv::Scalar& left_mean, const cv::Scalar& right_mean, int channels) {
+  LOOKOUT_CHECK(channels >= 1 && channels <= 4)
+      << "AdjustColors: the right image must have 1 to 4 channels, got " << channels;
   // One 256-entry table per channel, interleaved as cv::LUT wants for a multi-channel table.
   cv::Mat lut(1, 256, CV_8UC(channels));
   uint8_t* table = lut.ptr<uint8_t>();
@@ -249,17 +246,30 @@ cv::Mat AdjustColors(const cv::Mat& right, const cv::Scalar& left_mean,
           cv::saturate_cast<uint8_t>(std::floor(AdjustValue(x, ml, mr) + 0.5));
     }
   }
+  return lut;
+}
+
+cv::Mat AdjustColors(const cv::Mat& right, const cv::Scalar& left_mean,
+                     const cv::Scalar& right_mean) {
+  LOOKOUT_CHECK(!right.empty() && right.depth() == CV_8U && right.channels() <= 4)
+      << "AdjustColors: the right image must be 8-bit with 1 to 4 channels, got "
+      << (right.empty() ? std::string("an empty image") : cv::typeToString(right.type()));
   cv::Mat adjusted;
-  cv::LUT(right, lut, adjusted);
+  cv::LUT(right, ColorAdjustmentTable(left_mean, right_mean, right.channels()), adjusted);
   return adjusted;
 }
 
-cv::Scalar BandMean(const cv::Mat& image, const cv::Range& rows) {
+cv::Scalar BandMean(const cv::Mat& image, const cv::Range& rows, int row_step) {
   LOOKOUT_CHECK(!image.empty()) << "BandMean: the image is empty";
+  LOOKOUT_CHECK(row_step >= 1) << "BandMean: row_step must be >= 1, got " << row_step;
   const cv::Range band = ResolveRows(rows, image.rows, "BandMean");
   LOOKOUT_CHECK(!band.empty()) << "BandMean: the row band [" << band.start << ", " << band.end
                                << ") is empty";
-  return cv::mean(image.rowRange(band));
+  // Every row_step-th row, as one image with a longer row step.
+  const int count = (band.size() + row_step - 1) / row_step;
+  const cv::Mat sampled(count, image.cols, image.type(), const_cast<uchar*>(image.ptr(band.start)),
+                        image.step[0] * row_step);
+  return cv::mean(sampled);
 }
 
 }  // namespace lookout

@@ -77,8 +77,12 @@ cv::Mat Smooth(const cv::Mat& image, const SmoothingOptions& options);
 // Throws lookout::Error when a mean is outside [0, 255] or `right` is not 8-bit.
 cv::Mat AdjustColors(const cv::Mat& right, const cv::Scalar& left_mean,
                      const cv::Scalar& right_mean);
-// Mean of each channel over a band of rows (cv::Range::all() means every row). Throws
-// lookout::Error when the band is empty or outside the image.
-cv::Scalar BandMean(const cv::Mat& image, const cv::Range& rows);
+// The tables AdjustColors applies: 1 x 256 with `channels` channels, as cv::LUT takes them
+// (for adjusting some rows of an image at a time, in place). Same checks as AdjustColors.
+cv::Mat ColorAdjustmentTable(const cv::Scalar& left_mean, const cv::Scalar& right_mean, int channels);
+// Mean of each channel over a band of rows (cv::Range::all() means every row), taken on every
+// `row_step`-th row of it from the first. Throws lookout::Error when the band is empty or
+// outside the image.
+cv::Scalar BandMean(const cv::Mat& image, const cv::Range& rows, int row_step = 1);
 
 }  // namespace lookout

@@ -10,6 +10,7 @@
 #include "core/geometry/earth.h"
 #include "core/geometry/horizon_geometry.h"
 #include "core/util/check.h"
+#include "core/util/frame_memory.h"
 
 namespace lookout {
 namespace {
@@ -46,7 +47,9 @@ StereoMeasurement::StereoMeasurement(const StereoRig& rig)
     : rectification_(rig),
       calibrated_camera_from_ship_{rig.left.CameraFromShip(), rig.right.CameraFromShip()},
       left_position_ship_m_(rig.left.position_ship_m),
-      height_m_(rig.HeightM()) {}
+      height_m_(rig.HeightM()) {
+  RetainFrameMemory();  // the buffers of every frame, rectified and filtered, are reused
+}
 
 double StereoMeasurement::SeaDisparity(const SeaView& sea, double u, double v) const {
   const Eigen::Vector3d eye = sea.left.center_world();
@@ -104,10 +107,33 @@ MeasuredPoint StereoMeasurement::Locate(const StereoMatch& match,
   return p;
 }
 
+void StereoMeasurement::RectifyRows(Side side, const cv::Range& image_rows) {
+  LazyView& view = view_[static_cast<int>(side)];
+  const int from = std::max(image_rows.start, last_rows_.start);
+  const int to = std::min(image_rows.end, last_rows_.end);
+  for (int v = from; v < to;) {
+    if (view.done[v]) {
+      ++v;
+      continue;
+    }
+    int end = v;
+    while (end < to && !view.done[end]) view.done[end++] = 1;
+    const cv::Range run(v, end);
+    rectification_.Rectify(side, view.original, run, view.turn, &view.rectified);
+    if (!view.table.empty()) {
+      cv::Mat rows = view.rectified.rowRange(run);
+      cv::LUT(rows, view.table, rows);
+    }
+    v = end;
+  }
+}
+
 std::optional<MeasuredPoint> StereoMeasurement::MeasurePoint(const Eigen::Vector2d& rect_px,
-                                                             const MeasurementOptions& options) const {
+                                                             const MeasurementOptions& options) {
   const int v = static_cast<int>(std::lround(rect_px.y()));
   if (last_left_match_.empty() || v < last_rows_.start || v >= last_rows_.end) return std::nullopt;
+  const int half = options.match.window_px / 2;
+  RectifyRows(Side::kRight, cv::Range(v - half, v + half + 1));
   MatchOptions match = options.match;
   match.min_row_support = 0;  // a single point has no neighbours on other rows
   SalientPoint point;
@@ -143,31 +169,43 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const RigP
   // Rows the SSD windows and filters read around the band.
   const int margin = options.match.window_px / 2 + SmoothingMarginRows(options.smoothing) + 2;
   const cv::Range rows(std::max(0, top - margin), std::min(height, bottom + margin));
+  Eigen::Matrix3d turn[2];
   for (Side side : {Side::kLeft, Side::kRight}) {
-    const std::optional<Eigen::Vector3d>& phi = pose.phi_deg[static_cast<int>(side)];
-    const Eigen::Matrix3d turn =
-        phi ? Eigen::Matrix3d(CameraFromShip(*phi) * calibrated_camera_from_ship_[static_cast<int>(side)].transpose())
-            : Eigen::Matrix3d::Identity();
-    const cv::Mat& original = side == Side::kLeft ? frame.left : frame.right;
-    rectification_.Rectify(side, original, rows, turn, side == Side::kLeft ? &left_rect_ : &right_rect_);
+    const int s = static_cast<int>(side);
+    const std::optional<Eigen::Vector3d>& phi = pose.phi_deg[s];
+    turn[s] = phi ? Eigen::Matrix3d(CameraFromShip(*phi) * calibrated_camera_from_ship_[s].transpose())
+                  : Eigen::Matrix3d::Identity();
   }
+  last_rows_ = rows;
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    LazyView& view = view_[static_cast<int>(side)];
+    view.original = side == Side::kLeft ? frame.left : frame.right;
+    view.turn = turn[static_cast<int>(side)];
+    view.done.assign(height, 0);
+    rectification_.Rectify(side, view.original, cv::Range(0, 0), view.turn, &view.rectified);  // checks, allocates
+  }
+  // Eq. (3-1)'s means over the rows read, from the original images (both alike, before any
+  // warp), on every 4th row: a band of sea and sky has hundreds.
+  view_[1].table = options.adjust_colors
+                       ? ColorAdjustmentTable(BandMean(frame.left, rows, 4), BandMean(frame.right, rows, 4), 3)
+                       : cv::Mat();
+  // The left image on every row read (detection scans them all); the right one as matching
+  // needs its rows.
+  RectifyRows(Side::kLeft, rows);
+  if (options.strategy == MatchStrategy::kFilteredToFiltered) RectifyRows(Side::kRight, rows);
   result.times.rectify_ms = clock.Lap();
 
   // From here on, work on the rows read (`rows`) only: views, row 0 = rows.start.
-  const cv::Mat left_band = left_rect_.rowRange(rows), right_band = right_rect_.rowRange(rows);
-  cv::Mat right_for_match = right_band;
-  if (options.adjust_colors) {
-    right_for_match = AdjustColors(right_band, BandMean(left_band, cv::Range::all()),
-                                   BandMean(right_band, cv::Range::all()));
-  }
+  const cv::Mat left_band = view_[0].rectified.rowRange(rows);
+  const cv::Mat right_band = view_[1].rectified.rowRange(rows);
   const cv::Range smooth_rows = SmoothingRows(sea, options, rows);
   const cv::Mat detect_on =
       Smooth(ExtractChannel(left_band, options.channel), options.smoothing, smooth_rows);
-  cv::Mat left_for_match = left_band;
-  if (options.strategy != MatchStrategy::kRawToRaw) left_for_match = Smooth(left_band, options.smoothing);
-  if (options.strategy == MatchStrategy::kFilteredToFiltered) {
-    right_for_match = Smooth(right_for_match, options.smoothing);
-  }
+  const cv::Mat left_for_match =
+      options.strategy == MatchStrategy::kRawToRaw ? left_band : Smooth(left_band, options.smoothing);
+  // A filtered right image has all its rows: the filter reads around each.
+  const cv::Mat right_for_match = options.strategy == MatchStrategy::kFilteredToFiltered
+                                      ? Smooth(right_band, options.smoothing) : right_band;
   result.times.preprocess_ms = clock.Lap();
 
   result.salient = DetectSalientPoints(detect_on, options.salient,
@@ -186,10 +224,25 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const RigP
       lowest.push_back(static_cast<float>(behind * raise - 0.5));
     }
   }
-  MatchResult matched = MatchSalientPoints(left_for_match, right_for_match, result.salient,
-                                           options.match, rectification_.focal_px(),
-                                           rectification_.baseline_m(),
-                                           options.bound_by_sea ? &lowest : nullptr);
+  const std::vector<PointSearch> plans =
+      PlanSearches(left_for_match, result.salient, options.match, rectification_.focal_px(),
+                   rectification_.baseline_m(), options.bound_by_sea ? &lowest : nullptr);
+  // The right rows matching reads: those of the points it will search, in runs so that each
+  // run is one remap.
+  const int half = options.match.window_px / 2;
+  std::vector<char> needed(rows.size(), 0);
+  for (size_t k = 0; k < plans.size(); ++k) {
+    if (plans[k].decision != SearchDecision::kSearch) continue;
+    const int v = result.salient[k].v;
+    std::fill(needed.begin() + std::max(0, v - half), needed.begin() + std::min(rows.size(), v + half + 1), 1);
+  }
+  for (int v = 0; v < rows.size();) {
+    int end = v;
+    while (end < rows.size() && needed[end]) ++end;
+    if (end > v) RectifyRows(Side::kRight, cv::Range(rows.start + v, rows.start + end));
+    v = end + 1;
+  }
+  MatchResult matched = MatchPlanned(left_for_match, right_for_match, result.salient, plans, options.match);
   // Back to whole-image rows.
   for (SalientPoint& p : result.salient) p.v += rows.start;
   for (StereoMatch& m : matched.matches) m.v += rows.start;
@@ -208,7 +261,6 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const RigP
   }
   last_left_match_ = left_for_match;
   last_right_match_ = right_for_match;
-  last_rows_ = rows;
   last_world_from_ship_ = world_from_ship;
   result.times.triangulate_ms = clock.Lap();
   result.times.total_ms = result.times.rectify_ms + result.times.preprocess_ms +

@@ -60,6 +60,12 @@ struct RigPose {
 // channel and smoothing, salient points, SSD matching with reverse check and sub-pixel
 // refinement, triangulation (Eq. 3-5) into the world frame. Holds the rectification maps and
 // working images; one instance per worker thread.
+//
+// The left image is rectified on every row of the band (detection scans them all); the right
+// one only on the rows that matching reads: those of the salient points it searches (ch. 3.4:
+// something to search, not saturated), which in sun glitter are a tenth of the band. The
+// frame's right image is kept (shared, not copied) so that MeasurePoint can rectify more rows
+// later; sources must not write into a frame's images once they have handed it on.
 class StereoMeasurement {
  public:
   explicit StereoMeasurement(const StereoRig& rig);
@@ -74,7 +80,7 @@ class StereoMeasurement {
   }
 
   // The last frame's rectified left image (colour) and the rows of it that were rectified.
-  const cv::Mat& left_rectified() const { return left_rect_; }
+  const cv::Mat& left_rectified() const { return view_[0].rectified; }
   const cv::Range& rectified_rows() const { return last_rows_; }
 
   // Measures one point of the last frame's rectified left image by SSD matching (ch. 3.4, a
@@ -82,7 +88,7 @@ class StereoMeasurement {
   // but the reverse, flatness and ambiguity checks of `options.match`. Nothing when the
   // point is outside the rectified rows or does not match.
   std::optional<MeasuredPoint> MeasurePoint(const Eigen::Vector2d& rect_px,
-                                            const MeasurementOptions& options) const;
+                                            const MeasurementOptions& options);
 
  private:
   // Where the sea is, for the attitude of one frame.
@@ -98,6 +104,11 @@ class StereoMeasurement {
   cv::Range SmoothingRows(const SeaView& sea, const MeasurementOptions& options,
                           const cv::Range& rows) const;
 
+  // Rectifies rows `image_rows` (whole-image rows, clipped to the rows read) of one camera's
+  // colour image that are not yet, the right one colour-adjusted by Eq. (3-1) when the
+  // frame's options ask for it.
+  void RectifyRows(Side side, const cv::Range& image_rows);
+
   // The 3D point of a match in whole-image rectified coordinates, with range and bearing.
   MeasuredPoint Locate(const StereoMatch& match, const Eigen::Matrix3d& world_from_ship) const;
 
@@ -105,7 +116,15 @@ class StereoMeasurement {
   Eigen::Matrix3d calibrated_camera_from_ship_[2];
   Eigen::Vector3d left_position_ship_m_;
   double height_m_ = 0.0;
-  cv::Mat left_rect_, right_rect_;  // working images, reused from frame to frame
+  // One camera's colour image of the last frame, rectified row by row as the stages need it.
+  struct LazyView {
+    cv::Mat original;     // the frame's image (shared)
+    Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
+    cv::Mat rectified;    // full size, reused from frame to frame; rows not done are stale
+    std::vector<char> done;
+    cv::Mat table;        // Eq. (3-1)'s tables (right camera; empty: no adjustment)
+  };
+  LazyView view_[2];
   // The last frame, for MeasurePoint: the images matched (views of the rows read) and pose.
   cv::Mat last_left_match_, last_right_match_;
   cv::Range last_rows_{0, 0};

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+
+#include <opencv2/core/hal/intrin.hpp>
+#include <opencv2/core/utility.hpp>
 
 #include "core/util/check.h"
 
@@ -45,17 +49,49 @@ double ParabolaVertex(double r_minus, double r_zero, double r_plus) {
 
 namespace {
 
+// Sum of (a[k] - b[k])^2 over n bytes. With 128-bit intrinsics (SSE2, NEON) 16 bytes at a
+// time; a tail shorter than 16 reloads the last 16 bytes with the lanes already summed masked
+// out, so nothing outside [0, n) is read. Exact integers, as the scalar loop.
+inline int SquaredDifferenceSum(const uchar* a, const uchar* b, int n) {
+  int k = 0, sum = 0;
+#if CV_SIMD128
+  if (n >= 16) {
+    const auto squares = [](const cv::v_uint8x16& x, const cv::v_uint8x16& y) {
+      cv::v_uint16x8 x0, x1, y0, y1;
+      cv::v_expand(x, x0, x1);
+      cv::v_expand(y, y0, y1);
+      const cv::v_int16x8 d0 = cv::v_reinterpret_as_s16(x0) - cv::v_reinterpret_as_s16(y0);
+      const cv::v_int16x8 d1 = cv::v_reinterpret_as_s16(x1) - cv::v_reinterpret_as_s16(y1);
+      return cv::v_dotprod(d0, d0) + cv::v_dotprod(d1, d1);
+    };
+    cv::v_int32x4 acc = cv::v_setzero_s32();
+    for (; k + 16 <= n; k += 16) acc += squares(cv::v_load(a + k), cv::v_load(b + k));
+    if (k < n) {
+      // Lane i of the last 16 bytes is new when i >= 16 - (n - k).
+      alignas(16) static const uchar kMask[32] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+                                                  255, 255, 255, 255, 255, 255, 255, 255,
+                                                  255, 255, 255, 255, 255, 255, 255, 255};
+      const cv::v_uint8x16 mask = cv::v_load(kMask + (n - k));
+      acc += squares(cv::v_load(a + n - 16) & mask, cv::v_load(b + n - 16) & mask);
+      k = n;
+    }
+    sum = cv::v_reduce_sum(acc);
+  }
+#endif
+  for (; k < n; ++k) {
+    const int d = int(a[k]) - int(b[k]);
+    sum += d * d;
+  }
+  return sum;
+}
+
 // Eq. (3-2): SSD over B, G, R between the window at (ua, v) in a and at (ub, v) in b.
 float Ssd(const cv::Mat& a, int ua, const cv::Mat& b, int ub, int v, int half) {
   int sum = 0;
   const int n = 3 * (2 * half + 1);
   for (int dv = -half; dv <= half; ++dv) {
-    const uchar* pa = a.ptr<uchar>(v + dv) + 3 * (ua - half);
-    const uchar* pb = b.ptr<uchar>(v + dv) + 3 * (ub - half);
-    for (int k = 0; k < n; ++k) {
-      const int d = int(pa[k]) - int(pb[k]);
-      sum += d * d;
-    }
+    sum += SquaredDifferenceSum(a.ptr<uchar>(v + dv) + 3 * (ua - half),
+                                b.ptr<uchar>(v + dv) + 3 * (ub - half), n);
   }
   return static_cast<float>(sum);
 }
@@ -194,99 +230,211 @@ void RequireRowSupport(int min_support, MatchResult* result) {
 
 }  // namespace
 
+namespace {
+
+// What one salient point needs from the whole search.
+struct MatchSetup {
+  cv::Range full_range;  // disparities searched, before the per-point bounds
+  int half = 0;          // half the window side
+  double window_pixels = 0.0;
+};
+
+// Scratch of one thread: the SSD curves along the line and back.
+struct MatchScratch {
+  Curve forward, reverse;
+};
+
+// The window and its right candidates, with this many pixels for interpolation, stay inside
+// the images.
+constexpr int kPad = 4;
+
+// What is decided about a salient point before the right image is read.
+PointSearch PlanPoint(const cv::Mat& left, const SalientPoint& p, const float* lowest_disparity,
+                      const MatchOptions& options, const MatchSetup& setup) {
+  const int half = setup.half;
+  PointSearch plan;
+  cv::Range& range = plan.disparities;
+  range = setup.full_range;
+  if (lowest_disparity) {
+    // One pixel below the bound so the parabola has a neighbour there.
+    range.start = std::max(range.start, static_cast<int>(std::floor(*lowest_disparity)) - 1);
+    if (range.size() < 3) {
+      plan.decision = SearchDecision::kNothingToSearch;
+      return plan;
+    }
+  }
+  const int u = plan.u = static_cast<int>(std::lround(p.u));
+  const int v = p.v;
+  // Larger disparities would put the point outside the right image, where it cannot be matched.
+  range.end = std::min(range.end, u - half - kPad + 1);
+  if (v - half < 0 || v + half >= left.rows || u - half < 0 || u + half >= left.cols ||
+      range.size() < 3 || u - range.start + half + kPad >= left.cols) {
+    plan.decision = SearchDecision::kNearBorder;
+  } else if (SaturatedShare(left, u, v, half) > options.max_saturated_share) {
+    plan.decision = SearchDecision::kSaturated;
+  } else {
+    plan.decision = SearchDecision::kSearch;
+  }
+  return plan;
+}
+
+// Matches one salient point (Eq. 3-2, Fig. 3-7, Eq. 4-9/4-10); counts a rejection's reason in
+// `stats`, or returns the match.
+std::optional<StereoMatch> MatchPoint(const cv::Mat& left, const cv::Mat& right, const SalientPoint& p,
+                                      const PointSearch& plan, const MatchOptions& options,
+                                      const MatchSetup& setup, MatchScratch* scratch, MatchStats* stats) {
+  const int half = setup.half;
+  const double window_pixels = setup.window_pixels;
+  Curve& forward = scratch->forward;
+  Curve& reverse = scratch->reverse;
+  const cv::Range range = plan.disparities;
+  const int u = plan.u, v = p.v;
+  switch (plan.decision) {
+    case SearchDecision::kSearch:
+      break;
+    case SearchDecision::kNothingToSearch:
+      ++stats->nothing_to_search;
+      return std::nullopt;
+    case SearchDecision::kNearBorder:
+      ++stats->near_border;
+      return std::nullopt;
+    case SearchDecision::kSaturated:
+      ++stats->saturated;
+      return std::nullopt;
+  }
+  ScanLine(left, right, u, v, -1, range, half, &forward);
+  const int best = forward.best;
+  const int n = static_cast<int>(forward.cost.size());
+  const auto [lowest, highest] = std::minmax_element(forward.cost.begin(), forward.cost.end());
+  if (*highest - *lowest < options.min_curvature * window_pixels) {
+    ++stats->flat;  // nothing along the line stands out
+    return std::nullopt;
+  }
+  if (best == 0 || best == n - 1) {
+    ++stats->at_range_limit;
+    return std::nullopt;
+  }
+  // Eq. (4-9)'s R(s) looks at right column u - d + s: s = -1 is disparity d + 1.
+  const float r0 = forward.cost[best], rm = forward.cost[best + 1], rp = forward.cost[best - 1];
+  if (rm + rp - 2.0f * r0 < options.min_curvature * window_pixels) {
+    ++stats->flat;
+    return std::nullopt;
+  }
+  if (r0 > options.max_relative_ssd * WindowEnergy(left, u, v, half)) {
+    ++stats->dissimilar;
+    return std::nullopt;
+  }
+  // A second minimum nearly as deep: repeated texture. The floor of one grey level squared
+  // per pixel keeps two perfect (zero) minima ambiguous too.
+  const double floor = window_pixels;
+  if (r0 + floor > options.ambiguity_ratio * (SecondMinimum(forward) + floor)) {
+    ++stats->ambiguous;
+    return std::nullopt;
+  }
+  const int d = range.start + best;
+  // Fig. 3-7: the right window searched back along the left scan line must land on u.
+  const int u_right = u - d;
+  // Back along the left line, as far as the left image reaches.
+  cv::Range back = range;
+  back.end = std::min(back.end, left.cols - kPad - half - u_right);
+  if (back.size() < 3 || back.end <= d) {
+    ++stats->near_border;
+    return std::nullopt;
+  }
+  ScanLine(right, left, u_right, v, +1, back, half, &reverse);
+  if (std::abs(back.start + reverse.best - d) > options.reverse_tolerance_px) {
+    ++stats->reverse_failed;
+    return std::nullopt;
+  }
+  // The minimum of R(s) at s* puts the match at right column u - d + s*: disparity d - s*.
+  double s = 0.0;
+  if (options.subpixel != SubpixelMethod::kNone) s = ParabolaVertex(rm, r0, rp);  // Eq. (4-10)
+  if (options.subpixel == SubpixelMethod::kParabolaGradient) {
+    s = RefineShift(left, right, u, v, d, half, s);
+  }
+  ++stats->accepted;
+  return StereoMatch{u, v, static_cast<float>(d - s), p.polarity, r0};
+}
+
+void Add(const MatchStats& part, MatchStats* total) {
+  total->candidates += part.candidates;
+  total->accepted += part.accepted;
+  total->near_border += part.near_border;
+  total->nothing_to_search += part.nothing_to_search;
+  total->at_range_limit += part.at_range_limit;
+  total->flat += part.flat;
+  total->ambiguous += part.ambiguous;
+  total->dissimilar += part.dissimilar;
+  total->saturated += part.saturated;
+  total->unsupported += part.unsupported;
+  total->reverse_failed += part.reverse_failed;
+}
+
+MatchSetup CheckedSetup(const cv::Mat& left, const std::vector<SalientPoint>& points,
+                        const MatchOptions& options, double focal_px, double baseline_m,
+                        const std::vector<float>* lowest_disparity) {
+  options.Check();
+  LOOKOUT_CHECK(left.type() == CV_8UC3) << "matching needs 8-bit BGR images";
+  LOOKOUT_CHECK(!lowest_disparity || lowest_disparity->size() == points.size())
+      << "one lowest disparity per salient point expected";
+  return MatchSetup{DisparityRange(options, focal_px, baseline_m), options.window_px / 2,
+                    3.0 * options.window_px * options.window_px};
+}
+
+}  // namespace
+
+std::vector<PointSearch> PlanSearches(const cv::Mat& left, const std::vector<SalientPoint>& points,
+                                      const MatchOptions& options, double focal_px, double baseline_m,
+                                      const std::vector<float>* lowest_disparity) {
+  const MatchSetup setup = CheckedSetup(left, points, options, focal_px, baseline_m, lowest_disparity);
+  std::vector<PointSearch> plans(points.size());
+  cv::parallel_for_(cv::Range(0, static_cast<int>(points.size())), [&](const cv::Range& part) {
+    for (int k = part.start; k < part.end; ++k) {
+      plans[k] = PlanPoint(left, points[k], lowest_disparity ? &(*lowest_disparity)[k] : nullptr,
+                           options, setup);
+    }
+  });
+  return plans;
+}
+
 MatchResult MatchSalientPoints(const cv::Mat& left, const cv::Mat& right,
                                const std::vector<SalientPoint>& points, const MatchOptions& options,
                                double focal_px, double baseline_m,
                                const std::vector<float>* lowest_disparity) {
+  return MatchPlanned(left, right, points,
+                      PlanSearches(left, points, options, focal_px, baseline_m, lowest_disparity), options);
+}
+
+MatchResult MatchPlanned(const cv::Mat& left, const cv::Mat& right,
+                         const std::vector<SalientPoint>& points,
+                         const std::vector<PointSearch>& plans, const MatchOptions& options) {
   options.Check();
   LOOKOUT_CHECK(left.type() == CV_8UC3 && right.type() == CV_8UC3 && left.size() == right.size())
       << "matching needs two 8-bit BGR images of one size";
-  const cv::Range full_range = DisparityRange(options, focal_px, baseline_m);
-  LOOKOUT_CHECK(!lowest_disparity || lowest_disparity->size() == points.size())
-      << "one lowest disparity per salient point expected";
-  const int half = options.window_px / 2;
-  const double window_pixels = 3.0 * options.window_px * options.window_px;
-  MatchResult result;
-  MatchStats& stats = result.stats;
-  Curve forward, reverse;
-  for (size_t k = 0; k < points.size(); ++k) {
-    const SalientPoint& p = points[k];
-    ++stats.candidates;
-    cv::Range range = full_range;
-    if (lowest_disparity) {
-      // One pixel below the bound so the parabola has a neighbour there.
-      range.start = std::max(range.start, static_cast<int>(std::floor((*lowest_disparity)[k])) - 1);
-      if (range.size() < 3) {
-        ++stats.nothing_to_search;
-        continue;
+  LOOKOUT_CHECK(plans.size() == points.size()) << "one search plan per salient point expected";
+  const MatchSetup setup{cv::Range(), options.window_px / 2, 3.0 * options.window_px * options.window_px};
+  // Points are independent: match blocks of them in parallel, each block into its own list,
+  // joined in the points' order so that the result does not depend on the thread count.
+  constexpr int kBlock = 256;
+  const int blocks = static_cast<int>((points.size() + kBlock - 1) / kBlock);
+  std::vector<MatchResult> parts(blocks);
+  cv::parallel_for_(cv::Range(0, blocks), [&](const cv::Range& range) {
+    MatchScratch scratch;
+    for (int block = range.start; block < range.end; ++block) {
+      MatchResult& part = parts[block];
+      const size_t end = std::min(points.size(), size_t(block + 1) * kBlock);
+      for (size_t k = size_t(block) * kBlock; k < end; ++k) {
+        ++part.stats.candidates;
+        const std::optional<StereoMatch> m =
+            MatchPoint(left, right, points[k], plans[k], options, setup, &scratch, &part.stats);
+        if (m) part.matches.push_back(*m);
       }
     }
-    const int u = static_cast<int>(std::lround(p.u)), v = p.v;
-    // The window and its right candidates, with 4 px for interpolation, stay inside: larger
-    // disparities would put the point outside the right image, where it cannot be matched.
-    constexpr int kPad = 4;
-    range.end = std::min(range.end, u - half - kPad + 1);
-    if (v - half < 0 || v + half >= left.rows || u - half < 0 || u + half >= left.cols ||
-        range.size() < 3 || u - range.start + half + kPad >= right.cols) {
-      ++stats.near_border;
-      continue;
-    }
-    if (SaturatedShare(left, u, v, half) > options.max_saturated_share) {
-      ++stats.saturated;
-      continue;
-    }
-    ScanLine(left, right, u, v, -1, range, half, &forward);
-    const int best = forward.best;
-    const int n = static_cast<int>(forward.cost.size());
-    const auto [lowest, highest] = std::minmax_element(forward.cost.begin(), forward.cost.end());
-    if (*highest - *lowest < options.min_curvature * window_pixels) {
-      ++stats.flat;  // nothing along the line stands out
-      continue;
-    }
-    if (best == 0 || best == n - 1) {
-      ++stats.at_range_limit;
-      continue;
-    }
-    // Eq. (4-9)'s R(s) looks at right column u - d + s: s = -1 is disparity d + 1.
-    const float r0 = forward.cost[best], rm = forward.cost[best + 1], rp = forward.cost[best - 1];
-    if (rm + rp - 2.0f * r0 < options.min_curvature * window_pixels) {
-      ++stats.flat;
-      continue;
-    }
-    if (r0 > options.max_relative_ssd * WindowEnergy(left, u, v, half)) {
-      ++stats.dissimilar;
-      continue;
-    }
-    // A second minimum nearly as deep: repeated texture. The floor of one grey level squared
-    // per pixel keeps two perfect (zero) minima ambiguous too.
-    const double floor = window_pixels;
-    if (r0 + floor > options.ambiguity_ratio * (SecondMinimum(forward) + floor)) {
-      ++stats.ambiguous;
-      continue;
-    }
-    const int d = range.start + best;
-    // Fig. 3-7: the right window searched back along the left scan line must land on u.
-    const int u_right = u - d;
-    // Back along the left line, as far as the left image reaches.
-    cv::Range back = range;
-    back.end = std::min(back.end, left.cols - kPad - half - u_right);
-    if (back.size() < 3 || back.end <= d) {
-      ++stats.near_border;
-      continue;
-    }
-    ScanLine(right, left, u_right, v, +1, back, half, &reverse);
-    if (std::abs(back.start + reverse.best - d) > options.reverse_tolerance_px) {
-      ++stats.reverse_failed;
-      continue;
-    }
-    // The minimum of R(s) at s* puts the match at right column u - d + s*: disparity d - s*.
-    double s = 0.0;
-    if (options.subpixel != SubpixelMethod::kNone) s = ParabolaVertex(rm, r0, rp);  // Eq. (4-10)
-    if (options.subpixel == SubpixelMethod::kParabolaGradient) {
-      s = RefineShift(left, right, u, v, d, half, s);
-    }
-    result.matches.push_back({u, v, static_cast<float>(d - s), p.polarity, r0});
-    ++stats.accepted;
+  });
+  MatchResult result;
+  for (const MatchResult& part : parts) {
+    result.matches.insert(result.matches.end(), part.matches.begin(), part.matches.end());
+    Add(part.stats, &result.stats);
   }
   RequireRowSupport(options.min_row_support, &result);
   return result;

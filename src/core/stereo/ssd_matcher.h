@@ -83,6 +83,24 @@ MatchResult MatchSalientPoints(const cv::Mat& left, const cv::Mat& right,
                                double focal_px, double baseline_m,
                                const std::vector<float>* lowest_disparity = nullptr);
 
+// What matching decides about a salient point before it reads the right image.
+enum class SearchDecision { kSearch, kNothingToSearch, kNearBorder, kSaturated };
+struct PointSearch {
+  SearchDecision decision = SearchDecision::kNearBorder;
+  int u = 0;               // template column (the salient point's, rounded)
+  cv::Range disparities;   // searched, when decision is kSearch
+};
+// MatchSalientPoints in two steps, so that a caller can prepare (rectify) only the right rows
+// matching reads: PlanSearches makes the checks that need only the left image (window or range
+// off the image, nothing to search, a saturated template); MatchPlanned then reads right rows
+// p.v - window_px / 2 .. p.v + window_px / 2 for each point p planned kSearch, and no others.
+std::vector<PointSearch> PlanSearches(const cv::Mat& left, const std::vector<SalientPoint>& points,
+                                      const MatchOptions& options, double focal_px, double baseline_m,
+                                      const std::vector<float>* lowest_disparity = nullptr);
+MatchResult MatchPlanned(const cv::Mat& left, const cv::Mat& right,
+                         const std::vector<SalientPoint>& points,
+                         const std::vector<PointSearch>& plans, const MatchOptions& options);
+
 // Eq. (4-10): the parabola's vertex offset from R(-1), R(0), R(1).
 double ParabolaVertex(double r_minus, double r_zero, double r_plus);
 

@@ -63,6 +63,71 @@ TEST(ParabolaVertex, IsEq410) {
   EXPECT_DOUBLE_EQ(ParabolaVertex(1.0, 1.0, 1.0), 0.0);  // flat: no vertex
 }
 
+// Eq. (3-2) the plain way, for the vectorised sum to be checked against.
+double BruteSsd(const cv::Mat& a, int ua, const cv::Mat& b, int ub, int v, int half) {
+  double sum = 0.0;
+  for (int dv = -half; dv <= half; ++dv) {
+    for (int du = -half; du <= half; ++du) {
+      const cv::Vec3b pa = a.at<cv::Vec3b>(v + dv, ua + du), pb = b.at<cv::Vec3b>(v + dv, ub + du);
+      for (int c = 0; c < 3; ++c) sum += (double(pa[c]) - pb[c]) * (pa[c] - pb[c]);
+    }
+  }
+  return sum;
+}
+
+TEST(MatchSalientPoints, SsdIsEq32ForEveryWindowSize) {
+  // Random texture shifted by 17 px: every window size's best SSD is the brute-force minimum
+  // over the disparities searched (the 128-bit path sums 16 bytes at a time plus a masked tail).
+  cv::Mat left(60, 200, CV_8UC3), right;
+  cv::RNG rng(5);
+  rng.fill(left, cv::RNG::UNIFORM, 0, 240);  // below the saturation level of 250
+  const cv::Mat noise = cv::Mat(left.size(), CV_8UC3);
+  right = cv::Mat::zeros(left.size(), CV_8UC3);
+  left.colRange(17, 200).copyTo(right.colRange(0, 183));
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 9);
+  right += noise;  // so that minima are not zero
+  for (int window = 3; window <= 31; window += 2) {
+    MatchOptions o = Options();
+    o.window_px = window;
+    o.max_relative_ssd = 4.0;
+    const int half = window / 2;
+    const MatchResult r = MatchSalientPoints(left, right, PointsAt(120.0, {30}, +1), o, kFocal, kBaseline);
+    ASSERT_EQ(r.matches.size(), 1u) << "window " << window;
+    const cv::Range range = DisparityRange(o, kFocal, kBaseline);
+    double best = 1e300;
+    for (int d = std::max(range.start, 0); d < range.end; ++d) best = std::min(best, BruteSsd(left, 120, right, 120 - d, 30, half));
+    EXPECT_EQ(r.matches[0].ssd, best) << "window " << window;
+    EXPECT_NEAR(r.matches[0].disparity_px, 17.0, 0.05) << "window " << window;
+  }
+}
+
+TEST(MatchPlanned, PlansOnTheLeftImageAloneAndMatchesAsOneStep) {
+  const cv::Mat left = BoxImage(100.3), right = BoxImage(88.0);
+  std::vector<SalientPoint> points = PointsAt(100.0, {1, 30, 40, 50}, -1);  // row 1: window off the image
+  points.push_back({140.0f, 40, +1, 100.f, 100.f});
+  points.push_back({318.0f, 40, +1, 100.f, 100.f});  // at the right edge
+  const MatchOptions o = Options();
+  const std::vector<PointSearch> plans = PlanSearches(left, points, o, kFocal, kBaseline);
+  ASSERT_EQ(plans.size(), points.size());
+  EXPECT_EQ(plans[0].decision, SearchDecision::kNearBorder);
+  EXPECT_EQ(plans[1].decision, SearchDecision::kSearch);
+  EXPECT_EQ(plans[5].decision, SearchDecision::kNearBorder);
+  // Right rows no searched point reads may hold anything.
+  cv::Mat scrambled = right.clone();
+  scrambled.rowRange(0, 20).setTo(cv::Scalar(0, 255, 0));
+  scrambled.rowRange(60, 80).setTo(cv::Scalar(255, 0, 255));
+  const MatchResult planned = MatchPlanned(left, scrambled, points, plans, o);
+  const MatchResult direct = MatchSalientPoints(left, right, points, o, kFocal, kBaseline);
+  ASSERT_EQ(planned.matches.size(), direct.matches.size());
+  ASSERT_FALSE(direct.matches.empty());
+  for (size_t i = 0; i < direct.matches.size(); ++i) {
+    EXPECT_EQ(planned.matches[i].disparity_px, direct.matches[i].disparity_px);
+    EXPECT_EQ(planned.matches[i].v, direct.matches[i].v);
+  }
+  EXPECT_EQ(planned.stats.near_border, direct.stats.near_border);
+  EXPECT_EQ(planned.stats.candidates, static_cast<int>(points.size()));
+}
+
 TEST(DisparityRange, FollowsTheRangeLimits) {
   const cv::Range r = DisparityRange(Options(), kFocal, kBaseline);
   EXPECT_EQ(r.start, -1);  // floor(0.5) - 1
