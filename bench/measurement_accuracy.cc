@@ -30,6 +30,7 @@ namespace {
 
 struct Bin {
   int n = 0, gross = 0;          // gross: disparity off by more than 1 px
+  int depth_edge = 0;            // the window held two vessels (scored against the nearer match)
   double d_sq = 0, r_sq = 0, r_pct_sq = 0;
   std::vector<double> d_abs;     // for the median
   double Median() {
@@ -111,6 +112,7 @@ void Accumulate(const Scenario& scenario, int frames, CaseResult* out) {
       b.r_pct_sq += std::pow(100.0 * (p.range_m - t.range_m) / t.range_m, 2);
       b.d_abs.push_back(std::abs(p.match.disparity_px - t.disparity_px));
       b.gross += b.d_abs.back() > 1.0;
+      b.depth_edge += t.vessels_in_window > 1;
     }
     // Visible targets: the truth says at least 20 pixels of it show in the left image.
     const nlohmann::json truth = nlohmann::json::parse(frame.truth_json);
@@ -133,21 +135,21 @@ void PrintRig(const RigCase& rig, int frames, bool json_out, nlohmann::json* rep
   if (!json_out) {
     std::printf("\n%s: %dx%d, %.0f deg, baseline %.2f m, %d frames x 2 scenes\n", rig.name, rig.width,
                 rig.height, rig.hfov_deg, rig.baseline_m, frames);
-    std::printf("  %-11s %6s %11s %10s %7s %11s %8s %13s %9s\n", "range_m", "points", "disp_rms_px",
-                "median_px", "gross_%", "range_rms_m", "range_%", "theory(0.1)_m", "theory_%");
+    std::printf("  %-11s %6s %11s %10s %7s %7s %11s %8s %13s %9s\n", "range_m", "points", "disp_rms_px",
+                "median_px", "gross_%", "edge_%", "range_rms_m", "range_%", "theory(0.1)_m", "theory_%");
   }
   for (auto& [index, b] : r.bins) {
     if (index >= 16 || b.n == 0) continue;
     const double centre = 250.0 * index + 125.0;
     const double d = std::sqrt(b.d_sq / b.n), rm = std::sqrt(b.r_sq / b.n), rp = std::sqrt(b.r_pct_sq / b.n);
     const double tm = model.RangeErrorM(centre), tp = model.RangeErrorPercent(centre);
-    const double median = b.Median(), gross = 100.0 * b.gross / b.n;
+    const double median = b.Median(), gross = 100.0 * b.gross / b.n, edge = 100.0 * b.depth_edge / b.n;
     if (!json_out) {
-      std::printf("  %4.0f-%-6.0f %6d %11.3f %10.3f %7.1f %11.1f %8.2f %13.1f %9.2f\n", 250.0 * index,
-                  250.0 * (index + 1), b.n, d, median, gross, rm, rp, tm, tp);
+      std::printf("  %4.0f-%-6.0f %6d %11.3f %10.3f %7.1f %7.1f %11.1f %8.2f %13.1f %9.2f\n", 250.0 * index,
+                  250.0 * (index + 1), b.n, d, median, gross, edge, rm, rp, tm, tp);
     }
     bins.push_back({{"range_from_m", 250 * index}, {"points", b.n}, {"disparity_rms_px", d},
-                    {"disparity_median_px", median}, {"gross_percent", gross},
+                    {"disparity_median_px", median}, {"gross_percent", gross}, {"depth_edge_percent", edge},
                     {"range_rms_m", rm}, {"range_rms_percent", rp}, {"theory_m", tm},
                     {"theory_percent", tp}});
   }

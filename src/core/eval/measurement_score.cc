@@ -18,14 +18,21 @@ std::vector<PointTruth> ScorePoints(const SceneModel& scene, const StereoRectifi
   truths.reserve(result.points.size());
   for (const MeasuredPoint& p : result.points) {
     PointTruth truth;
-    if (const std::optional<ProbeHit> hit = ProbeVessel(scene, placed, left, p.left_px, window_radius_px)) {
-      truth.on_target = true;
-      truth.vessel = hit->vessel;
+    const std::vector<ProbeHit> hits = ProbeVesselsInWindow(scene, placed, left, p.left_px, window_radius_px);
+    truth.vessels_in_window = static_cast<int>(hits.size());
+    for (const ProbeHit& hit : hits) {
       // The true point in the rectified frame: disparity f B / Z.
       const Eigen::Vector3d in_rect =
-          rect.ship_from_rect().transpose() * (ship_from_world * hit->world_m - rect.center_ship_m());
-      truth.disparity_px = rect.focal_px() * rect.baseline_m() / in_rect.z();
-      truth.range_m = std::hypot(hit->world_m.x(), hit->world_m.z());
+          rect.ship_from_rect().transpose() * (ship_from_world * hit.world_m - rect.center_ship_m());
+      const double disparity = rect.focal_px() * rect.baseline_m() / in_rect.z();
+      if (truth.on_target && std::abs(disparity - p.match.disparity_px) >=
+                                 std::abs(truth.disparity_px - p.match.disparity_px)) {
+        continue;
+      }
+      truth.on_target = true;
+      truth.vessel = hit.vessel;
+      truth.disparity_px = disparity;
+      truth.range_m = std::hypot(hit.world_m.x(), hit.world_m.z());
     }
     truths.push_back(truth);
   }

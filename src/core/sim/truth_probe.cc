@@ -1,5 +1,6 @@
 #include "core/sim/truth_probe.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -20,31 +21,35 @@ std::optional<ProbeHit> CastRay(const SceneModel& scene, const std::vector<const
 
 }  // namespace
 
-std::optional<ProbeHit> ProbeVessel(const SceneModel& scene, const std::vector<PlacedVessel>& placed_vessels,
-                                    const Camera& camera, const Eigen::Vector2d& pixel,
-                                    double radius_px) {
+std::vector<ProbeHit> ProbeVesselsInWindow(const SceneModel& scene,
+                                           const std::vector<PlacedVessel>& placed_vessels,
+                                           const Camera& camera, const Eigen::Vector2d& pixel,
+                                           double radius_px) {
   std::vector<const PlacedVessel*> placed;
   for (const PlacedVessel& p : placed_vessels) placed.push_back(&p);
-  if (std::optional<ProbeHit> hit = CastRay(scene, placed, camera, pixel)) return hit;
-  // Rings of whole pixels around it, nearest ring first; in a ring, the hit nearest the pixel.
-  const int rings = static_cast<int>(std::floor(radius_px));
-  for (int r = 1; r <= rings; ++r) {
-    std::optional<ProbeHit> best;
-    double best_d2 = 1e18;
-    for (int dv = -r; dv <= r; ++dv) {
-      for (int du = -r; du <= r; ++du) {
-        if (std::max(std::abs(du), std::abs(dv)) != r) continue;
-        const double d2 = du * du + dv * dv;
-        if (d2 >= best_d2) continue;
-        if (std::optional<ProbeHit> hit = CastRay(scene, placed, camera, pixel + Eigen::Vector2d(du, dv))) {
-          best = hit;
-          best_d2 = d2;
-        }
+  struct Seen {
+    ProbeHit hit;
+    double d2;
+  };
+  std::vector<Seen> seen;  // one per vessel
+  const int r = static_cast<int>(std::floor(radius_px));
+  for (int dv = -r; dv <= r; ++dv) {
+    for (int du = -r; du <= r; ++du) {
+      const std::optional<ProbeHit> hit = CastRay(scene, placed, camera, pixel + Eigen::Vector2d(du, dv));
+      if (!hit) continue;
+      const double d2 = du * du + dv * dv;
+      auto same = std::find_if(seen.begin(), seen.end(), [&](const Seen& s) { return s.hit.vessel == hit->vessel; });
+      if (same == seen.end()) {
+        seen.push_back({*hit, d2});
+      } else if (d2 < same->d2) {
+        *same = {*hit, d2};
       }
     }
-    if (best) return best;
   }
-  return std::nullopt;
+  std::sort(seen.begin(), seen.end(), [](const Seen& a, const Seen& b) { return a.d2 < b.d2; });
+  std::vector<ProbeHit> hits;
+  for (const Seen& s : seen) hits.push_back(s.hit);
+  return hits;
 }
 
 }  // namespace lookout

@@ -17,13 +17,16 @@ struct ProbeHit {
   double distance_m = 0.0;  // from the camera
 };
 
-// The vessel seen through `pixel` of `camera`, with the vessels placed for that camera's eye
-// (SceneModel::PlaceVessels at its capture time), or, when that ray misses,
-// through the nearest whole pixel within `radius_px` (a matching window that holds a vessel's
-// edge belongs to that vessel, even where its centre looks through a gap). nullopt when all
-// see sea or sky. Used to score measurements against ground truth.
-std::optional<ProbeHit> ProbeVessel(const SceneModel& scene, const std::vector<PlacedVessel>& placed,
-                                    const Camera& camera, const Eigen::Vector2d& pixel,
-                                    double radius_px);
+// Every vessel seen in the square window of whole pixels within `radius_px` of `pixel` of
+// `camera` (through `pixel` itself too), with the vessels placed for that camera's eye
+// (SceneModel::PlaceVessels at its capture time); each by its hit nearest the pixel, in order
+// of that distance. A matching window that holds a vessel's edge sees that vessel even where
+// its centre looks through a gap; one on a depth edge, where a nearer vessel hides part of a
+// farther one, sees both. Empty when the whole window sees sea or sky. Used to score
+// measurements against ground truth.
+std::vector<ProbeHit> ProbeVesselsInWindow(const SceneModel& scene,
+                                           const std::vector<PlacedVessel>& placed,
+                                           const Camera& camera, const Eigen::Vector2d& pixel,
+                                           double radius_px);
 
 }  // namespace lookout

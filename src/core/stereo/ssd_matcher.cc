@@ -128,30 +128,53 @@ float SaturatedShare(const cv::Mat& image, int u, int v, int half) {
 
 struct Curve {
   std::vector<float> cost;  // cost[i] for disparity range.start + i
-  int best = -1;            // index of the minimum
+  int best = -1;            // index of the minimum (see SelectMinimum)
+  float best_cost = 0.0f;   // its SSD at the sub-pixel vertex
+  float second_cost = 0.0f; // the next local minimum's, at least two steps away (inf: none)
 };
+
+// The SSD at the vertex of the parabola through cost[i] and its neighbours (Eq. 4-9): what
+// the minimum would cost at its sub-pixel place.
+float VertexCost(const std::vector<float>& cost, int i) {
+  if (i == 0 || i + 1 == static_cast<int>(cost.size())) return cost[i];
+  const float curvature = cost[i - 1] - 2.0f * cost[i] + cost[i + 1];
+  if (curvature <= 0.0f) return cost[i];
+  const float slope = 0.5f * (cost[i + 1] - cost[i - 1]);
+  return std::max(0.0f, cost[i] - slope * slope / (2.0f * curvature));
+}
 
 // SSD along the scan line: template at (u, v) in `ref`, candidates at u + sign * d in `other`.
 void ScanLine(const cv::Mat& ref, const cv::Mat& other, int u, int v, int sign,
               const cv::Range& range, int half, Curve* curve) {
   curve->cost.resize(range.size());
-  curve->best = 0;
   for (int i = 0; i < range.size(); ++i) {
     curve->cost[i] = Ssd(ref, u, other, u + sign * (range.start + i), v, half);
-    if (curve->cost[i] < curve->cost[curve->best]) curve->best = i;
   }
 }
 
-// Best minimum at least two steps away from the global one that is a local minimum.
-float SecondMinimum(const Curve& c) {
-  float second = std::numeric_limits<float>::infinity();
-  const int n = static_cast<int>(c.cost.size());
+// The minimum of the curve and the next best, compared at their sub-pixel vertices. A sharp
+// edge half a pixel off the whole-pixel grid costs several times more at the grid than at its
+// place, so whole-pixel SSDs would favour whichever of two alike places (repeated structure:
+// a ship's masts and containers) happens to fall on the grid, and see no ambiguity.
+void SelectMinimum(Curve* c) {
+  const std::vector<float>& cost = c->cost;
+  const int n = static_cast<int>(cost.size());
+  const auto local = [&](int i) {
+    return (i == 0 || cost[i] <= cost[i - 1]) && (i == n - 1 || cost[i] <= cost[i + 1]);
+  };
+  c->best = 0;
+  c->best_cost = c->second_cost = std::numeric_limits<float>::infinity();
   for (int i = 0; i < n; ++i) {
-    if (std::abs(i - c.best) < 2) continue;
-    const bool local = (i == 0 || c.cost[i] <= c.cost[i - 1]) && (i == n - 1 || c.cost[i] <= c.cost[i + 1]);
-    if (local) second = std::min(second, c.cost[i]);
+    if (!local(i)) continue;
+    const float at_vertex = VertexCost(cost, i);
+    if (at_vertex < c->best_cost) {
+      c->best = i;
+      c->best_cost = at_vertex;
+    }
   }
-  return second;
+  for (int i = 0; i < n; ++i) {
+    if (local(i) && std::abs(i - c->best) >= 2) c->second_cost = std::min(c->second_cost, VertexCost(cost, i));
+  }
 }
 
 // One channel of a BGR row at a fractional column, by Keys' cubic convolution (a = -0.5).
@@ -303,6 +326,7 @@ std::optional<StereoMatch> MatchPoint(const cv::Mat& left, const cv::Mat& right,
       return std::nullopt;
   }
   ScanLine(left, right, u, v, -1, range, half, &forward);
+  SelectMinimum(&forward);
   const int best = forward.best;
   const int n = static_cast<int>(forward.cost.size());
   const auto [lowest, highest] = std::minmax_element(forward.cost.begin(), forward.cost.end());
@@ -327,7 +351,7 @@ std::optional<StereoMatch> MatchPoint(const cv::Mat& left, const cv::Mat& right,
   // A second minimum nearly as deep: repeated texture. The floor of one grey level squared
   // per pixel keeps two perfect (zero) minima ambiguous too.
   const double floor = window_pixels;
-  if (r0 + floor > options.ambiguity_ratio * (SecondMinimum(forward) + floor)) {
+  if (forward.best_cost + floor > options.ambiguity_ratio * (forward.second_cost + floor)) {
     ++stats->ambiguous;
     return std::nullopt;
   }
@@ -342,6 +366,7 @@ std::optional<StereoMatch> MatchPoint(const cv::Mat& left, const cv::Mat& right,
     return std::nullopt;
   }
   ScanLine(right, left, u_right, v, +1, back, half, &reverse);
+  SelectMinimum(&reverse);
   if (std::abs(back.start + reverse.best - d) > options.reverse_tolerance_px) {
     ++stats->reverse_failed;
     return std::nullopt;
