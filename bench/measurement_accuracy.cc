@@ -30,7 +30,7 @@ namespace {
 
 struct Bin {
   int n = 0, gross = 0;          // gross: disparity off by more than 1 px
-  int depth_edge = 0;            // the window held two vessels (scored against the nearer match)
+  int depth_edge = 0;            // the window holds depths more than 1 px of disparity apart
   double d_sq = 0, r_sq = 0, r_pct_sq = 0;
   std::vector<double> d_abs;     // for the median
   double Median() {
@@ -112,7 +112,7 @@ void Accumulate(const Scenario& scenario, int frames, CaseResult* out) {
       b.r_pct_sq += std::pow(100.0 * (p.range_m - t.range_m) / t.range_m, 2);
       b.d_abs.push_back(std::abs(p.match.disparity_px - t.disparity_px));
       b.gross += b.d_abs.back() > 1.0;
-      b.depth_edge += t.vessels_in_window > 1;
+      b.depth_edge += t.depth_span_px > 1.0;
     }
     // Visible targets: the truth says at least 20 pixels of it show in the left image.
     const nlohmann::json truth = nlohmann::json::parse(frame.truth_json);

@@ -17,3 +17,5 @@ target_compile_definitions(lookout_core PRIVATE
   LOOKOUT_INSTALL_DATA_DIR="${LOOKOUT_DATA_DIR}")
 # The SSD search is the measurement's inner loop: let the compiler vectorise it.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/stereo/ssd_matcher.cc PROPERTIES COMPILE_OPTIONS "-O3")
+# The scan lines vectorise at -O2 with the vectoriser on; -O3 is slower for them (the run split).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/detect/salient_points.cc PROPERTIES COMPILE_OPTIONS "-ftree-vectorize")

@@ -1,5 +1,6 @@
 #include "core/eval/measurement_score.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -18,13 +19,14 @@ std::vector<PointTruth> ScorePoints(const SceneModel& scene, const StereoRectifi
   truths.reserve(result.points.size());
   for (const MeasuredPoint& p : result.points) {
     PointTruth truth;
-    const std::vector<ProbeHit> hits = ProbeVesselsInWindow(scene, placed, left, p.left_px, window_radius_px);
-    truth.vessels_in_window = static_cast<int>(hits.size());
-    for (const ProbeHit& hit : hits) {
+    double lowest = 0.0, highest = 0.0;
+    for (const ProbeHit& hit : ProbeWindow(scene, placed, left, p.left_px, window_radius_px)) {
       // The true point in the rectified frame: disparity f B / Z.
       const Eigen::Vector3d in_rect =
           rect.ship_from_rect().transpose() * (ship_from_world * hit.world_m - rect.center_ship_m());
       const double disparity = rect.focal_px() * rect.baseline_m() / in_rect.z();
+      lowest = truth.on_target ? std::min(lowest, disparity) : disparity;
+      highest = truth.on_target ? std::max(highest, disparity) : disparity;
       if (truth.on_target && std::abs(disparity - p.match.disparity_px) >=
                                  std::abs(truth.disparity_px - p.match.disparity_px)) {
         continue;
@@ -34,6 +36,7 @@ std::vector<PointTruth> ScorePoints(const SceneModel& scene, const StereoRectifi
       truth.disparity_px = disparity;
       truth.range_m = std::hypot(hit.world_m.x(), hit.world_m.z());
     }
+    truth.depth_span_px = highest - lowest;
     truths.push_back(truth);
   }
   return truths;

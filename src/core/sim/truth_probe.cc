@@ -1,6 +1,5 @@
 #include "core/sim/truth_probe.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -21,34 +20,21 @@ std::optional<ProbeHit> CastRay(const SceneModel& scene, const std::vector<const
 
 }  // namespace
 
-std::vector<ProbeHit> ProbeVesselsInWindow(const SceneModel& scene,
-                                           const std::vector<PlacedVessel>& placed_vessels,
-                                           const Camera& camera, const Eigen::Vector2d& pixel,
-                                           double radius_px) {
+std::vector<ProbeHit> ProbeWindow(const SceneModel& scene, const std::vector<PlacedVessel>& placed_vessels,
+                                  const Camera& camera, const Eigen::Vector2d& pixel, double radius_px) {
   std::vector<const PlacedVessel*> placed;
   for (const PlacedVessel& p : placed_vessels) placed.push_back(&p);
-  struct Seen {
-    ProbeHit hit;
-    double d2;
-  };
-  std::vector<Seen> seen;  // one per vessel
+  std::vector<ProbeHit> hits;
+  if (std::optional<ProbeHit> hit = CastRay(scene, placed, camera, pixel)) hits.push_back(*hit);
   const int r = static_cast<int>(std::floor(radius_px));
   for (int dv = -r; dv <= r; ++dv) {
     for (int du = -r; du <= r; ++du) {
-      const std::optional<ProbeHit> hit = CastRay(scene, placed, camera, pixel + Eigen::Vector2d(du, dv));
-      if (!hit) continue;
-      const double d2 = du * du + dv * dv;
-      auto same = std::find_if(seen.begin(), seen.end(), [&](const Seen& s) { return s.hit.vessel == hit->vessel; });
-      if (same == seen.end()) {
-        seen.push_back({*hit, d2});
-      } else if (d2 < same->d2) {
-        *same = {*hit, d2};
+      if (du == 0 && dv == 0) continue;
+      if (std::optional<ProbeHit> hit = CastRay(scene, placed, camera, pixel + Eigen::Vector2d(du, dv))) {
+        hits.push_back(*hit);
       }
     }
   }
-  std::sort(seen.begin(), seen.end(), [](const Seen& a, const Seen& b) { return a.d2 < b.d2; });
-  std::vector<ProbeHit> hits;
-  for (const Seen& s : seen) hits.push_back(s.hit);
   return hits;
 }
 

@@ -17,16 +17,14 @@ struct ProbeHit {
   double distance_m = 0.0;  // from the camera
 };
 
-// Every vessel seen in the square window of whole pixels within `radius_px` of `pixel` of
-// `camera` (through `pixel` itself too), with the vessels placed for that camera's eye
-// (SceneModel::PlaceVessels at its capture time); each by its hit nearest the pixel, in order
-// of that distance. A matching window that holds a vessel's edge sees that vessel even where
-// its centre looks through a gap; one on a depth edge, where a nearer vessel hides part of a
-// farther one, sees both. Empty when the whole window sees sea or sky. Used to score
-// measurements against ground truth.
-std::vector<ProbeHit> ProbeVesselsInWindow(const SceneModel& scene,
-                                           const std::vector<PlacedVessel>& placed,
-                                           const Camera& camera, const Eigen::Vector2d& pixel,
-                                           double radius_px);
+// What the simulator put behind each whole pixel of the square window within `radius_px` of
+// `pixel` of `camera`, with the vessels placed for that camera's eye (SceneModel::PlaceVessels
+// at its capture time): one hit per pixel that sees a vessel, the centre pixel's first. A
+// matching window that holds a vessel's edge sees that vessel even where its centre looks
+// through a gap; one on a depth edge (a nearer vessel or deck structure hiding a farther one)
+// sees both depths. Empty when the whole window sees sea or sky. Used to score measurements
+// against ground truth.
+std::vector<ProbeHit> ProbeWindow(const SceneModel& scene, const std::vector<PlacedVessel>& placed,
+                                  const Camera& camera, const Eigen::Vector2d& pixel, double radius_px);
 
 }  // namespace lookout

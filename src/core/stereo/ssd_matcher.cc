@@ -119,9 +119,7 @@ float SaturatedShare(const cv::Mat& image, int u, int v, int half) {
   const int n = 2 * half + 1;
   for (int dv = -half; dv <= half; ++dv) {
     const uchar* p = image.ptr<uchar>(v + dv) + 3 * (u - half);
-    for (int k = 0; k < n; ++k) {
-      clipped += (p[3 * k] >= 250 || p[3 * k + 1] >= 250 || p[3 * k + 2] >= 250) ? 1 : 0;
-    }
+    for (int k = 0; k < n; ++k) clipped += std::max({p[3 * k], p[3 * k + 1], p[3 * k + 2]}) >= 250;
   }
   return static_cast<float>(clipped) / static_cast<float>(n * n);
 }
