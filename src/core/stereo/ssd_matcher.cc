@@ -175,36 +175,53 @@ void SelectMinimum(Curve* c) {
   }
 }
 
-// One channel of a BGR row at a fractional column, by Keys' cubic convolution (a = -0.5).
-inline float Sample(const uchar* row, float x, int channel) {
-  const int x0 = static_cast<int>(std::floor(x));
-  const float t = x - static_cast<float>(x0);
-  const float t2 = t * t, t3 = t2 * t;
-  const float w0 = -0.5f * t3 + t2 - 0.5f * t;
-  const float w1 = 1.5f * t3 - 2.5f * t2 + 1.0f;
-  const float w2 = -1.5f * t3 + 2.0f * t2 + 0.5f * t;
-  const float w3 = 0.5f * t3 - 0.5f * t2;
-  const uchar* p = row + 3 * (x0 - 1) + channel;
-  return w0 * p[0] + w1 * p[3] + w2 * p[6] + w3 * p[9];
+// Keys' cubic convolution (a = -0.5) at fraction t past a pixel: the weights of the pixels
+// at offsets -1, 0, 1, 2.
+struct CubicWeights {
+  float w[4];
+  explicit CubicWeights(float t) {
+    const float t2 = t * t, t3 = t2 * t;
+    w[0] = -0.5f * t3 + t2 - 0.5f * t;
+    w[1] = 1.5f * t3 - 2.5f * t2 + 1.0f;
+    w[2] = -1.5f * t3 + 2.0f * t2 + 0.5f * t;
+    w[3] = 0.5f * t3 - 0.5f * t2;
+  }
+};
+
+// Samples a BGR row at x0 + t + k for k = 0 .. count - 1 (all at one fraction t), into
+// out[k][c].
+void SampleRow(const uchar* row, int x0, const CubicWeights& cubic, int count, float (*out)[3]) {
+  for (int k = 0; k < count; ++k) {
+    const uchar* p = row + 3 * (x0 + k - 1);
+    for (int c = 0; c < 3; ++c) {
+      out[k][c] = cubic.w[0] * p[c] + cubic.w[1] * p[3 + c] + cubic.w[2] * p[6 + c] + cubic.w[3] * p[9 + c];
+    }
+  }
 }
 
 // Gauss-Newton on s for sum (L(x - s/2) - R(x - d + s/2))^2. Shifting both windows half-way
 // gives both the same interpolation blur (the idea of Shimizu and Okutomi's bias cancellation).
+// Every sample of a window row shares one fraction, so each row is sampled once per
+// iteration, one pixel wider on each side for the central-difference gradients.
 double RefineShift(const cv::Mat& left, const cv::Mat& right, int u, int v, int d, int half,
                    double s) {
+  const int n = 2 * half + 1;
+  float l[33][3], r[33][3];  // window_px <= 31, plus one each side
   for (int iteration = 0; iteration < 8; ++iteration) {
     double jtj = 0.0, jte = 0.0;
     const float h = static_cast<float>(0.5 * s);
+    // Sample k of a row is at column u - half - 1 + k - h on the left, that - d + 2h on the right.
+    const float xl = static_cast<float>(u - half - 1) - h, xr = static_cast<float>(u - half - 1 - d) + h;
+    const int il = static_cast<int>(std::floor(xl)), ir = static_cast<int>(std::floor(xr));
+    const CubicWeights wl(xl - static_cast<float>(il)), wr(xr - static_cast<float>(ir));
     for (int dv = -half; dv <= half; ++dv) {
-      const uchar* pl = left.ptr<uchar>(v + dv);
-      const uchar* pr = right.ptr<uchar>(v + dv);
-      for (int du = -half; du <= half; ++du) {
-        const float xl = static_cast<float>(u + du) - h;
-        const float xr = static_cast<float>(u + du - d) + h;
+      SampleRow(left.ptr<uchar>(v + dv), il, wl, n + 2, l);
+      SampleRow(right.ptr<uchar>(v + dv), ir, wr, n + 2, r);
+      for (int k = 1; k <= n; ++k) {
         for (int c = 0; c < 3; ++c) {
-          const float gl = 0.5f * (Sample(pl, xl + 1.0f, c) - Sample(pl, xl - 1.0f, c));
-          const float gr = 0.5f * (Sample(pr, xr + 1.0f, c) - Sample(pr, xr - 1.0f, c));
-          const float e = Sample(pl, xl, c) - Sample(pr, xr, c);
+          const float gl = 0.5f * (l[k + 1][c] - l[k - 1][c]);
+          const float gr = 0.5f * (r[k + 1][c] - r[k - 1][c]);
+          const float e = l[k][c] - r[k][c];
           const float j = -0.5f * (gl + gr);  // de/ds
           jtj += double(j) * j;
           jte += double(j) * e;

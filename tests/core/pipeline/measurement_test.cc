@@ -95,6 +95,50 @@ TEST(StereoMeasurement, FewVerifiedPointsOnGlitter) {
   EXPECT_GT(share, 0.95);
 }
 
+TEST(StereoMeasurement, RightRowsRectifiedLaterMeasureAsAWholeRectifiedPair) {
+  // In sun glitter most rows are never searched, so the right image is rectified on few of
+  // them. MeasurePoint rectifies the rows it needs afterwards: a frame's own points measure
+  // as in the frame, and points on other rows as matching the whole rectified pair does.
+  const StereoSimulator sim(TwoShips(1.0));
+  const SimulatedFrame frame = sim.Render(0);
+  StereoMeasurement lazy(sim.scene().rig());
+  MeasurementOptions options;
+  options.adjust_colors = false;  // so that the reference below is the plain rectified pair
+  const FrameResult result =
+      lazy.ProcessFrame(frame.frame, sim.scene().AttitudeAt(frame.frame.left_time_s), options);
+  ASSERT_FALSE(result.points.empty());
+  for (const MeasuredPoint& p : result.points) {
+    const auto again = lazy.MeasurePoint(Eigen::Vector2d(p.match.u, p.match.v), options);
+    ASSERT_TRUE(again.has_value());
+    EXPECT_NEAR(again->match.disparity_px, p.match.disparity_px, 1e-4);
+  }
+  const StereoRectification& rect = lazy.rectification();
+  const cv::Range rows = lazy.rectified_rows();
+  const cv::Mat left = rect.Rectify(Side::kLeft, frame.frame.left).rowRange(rows);
+  const cv::Mat right = rect.Rectify(Side::kRight, frame.frame.right).rowRange(rows);
+  MatchOptions single = options.match;
+  single.min_row_support = 0;
+  int compared = 0;
+  for (const MeasuredPoint& p : result.points) {
+    for (int dv : {-9, -5, 5, 9}) {
+      const int v = p.match.v + dv;
+      const auto lazily = lazy.MeasurePoint(Eigen::Vector2d(p.match.u, v), options);
+      SalientPoint point;
+      point.u = static_cast<float>(p.match.u);
+      point.v = v - rows.start;
+      const MatchResult whole =
+          MatchSalientPoints(left, right, {point}, single, rect.focal_px(), rect.baseline_m());
+      const bool found = !whole.matches.empty() && whole.matches[0].disparity_px > 0.0f;
+      ASSERT_EQ(lazily.has_value(), found) << "at " << p.match.u << ", " << v;
+      if (found) {
+        EXPECT_NEAR(lazily->match.disparity_px, whole.matches[0].disparity_px, 1e-4);
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 5);
+}
+
 TEST(MeasurementOptions, CheckRejectsABadBand) {
   MeasurementOptions options;
   options.band_top_px = 200;
