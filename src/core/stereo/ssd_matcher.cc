@@ -359,6 +359,14 @@ std::optional<StereoMatch> MatchPoint(const cv::Mat& left, const cv::Mat& right,
     ++stats->flat;
     return std::nullopt;
   }
+  // A valley flat on one side (a window whose only edge runs along the scan line: the
+  // aperture problem) can still curve steeply on the other. Two steps out, the SSD must
+  // rise on both sides; a true match half a pixel off the grid does, a valley does not.
+  const float rise = static_cast<float>(options.min_curvature * window_pixels);
+  if ((best >= 2 && forward.cost[best - 2] - r0 < rise) || (best + 2 < n && forward.cost[best + 2] - r0 < rise)) {
+    ++stats->flat;
+    return std::nullopt;
+  }
   if (r0 > options.max_relative_ssd * WindowEnergy(left, u, v, half)) {
     ++stats->dissimilar;
     return std::nullopt;

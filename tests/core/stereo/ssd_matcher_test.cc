@@ -101,6 +101,27 @@ TEST(MatchSalientPoints, SsdIsEq32ForEveryWindowSize) {
   }
 }
 
+TEST(MatchSalientPoints, RejectsAWindowWhoseOnlyEdgeRunsAlongTheScanLine) {
+  // The aperture problem: a window on a hull's top edge, away from its ends, looks the same at
+  // every disparity that keeps it on the hull. Here the right hull is shaded a little (its
+  // brightness falls towards its left end), so the SSD slides down a gentle valley to the
+  // last disparity before the window meets the sky at the hull's end, where it jumps: steep
+  // on one side only. The true disparity is 10; the valley's end is 19.
+  const auto hull_image = [](int hull_start, double shade) {
+    cv::Mat image(80, 320, CV_8UC3, cv::Scalar(200, 200, 200));  // sky
+    for (int v = 40; v < 80; ++v) {
+      for (int u = hull_start; u < 320; ++u) {
+        image.at<cv::Vec3b>(v, u) = cv::Vec3b::all(cv::saturate_cast<uchar>(60 + shade * (u - hull_start)));
+      }
+    }
+    return image;
+  };
+  const cv::Mat left = hull_image(100, 0.0), right = hull_image(90, 0.5);
+  const MatchResult r = MatchSalientPoints(left, right, PointsAt(112.0, {40}, -1), Options(), kFocal, kBaseline);
+  EXPECT_TRUE(r.matches.empty()) << "matched at disparity " << r.matches[0].disparity_px;
+  EXPECT_EQ(r.stats.flat, 1);
+}
+
 TEST(MatchPlanned, PlansOnTheLeftImageAloneAndMatchesAsOneStep) {
   const cv::Mat left = BoxImage(100.3), right = BoxImage(88.0);
   std::vector<SalientPoint> points = PointsAt(100.0, {1, 30, 40, 50}, -1);  // row 1: window off the image
