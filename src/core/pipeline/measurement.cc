@@ -128,6 +128,23 @@ void StereoMeasurement::RectifyRows(Side side, const cv::Range& image_rows) {
   }
 }
 
+void StereoMeasurement::RectifySearchedRows(const std::vector<PointSearch>& plans,
+                                             const std::vector<SalientPoint>& points, int half) {
+  // Marked first, then rectified in runs, so that each run is one remap.
+  std::vector<char> needed(last_rows_.size(), 0);
+  for (size_t k = 0; k < plans.size(); ++k) {
+    if (plans[k].decision != SearchDecision::kSearch) continue;
+    const int v = points[k].v;  // in the rows read
+    std::fill(needed.begin() + std::max(0, v - half), needed.begin() + std::min(last_rows_.size(), v + half + 1), 1);
+  }
+  for (int v = 0; v < last_rows_.size();) {
+    int end = v;
+    while (end < last_rows_.size() && needed[end]) ++end;
+    if (end > v) RectifyRows(Side::kRight, cv::Range(last_rows_.start + v, last_rows_.start + end));
+    v = end + 1;
+  }
+}
+
 std::optional<MeasuredPoint> StereoMeasurement::MeasurePoint(const Eigen::Vector2d& rect_px,
                                                              const MeasurementOptions& options) {
   const int v = static_cast<int>(std::lround(rect_px.y()));
@@ -227,21 +244,7 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const RigP
   const std::vector<PointSearch> plans =
       PlanSearches(left_for_match, result.salient, options.match, rectification_.focal_px(),
                    rectification_.baseline_m(), options.bound_by_sea ? &lowest : nullptr);
-  // The right rows matching reads: those of the points it will search, in runs so that each
-  // run is one remap.
-  const int half = options.match.window_px / 2;
-  std::vector<char> needed(rows.size(), 0);
-  for (size_t k = 0; k < plans.size(); ++k) {
-    if (plans[k].decision != SearchDecision::kSearch) continue;
-    const int v = result.salient[k].v;
-    std::fill(needed.begin() + std::max(0, v - half), needed.begin() + std::min(rows.size(), v + half + 1), 1);
-  }
-  for (int v = 0; v < rows.size();) {
-    int end = v;
-    while (end < rows.size() && needed[end]) ++end;
-    if (end > v) RectifyRows(Side::kRight, cv::Range(rows.start + v, rows.start + end));
-    v = end + 1;
-  }
+  RectifySearchedRows(plans, result.salient, options.match.window_px / 2);
   MatchResult matched = MatchPlanned(left_for_match, right_for_match, result.salient, plans, options.match);
   // Back to whole-image rows.
   for (SalientPoint& p : result.salient) p.v += rows.start;

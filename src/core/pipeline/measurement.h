@@ -108,6 +108,9 @@ class StereoMeasurement {
   // colour image that are not yet, the right one colour-adjusted by Eq. (3-1) when the
   // frame's options ask for it.
   void RectifyRows(Side side, const cv::Range& image_rows);
+  // The right image's rows that MatchPlanned reads for `plans` (points in band rows).
+  void RectifySearchedRows(const std::vector<PointSearch>& plans,
+                           const std::vector<SalientPoint>& points, int half);
 
   // The 3D point of a match in whole-image rectified coordinates, with range and bearing.
   MeasuredPoint Locate(const StereoMatch& match, const Eigen::Matrix3d& world_from_ship) const;
