@@ -266,15 +266,12 @@ void RequireRowSupport(int min_support, MatchResult* result) {
   m.resize(out);
 }
 
-}  // namespace
-
-namespace {
-
-// What one salient point needs from the whole search.
+// The window's sizes, as every point's search uses them.
 struct MatchSetup {
-  cv::Range full_range;  // disparities searched, before the per-point bounds
-  int half = 0;          // half the window side
-  double window_pixels = 0.0;
+  int half = 0;                // half the window side
+  double window_pixels = 0.0;  // pixels times channels
+  explicit MatchSetup(const MatchOptions& options)
+      : half(options.window_px / 2), window_pixels(3.0 * options.window_px * options.window_px) {}
 };
 
 // Scratch of one thread: the SSD curves along the line and back.
@@ -288,11 +285,11 @@ constexpr int kPad = 4;
 
 // What is decided about a salient point before the right image is read.
 PointSearch PlanPoint(const cv::Mat& left, const SalientPoint& p, const float* lowest_disparity,
-                      const MatchOptions& options, const MatchSetup& setup) {
+                      const cv::Range& full_range, const MatchOptions& options, const MatchSetup& setup) {
   const int half = setup.half;
   PointSearch plan;
   cv::Range& range = plan.disparities;
-  range = setup.full_range;
+  range = full_range;
   if (lowest_disparity) {
     // One pixel below the bound so the parabola has a neighbour there.
     range.start = std::max(range.start, static_cast<int>(std::floor(*lowest_disparity)) - 1);
@@ -418,28 +415,22 @@ void Add(const MatchStats& part, MatchStats* total) {
   total->reverse_failed += part.reverse_failed;
 }
 
-MatchSetup CheckedSetup(const cv::Mat& left, const std::vector<SalientPoint>& points,
-                        const MatchOptions& options, double focal_px, double baseline_m,
-                        const std::vector<float>* lowest_disparity) {
-  options.Check();
-  LOOKOUT_CHECK(left.type() == CV_8UC3) << "matching needs 8-bit BGR images";
-  LOOKOUT_CHECK(!lowest_disparity || lowest_disparity->size() == points.size())
-      << "one lowest disparity per salient point expected";
-  return MatchSetup{DisparityRange(options, focal_px, baseline_m), options.window_px / 2,
-                    3.0 * options.window_px * options.window_px};
-}
-
 }  // namespace
 
 std::vector<PointSearch> PlanSearches(const cv::Mat& left, const std::vector<SalientPoint>& points,
                                       const MatchOptions& options, double focal_px, double baseline_m,
                                       const std::vector<float>* lowest_disparity) {
-  const MatchSetup setup = CheckedSetup(left, points, options, focal_px, baseline_m, lowest_disparity);
+  options.Check();
+  LOOKOUT_CHECK(left.type() == CV_8UC3) << "matching needs 8-bit BGR images";
+  LOOKOUT_CHECK(!lowest_disparity || lowest_disparity->size() == points.size())
+      << "one lowest disparity per salient point expected";
+  const cv::Range full_range = DisparityRange(options, focal_px, baseline_m);
+  const MatchSetup setup(options);
   std::vector<PointSearch> plans(points.size());
   cv::parallel_for_(cv::Range(0, static_cast<int>(points.size())), [&](const cv::Range& part) {
     for (int k = part.start; k < part.end; ++k) {
       plans[k] = PlanPoint(left, points[k], lowest_disparity ? &(*lowest_disparity)[k] : nullptr,
-                           options, setup);
+                           full_range, options, setup);
     }
   });
   return plans;
@@ -460,7 +451,7 @@ MatchResult MatchPlanned(const cv::Mat& left, const cv::Mat& right,
   LOOKOUT_CHECK(left.type() == CV_8UC3 && right.type() == CV_8UC3 && left.size() == right.size())
       << "matching needs two 8-bit BGR images of one size";
   LOOKOUT_CHECK(plans.size() == points.size()) << "one search plan per salient point expected";
-  const MatchSetup setup{cv::Range(), options.window_px / 2, 3.0 * options.window_px * options.window_px};
+  const MatchSetup setup(options);
   // Points are independent: match blocks of them in parallel, each block into its own list,
   // joined in the points' order so that the result does not depend on the thread count.
   constexpr int kBlock = 256;
