@@ -4,7 +4,8 @@
 //    8.14 m) and a modern one (1920x1080, 20 deg, 20 m): per 250 m bin the disparity error RMS,
 //    the range error RMS in m and %, and Eq. (4-7)/(4-8)'s error for 0.1 px beside them; the
 //    share of verified points on targets and of visible targets with a verified point.
-// 2. A glitter-heavy scene: the share of verified points on targets.
+// 2. A glitter-heavy scene: the share of verified points on targets, and the disparity error
+//    of those matched with the glare cost.
 // 3. Middlebury cones and aloe (../shared/data): sub-pixel disparity at salient points against
 //    the ground truth, beside OpenCV's StereoSGBM at the same pixels.
 #include <cmath>
@@ -38,6 +39,13 @@ struct Bin {
     std::nth_element(d_abs.begin(), d_abs.begin() + d_abs.size() / 2, d_abs.end());
     return d_abs[d_abs.size() / 2];
   }
+  void AddDisparityError(double error) {
+    ++n;
+    d_sq += error * error;
+    d_abs.push_back(std::abs(error));
+    gross += d_abs.back() > 1.0;
+  }
+  double DisparityRms() const { return std::sqrt(d_sq / std::max(1, n)); }
 };
 
 struct RigCase {
@@ -81,6 +89,7 @@ Scenario RangeLadder(const RigCase& rig, int ladder, double glitter) {
 
 struct CaseResult {
   std::map<int, Bin> bins;
+  Bin glare;  // points matched with the glare cost (saturated templates), all ranges
   int on = 0, off = 0, visible = 0, visible_with_point = 0;
 };
 
@@ -106,13 +115,14 @@ void Accumulate(const Scenario& scenario, int frames, CaseResult* out) {
       ++per_vessel[t.vessel];
       Bin& b = out->bins[static_cast<int>(t.range_m / 250.0)];
       const MeasuredPoint& p = result.points[i];
-      ++b.n;
-      b.d_sq += std::pow(p.match.disparity_px - t.disparity_px, 2);
+      b.AddDisparityError(p.match.disparity_px - t.disparity_px);
       b.r_sq += std::pow(p.range_m - t.range_m, 2);
       b.r_pct_sq += std::pow(100.0 * (p.range_m - t.range_m) / t.range_m, 2);
-      b.d_abs.push_back(std::abs(p.match.disparity_px - t.disparity_px));
-      b.gross += b.d_abs.back() > 1.0;
       b.depth_edge += t.depth_span_px > 1.0;
+      if (p.match.glare) {
+        out->glare.AddDisparityError(p.match.disparity_px - t.disparity_px);
+        out->glare.r_pct_sq += std::pow(100.0 * (p.range_m - t.range_m) / t.range_m, 2);
+      }
     }
     // Visible targets: the truth says at least 20 pixels of it show in the left image.
     const nlohmann::json truth = nlohmann::json::parse(frame.truth_json);
@@ -141,7 +151,7 @@ void PrintRig(const RigCase& rig, int frames, bool json_out, nlohmann::json* rep
   for (auto& [index, b] : r.bins) {
     if (index >= 16 || b.n == 0) continue;
     const double centre = 250.0 * index + 125.0;
-    const double d = std::sqrt(b.d_sq / b.n), rm = std::sqrt(b.r_sq / b.n), rp = std::sqrt(b.r_pct_sq / b.n);
+    const double d = b.DisparityRms(), rm = std::sqrt(b.r_sq / b.n), rp = std::sqrt(b.r_pct_sq / b.n);
     const double tm = model.RangeErrorM(centre), tp = model.RangeErrorPercent(centre);
     const double median = b.Median(), gross = 100.0 * b.gross / b.n, edge = 100.0 * b.depth_edge / b.n;
     if (!json_out) {
@@ -165,11 +175,17 @@ void PrintRig(const RigCase& rig, int frames, bool json_out, nlohmann::json* rep
   CaseResult g;
   Accumulate(RangeLadder(rig, 0, 1.0), frames, &g);
   const double glitter_share = double(g.on) / std::max(1, g.on + g.off);
+  Bin& glare = g.glare;
   if (!json_out) {
     std::printf("  glitter-heavy (sun 15 deg up ahead, sea state 4): %.1f %% of %d verified points on targets\n",
                 100 * glitter_share, g.on + g.off);
+    std::printf("    of them matched with the glare cost: %d, disparity RMS %.3f px, median %.3f px, gross %.1f %%, "
+                "range RMS %.2f %%\n", glare.n, glare.DisparityRms(), glare.Median(),
+                100.0 * glare.gross / std::max(1, glare.n), std::sqrt(glare.r_pct_sq / std::max(1, glare.n)));
   }
   (*report)[rig.name]["glitter_on_target_share"] = glitter_share;
+  (*report)[rig.name]["glitter_glare_points"] = glare.n;
+  (*report)[rig.name]["glitter_glare_disparity_rms_px"] = glare.DisparityRms();
 }
 
 // Middlebury: salient points of the left image matched by the chain's SSD stage.

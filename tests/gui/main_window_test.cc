@@ -134,11 +134,6 @@ void MainWindowTest::PlaysTheDemoAndListsTheShipsAtTheirRanges() {
     if (!Ship(ship)) continue;
     ++ships;
     const Target* target = Nearest(listed, ship);
-    if (ship.name == "fishing boat") {
-      // Open problem (reported): the 22 m boat at 500 m sits in the sun glitter and is not
-      // tracked in the whole demo (`lookout process` neither). Remove this when it is.
-      QEXPECT_FAIL("", "the fishing boat in the glitter is not tracked yet", Continue);
-    }
     QVERIFY2(target, qPrintable(QStringLiteral("%1 (range %2 m, bearing %3) is not in the table")
                                     .arg(QString::fromStdString(ship.name))
                                     .arg(ship.range_m, 0, 'f', 0)

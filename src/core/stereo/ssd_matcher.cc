@@ -31,6 +31,8 @@ void MatchOptions::Check() const {
       << "match.min_row_support must be in [0, 8], got " << min_row_support;
   LOOKOUT_CHECK(max_saturated_share >= 0.0 && max_saturated_share <= 1.0)
       << "match.max_saturated_share must be in [0, 1], got " << max_saturated_share;
+  LOOKOUT_CHECK(glare_min_dark_share >= 0.0 && glare_min_dark_share <= 1.0)
+      << "match.glare_min_dark_share must be in [0, 1], got " << glare_min_dark_share;
 }
 
 cv::Range DisparityRange(const MatchOptions& options, double focal_px, double baseline_m) {
@@ -113,21 +115,67 @@ float WindowEnergy(const cv::Mat& image, int u, int v, int half) {
   return static_cast<float>(sq[0] + sq[1] + sq[2] - (sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]) / count);
 }
 
-// Share of the window's pixels with a channel at or above 250.
-float SaturatedShare(const cv::Mat& image, int u, int v, int half) {
-  int clipped = 0;
+constexpr int kClipLevel = 250;           // a channel at or above this is clipped by the sensor
+constexpr int kDarkLevel = kClipLevel / 2;  // no channel above this: dark (a hull, not lit sea)
+
+inline int Brightest(const uchar* bgr) { return std::max({bgr[0], bgr[1], bgr[2]}); }
+inline float Brightest(const float (&bgr)[3]) { return std::max({bgr[0], bgr[1], bgr[2]}); }
+
+// Shares of the window's pixels that are clipped and that are dark.
+struct Exposure {
+  float clipped = 0.0f, dark = 0.0f;
+};
+Exposure WindowExposure(const cv::Mat& image, int u, int v, int half) {
+  int clipped = 0, dark = 0;
   const int n = 2 * half + 1;
   for (int dv = -half; dv <= half; ++dv) {
     const uchar* p = image.ptr<uchar>(v + dv) + 3 * (u - half);
-    for (int k = 0; k < n; ++k) clipped += std::max({p[3 * k], p[3 * k + 1], p[3 * k + 2]}) >= 250;
+    for (int k = 0; k < 3 * n; k += 3) {
+      const int brightest = Brightest(p + k);
+      clipped += brightest >= kClipLevel;
+      dark += brightest <= kDarkLevel;
+    }
   }
-  return static_cast<float>(clipped) / static_cast<float>(n * n);
+  const float pixels = static_cast<float>(n * n);
+  return {clipped / pixels, dark / pixels};
+}
+
+// A pixel clipped in one view and lit, but not clipped, in the other (brightest channels).
+template <typename T>
+bool OneViewSparkle(T a, T b) {
+  return (a >= kClipLevel) != (b >= kClipLevel) && std::min(a, b) > kDarkLevel;
+}
+
+// Eq. (3-2) for a template in sun glitter (beyond the dissertation). Glitter is specular: a
+// sparkle one camera sees is often missing for the other, 8-20 m away. A pixel clipped in one
+// view only says the sea was bright there, so it contradicts the other view only where that
+// one is dark (a hull); pairs of a clipped and a lit pixel are left out. The sum is scaled to
+// the whole window so that shifts leaving out different numbers of pairs compare.
+float GlareSsd(const cv::Mat& a, int ua, const cv::Mat& b, int ub, int v, int half) {
+  int sum = 0, used = 0;
+  const int n = 2 * half + 1;
+  for (int dv = -half; dv <= half; ++dv) {
+    const uchar* p = a.ptr<uchar>(v + dv) + 3 * (ua - half);
+    const uchar* q = b.ptr<uchar>(v + dv) + 3 * (ub - half);
+    for (int k = 0; k < 3 * n; k += 3) {
+      if (OneViewSparkle(Brightest(p + k), Brightest(q + k))) continue;
+      ++used;
+      for (int c = 0; c < 3; ++c) {
+        const int d = int(p[k + c]) - int(q[k + c]);
+        sum += d * d;
+      }
+    }
+  }
+  const int pixels = n * n;
+  // Under a quarter of the window left: nothing to compare; the worst cost there is.
+  if (4 * used < pixels) return 3.0f * pixels * 255.0f * 255.0f;
+  return static_cast<float>(sum) * static_cast<float>(pixels) / static_cast<float>(used);
 }
 
 struct Curve {
   std::vector<float> cost;  // cost[i] for disparity range.start + i
   int best = -1;            // index of the minimum (see SelectMinimum)
-  float best_cost = 0.0f;   // its SSD at the sub-pixel vertex
+  float best_cost = 0.0f;   // its SSD at the sub-pixel vertex (see SelectMinimum)
   float second_cost = 0.0f; // the next local minimum's, at least two steps away (inf: none)
 };
 
@@ -141,20 +189,24 @@ float VertexCost(const std::vector<float>& cost, int i) {
   return std::max(0.0f, cost[i] - slope * slope / (2.0f * curvature));
 }
 
-// SSD along the scan line: template at (u, v) in `ref`, candidates at u + sign * d in `other`.
+// SSD along the scan line: template at (u, v) in `ref`, candidates at u + sign * d in `other`;
+// the glare cost when `glare`.
 void ScanLine(const cv::Mat& ref, const cv::Mat& other, int u, int v, int sign,
-              const cv::Range& range, int half, Curve* curve) {
+              const cv::Range& range, int half, bool glare, Curve* curve) {
   curve->cost.resize(range.size());
   for (int i = 0; i < range.size(); ++i) {
-    curve->cost[i] = Ssd(ref, u, other, u + sign * (range.start + i), v, half);
+    const int w = u + sign * (range.start + i);
+    curve->cost[i] = glare ? GlareSsd(ref, u, other, w, v, half) : Ssd(ref, u, other, w, v, half);
   }
 }
 
 // The minimum of the curve and the next best, compared at their sub-pixel vertices. A sharp
 // edge half a pixel off the whole-pixel grid costs several times more at the grid than at its
 // place, so whole-pixel SSDs would favour whichever of two alike places (repeated structure:
-// a ship's masts and containers) happens to fall on the grid, and see no ambiguity.
-void SelectMinimum(Curve* c) {
+// a ship's masts and containers) happens to fall on the grid, and see no ambiguity. Not for
+// the glare cost (`at_vertices` false): pairs it leaves out make its curve jump from one
+// disparity to the next, and a parabola through a jump can reach zero anywhere.
+void SelectMinimum(Curve* c, bool at_vertices) {
   const std::vector<float>& cost = c->cost;
   const int n = static_cast<int>(cost.size());
   const auto local = [&](int i) {
@@ -164,14 +216,16 @@ void SelectMinimum(Curve* c) {
   c->best_cost = c->second_cost = std::numeric_limits<float>::infinity();
   for (int i = 0; i < n; ++i) {
     if (!local(i)) continue;
-    const float at_vertex = VertexCost(cost, i);
-    if (at_vertex < c->best_cost) {
+    const float value = at_vertices ? VertexCost(cost, i) : cost[i];
+    if (value < c->best_cost) {
       c->best = i;
-      c->best_cost = at_vertex;
+      c->best_cost = value;
     }
   }
   for (int i = 0; i < n; ++i) {
-    if (local(i) && std::abs(i - c->best) >= 2) c->second_cost = std::min(c->second_cost, VertexCost(cost, i));
+    if (local(i) && std::abs(i - c->best) >= 2) {
+      c->second_cost = std::min(c->second_cost, at_vertices ? VertexCost(cost, i) : cost[i]);
+    }
   }
 }
 
@@ -202,9 +256,10 @@ void SampleRow(const uchar* row, int x0, const CubicWeights& cubic, int count, f
 // Gauss-Newton on s for sum (L(x - s/2) - R(x - d + s/2))^2. Shifting both windows half-way
 // gives both the same interpolation blur (the idea of Shimizu and Okutomi's bias cancellation).
 // Every sample of a window row shares one fraction, so each row is sampled once per
-// iteration, one pixel wider on each side for the central-difference gradients.
+// iteration, one pixel wider on each side for the central-difference gradients. With `glare`
+// the pairs GlareSsd leaves out are left out here too.
 double RefineShift(const cv::Mat& left, const cv::Mat& right, int u, int v, int d, int half,
-                   double s) {
+                   bool glare, double s) {
   const int n = 2 * half + 1;
   float l[33][3], r[33][3];  // window_px <= 31, plus one each side
   for (int iteration = 0; iteration < 8; ++iteration) {
@@ -218,6 +273,7 @@ double RefineShift(const cv::Mat& left, const cv::Mat& right, int u, int v, int 
       SampleRow(left.ptr<uchar>(v + dv), il, wl, n + 2, l);
       SampleRow(right.ptr<uchar>(v + dv), ir, wr, n + 2, r);
       for (int k = 1; k <= n; ++k) {
+        if (glare && OneViewSparkle(Brightest(l[k]), Brightest(r[k]))) continue;
         for (int c = 0; c < 3; ++c) {
           const float gl = 0.5f * (l[k + 1][c] - l[k - 1][c]);
           const float gr = 0.5f * (r[k + 1][c] - r[k - 1][c]);
@@ -305,11 +361,12 @@ PointSearch PlanPoint(const cv::Mat& left, const SalientPoint& p, const float* l
   if (v - half < 0 || v + half >= left.rows || u - half < 0 || u + half >= left.cols ||
       range.size() < 3 || u - range.start + half + kPad >= left.cols) {
     plan.decision = SearchDecision::kNearBorder;
-  } else if (SaturatedShare(left, u, v, half) > options.max_saturated_share) {
-    plan.decision = SearchDecision::kSaturated;
-  } else {
-    plan.decision = SearchDecision::kSearch;
+    return plan;
   }
+  const Exposure exposure = WindowExposure(left, u, v, half);
+  plan.glare = exposure.clipped > options.max_saturated_share;
+  plan.decision = plan.glare && exposure.dark < options.glare_min_dark_share ? SearchDecision::kSaturated
+                                                                           : SearchDecision::kSearch;
   return plan;
 }
 
@@ -337,8 +394,8 @@ std::optional<StereoMatch> MatchPoint(const cv::Mat& left, const cv::Mat& right,
       ++stats->saturated;
       return std::nullopt;
   }
-  ScanLine(left, right, u, v, -1, range, half, &forward);
-  SelectMinimum(&forward);
+  ScanLine(left, right, u, v, -1, range, half, plan.glare, &forward);
+  SelectMinimum(&forward, !plan.glare);
   const int best = forward.best;
   const int n = static_cast<int>(forward.cost.size());
   const auto [lowest, highest] = std::minmax_element(forward.cost.begin(), forward.cost.end());
@@ -364,14 +421,20 @@ std::optional<StereoMatch> MatchPoint(const cv::Mat& left, const cv::Mat& right,
     ++stats->flat;
     return std::nullopt;
   }
-  if (r0 > options.max_relative_ssd * WindowEnergy(left, u, v, half)) {
+  // A glare template's edges, clipped against dark, are the sharpest there are: half a pixel
+  // off the grid they cost many times more than at their place, so compare at the vertex.
+  const float best_ssd = plan.glare ? VertexCost(forward.cost, best) : r0;
+  if (best_ssd > options.max_relative_ssd * WindowEnergy(left, u, v, half)) {
     ++stats->dissimilar;
     return std::nullopt;
   }
   // A second minimum nearly as deep: repeated texture. The floor of one grey level squared
   // per pixel keeps two perfect (zero) minima ambiguous too.
+  // The glare cost knows less (it leaves pairs out, and sunlit white paint clips like glints
+  // do): its rival must be four times worse, not twice.
   const double floor = window_pixels;
-  if (forward.best_cost + floor > options.ambiguity_ratio * (forward.second_cost + floor)) {
+  const double ratio = plan.glare ? options.ambiguity_ratio * options.ambiguity_ratio : options.ambiguity_ratio;
+  if (forward.best_cost + floor > ratio * (forward.second_cost + floor)) {
     ++stats->ambiguous;
     return std::nullopt;
   }
@@ -385,8 +448,8 @@ std::optional<StereoMatch> MatchPoint(const cv::Mat& left, const cv::Mat& right,
     ++stats->near_border;
     return std::nullopt;
   }
-  ScanLine(right, left, u_right, v, +1, back, half, &reverse);
-  SelectMinimum(&reverse);
+  ScanLine(right, left, u_right, v, +1, back, half, plan.glare, &reverse);
+  SelectMinimum(&reverse, !plan.glare);
   if (std::abs(back.start + reverse.best - d) > options.reverse_tolerance_px) {
     ++stats->reverse_failed;
     return std::nullopt;
@@ -395,15 +458,17 @@ std::optional<StereoMatch> MatchPoint(const cv::Mat& left, const cv::Mat& right,
   double s = 0.0;
   if (options.subpixel != SubpixelMethod::kNone) s = ParabolaVertex(rm, r0, rp);  // Eq. (4-10)
   if (options.subpixel == SubpixelMethod::kParabolaGradient) {
-    s = RefineShift(left, right, u, v, d, half, s);
+    s = RefineShift(left, right, u, v, d, half, plan.glare, s);
   }
   ++stats->accepted;
-  return StereoMatch{u, v, static_cast<float>(d - s), p.polarity, r0};
+  stats->glare += plan.glare;
+  return StereoMatch{u, v, static_cast<float>(d - s), p.polarity, r0, plan.glare};
 }
 
 void Add(const MatchStats& part, MatchStats* total) {
   total->candidates += part.candidates;
   total->accepted += part.accepted;
+  total->glare += part.glare;
   total->near_border += part.near_border;
   total->nothing_to_search += part.nothing_to_search;
   total->at_range_limit += part.at_range_limit;
@@ -501,6 +566,8 @@ const ParameterTable<MatchOptions>& MatchParameters() {
               [](O& o) -> double& { return o.max_relative_ssd; })
       .Double("max_saturated_share", "Reject templates with more saturated pixels (sun glitter)", "", 0, 1,
               [](O& o) -> double& { return o.max_saturated_share; })
+      .Double("glare_min_dark_share", "...but match those this dark with the glare cost (a hull in glitter; 1: never)", "", 0, 1,
+              [](O& o) -> double& { return o.glare_min_dark_share; })
       .Choice("subpixel", "Sub-pixel refinement: Eq. (4-10), then Gauss-Newton", {"none", "parabola", "parabola_gradient"},
               [](O& o) -> SubpixelMethod& { return o.subpixel; })
       .Int("min_row_support", "Matches needed on the neighbouring rows (0: off)", "", 0, 8,

@@ -30,6 +30,10 @@ struct MatchOptions {
   // Reject templates with more than this share of saturated pixels (2 of a 7x7 window): where
   // the sensor clips (sun glitter) the true pattern is unknown and windows match by accident.
   double max_saturated_share = 0.05;
+  // ... unless at least this share of it is dark (no channel above half the clip level): a
+  // hull against sun glitter. Such a template is matched with the glare cost (see
+  // GlareSsd in ssd_matcher.cc). 1 turns this off.
+  double glare_min_dark_share = 0.35;
   SubpixelMethod subpixel = SubpixelMethod::kParabolaGradient;
   // Keep a match only with this many others on the neighbouring rows (within 2 rows, 2 px,
   // 0.5 px of disparity): edges of hulls and masts run over many rows, a chance match between
@@ -49,12 +53,14 @@ struct StereoMatch {
   float disparity_px = 0.0f;   // sub-pixel
   int polarity = 0;            // of the salient point it came from
   float ssd = 0.0f;            // SSD at the best whole-pixel disparity
+  bool glare = false;          // matched with the glare cost (a saturated template)
 };
 
 // Why candidates were rejected, one count each (a candidate counts once, first reason).
 struct MatchStats {
   int candidates = 0;
   int accepted = 0;
+  int glare = 0;           // of them, matched with the glare cost (a hull in sun glitter)
   int near_border = 0;     // window or disparity range leaves the image
   int nothing_to_search = 0;  // the sea there is nearer than min_range_m: no target possible
   int at_range_limit = 0;  // best disparity on the edge of the searched range
@@ -89,6 +95,7 @@ struct PointSearch {
   SearchDecision decision = SearchDecision::kNearBorder;
   int u = 0;               // template column (the salient point's, rounded)
   cv::Range disparities;   // searched, when decision is kSearch
+  bool glare = false;      // a saturated template with a dark part: searched with the glare cost
 };
 // MatchSalientPoints in two steps, so that a caller can prepare (rectify) only the right rows
 // matching reads: PlanSearches makes the checks that need only the left image (window or range

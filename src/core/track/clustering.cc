@@ -21,9 +21,16 @@ double DisparityTolerance(double disparity_px, double absolute_px, double share)
 
 namespace {
 
+// A point's weight in its cluster's mean: inverse variance. Glare-cost matches (a hull against
+// sun glitter) are about four times less precise in disparity than plain SSD ones
+// (measurement_accuracy: 0.25 px RMS against 0.03-0.07 px), so they count a sixteenth: a ship
+// that plain matches see keeps their precision, a boat seen only against the glitter is still
+// placed.
+double MeanWeight(const MeasuredPoint& p) { return p.match.glare ? 1.0 / 16.0 : 1.0; }
+
 struct Accumulator {
   FrameCluster out;
-  double sum_u = 0, sum_v = 0, sum_d = 0, sum_img_u = 0, sum_img_v = 0;
+  double sum_w = 0, sum_u = 0, sum_v = 0, sum_d = 0, sum_img_u = 0, sum_img_v = 0;
   Eigen::Vector3d sum_world = Eigen::Vector3d::Zero();
 
   void Add(const MeasuredPoint& p, const LevelledPoint& l) {
@@ -35,24 +42,25 @@ struct Accumulator {
       out.u_min = out.u_max = l.u;
     }
     ++c.points;
-    sum_u += l.u;
-    sum_v += l.v;
-    sum_d += l.disparity_px;
-    sum_img_u += p.left_px.x();
-    sum_img_v += p.left_px.y();
-    sum_world += p.world_m;
+    const double w = MeanWeight(p);
+    sum_w += w;
+    sum_u += w * l.u;
+    sum_v += w * l.v;
+    sum_d += w * l.disparity_px;
+    sum_img_u += w * p.left_px.x();
+    sum_img_v += w * p.left_px.y();
+    sum_world += w * p.world_m;
     c.u_min_px = std::min(c.u_min_px, p.left_px.x());
     c.u_max_px = std::max(c.u_max_px, p.left_px.x());
     c.v_min_px = std::min(c.v_min_px, p.left_px.y());
     c.v_max_px = std::max(c.v_max_px, p.left_px.y());
     out.u_min = std::min(out.u_min, l.u);
     out.u_max = std::max(out.u_max, l.u);
-    const double n = c.points;
-    out.levelled = {sum_u / n, sum_v / n, sum_d / n};
-    c.u_px = sum_img_u / n;
-    c.v_px = sum_img_v / n;
-    c.disparity_px = sum_d / n;
-    c.world_m = sum_world / n;
+    out.levelled = {sum_u / sum_w, sum_v / sum_w, sum_d / sum_w};
+    c.u_px = sum_img_u / sum_w;
+    c.v_px = sum_img_v / sum_w;
+    c.disparity_px = sum_d / sum_w;
+    c.world_m = sum_world / sum_w;
   }
 };
 

@@ -42,10 +42,9 @@ struct Score {
   int n[2] = {0, 0};
 };
 
-Score Measure(const Scenario& scenario, int frames) {
+Score Measure(const Scenario& scenario, int frames, const MeasurementOptions& options = {}) {
   const StereoSimulator sim(scenario);
   StereoMeasurement measurement(sim.scene().rig());
-  const MeasurementOptions options;
   Score score;
   for (int f = 0; f < frames; ++f) {
     const SimulatedFrame frame = sim.Render(f);
@@ -93,6 +92,38 @@ TEST(StereoMeasurement, FewVerifiedPointsOnGlitter) {
               score.off_target, 100.0 * share);
   // The goal of the measurement issue: 95 % with the sun low ahead and sea state 4.
   EXPECT_GT(share, 0.95);
+}
+
+// The demo's fishing boat: 22 m long, 600 m off, dark against the sun's glitter path. Nearly
+// every template on it holds clipped glints, so the plain SSD rejects them as saturated;
+// the glare cost (GlareSsd) must find the boat and measure it.
+Scenario BoatInGlitter() {
+  return ParseScenario(
+      "duration_s: 1\nfps: 10\nseed: 7\n"
+      "rig: {baseline_m: 8.14, height_m: 20, camera: {width_px: 720, height_px: 480, hfov_deg: 43}}\n"
+      "own_ship: {speed_kn: 12}\n"
+      "environment: {sun: {elevation_deg: 25, azimuth_deg: 15}, sea_state: 3, glitter: 0.5, clouds: 0.35}\n"
+      "targets:\n"
+      "  - {name: fishing boat, type: fishing, length_m: 22, start: {x_m: 150, z_m: 600}, course_deg: 200, speed_kn: 7}\n",
+      "boat_in_glitter.yaml");
+}
+
+TEST(StereoMeasurement, MeasuresASmallBoatAgainstSunGlitter) {
+  constexpr int kFrames = 5;
+  MeasurementOptions plain;
+  plain.match.glare_min_dark_share = 1.0;  // no glare cost
+  const Score without = Measure(BoatInGlitter(), kFrames, plain);
+  const Score with = Measure(BoatInGlitter(), kFrames, MeasurementOptions());
+  const double rms = std::sqrt(with.disparity_sq[0] / std::max(1, with.n[0]));
+  const double range_rms = std::sqrt(with.range_sq_percent[0] / std::max(1, with.n[0]));
+  std::printf("boat in glitter: %d points without the glare cost, %d with (%d off target), disparity "
+              "RMS %.3f px, range RMS %.2f %%\n", without.n[0], with.n[0], with.off_target, rms, range_rms);
+  EXPECT_LT(without.n[0], kFrames);  // under one point a frame: the boat is not seen
+  EXPECT_GE(with.n[0], 3 * kFrames);  // enough for the tracker to hold it
+  EXPECT_EQ(with.off_target, 0);
+  // Glints bloom into the boat's outline differently in each view: a few tenths of a pixel,
+  // 1 to 3 % of range at 600 m, where the plain SSD measures nothing at all.
+  EXPECT_LT(rms, 0.4);
 }
 
 TEST(StereoMeasurement, RightRowsRectifiedLaterMeasureAsAWholeRectifiedPair) {

@@ -181,6 +181,57 @@ TEST(MatchSalientPoints, RecoversASubPixelShiftOfAnEdge) {
   EXPECT_GT(worst_whole, 0.3);  // the case the parabola is there for
 }
 
+// Sea in sun glitter at 185 grey, a third of it sparkles clipped to white, different in each
+// view (glitter is specular: 8-20 m apart the cameras see different glints); rows 20..59 hold
+// a dark striped hull from `edge` to `edge + width`, blurred and pixel-integrated as in BoxImage.
+cv::Mat GlitterHullImage(double edge, double width, unsigned seed) {
+  cv::RNG rng(seed);
+  cv::Mat image(80, 320, CV_8UC3);
+  for (int v = 0; v < image.rows; ++v) {
+    for (int u = 0; u < image.cols; ++u) {
+      const double sea = rng.uniform(0.0, 1.0) < 0.33 ? 255.0 : 185.0;
+      const double cover = v >= 20 && v < 60 ? StepCover(u, edge, 0.7) - StepCover(u, edge + width, 0.7) : 0.0;
+      const double hull = 55.0 + 20.0 * ((v / 6) % 2);
+      image.at<cv::Vec3b>(v, u) = cv::Vec3b::all(cv::saturate_cast<uchar>(cover * hull + (1.0 - cover) * sea));
+    }
+  }
+  return image;
+}
+
+TEST(MatchSalientPoints, MatchesAHullAgainstGlitterThatDiffersBetweenTheViews) {
+  const double truth = 14.3;
+  const cv::Mat left = GlitterHullImage(150.4, 30.0, 1), right = GlitterHullImage(150.4 - truth, 30.0, 2);
+  std::vector<SalientPoint> hull = PointsAt(150.0, {24, 28, 32, 36, 40, 44, 48, 52, 56}, -1);
+  const std::vector<SalientPoint> far_edge = PointsAt(180.0, {24, 28, 32, 36, 40, 44, 48, 52, 56}, +1);
+  hull.insert(hull.end(), far_edge.begin(), far_edge.end());
+  MatchOptions options = Options();
+  options.glare_min_dark_share = 1.0;  // the plain SSD: every template is too saturated
+  const MatchResult plain = MatchSalientPoints(left, right, hull, options, kFocal, kBaseline);
+  EXPECT_TRUE(plain.matches.empty());
+  EXPECT_GE(plain.stats.saturated, static_cast<int>(hull.size()) - 1);
+
+  const MatchResult glare = MatchSalientPoints(left, right, hull, Options(), kFocal, kBaseline);
+  // Where a glint lies behind an edge pixel in one view only, that pixel's grey differs
+  // between the views: some edge windows stay dissimilar. Two in three must match.
+  EXPECT_GE(glare.matches.size(), hull.size() * 2 / 3);
+  EXPECT_EQ(glare.stats.glare, static_cast<int>(glare.matches.size()));
+  double sum_sq = 0.0;
+  for (const StereoMatch& m : glare.matches) {
+    EXPECT_NEAR(m.disparity_px, truth, 0.5) << "row " << m.v << " column " << m.u;
+    sum_sq += (m.disparity_px - truth) * (m.disparity_px - truth);
+  }
+  const double rms = std::sqrt(sum_sq / std::max<size_t>(1, glare.matches.size()));
+  std::printf("hull in glitter: %zu of %zu points, disparity RMS %.3f px\n", glare.matches.size(),
+              hull.size(), rms);
+  EXPECT_LT(rms, 0.25);
+
+  // The glitter alone, above the hull, has nothing dark: its templates stay rejected.
+  const MatchResult sea = MatchSalientPoints(left, right, PointsAt(165.0, {4, 8, 12, 16}, +1), Options(),
+                                             kFocal, kBaseline);
+  EXPECT_TRUE(sea.matches.empty());
+  EXPECT_EQ(sea.stats.saturated, 4);
+}
+
 TEST(MatchSalientPoints, ReverseCheckRejectsARepeatedTextureFalseMatch) {
   // The left image holds the hull twice (at 100 and, 4 levels lighter, at 130); the right holds
   // it once, at 90. From the copy the best right window is that hull (d = 40), but searching
@@ -267,6 +318,9 @@ TEST(MatchOptions, CheckNamesEachField) {
   o = MatchOptions();
   o.max_saturated_share = 2;
   EXPECT_NE(message(o).find("match.max_saturated_share"), std::string::npos);
+  o = MatchOptions();
+  o.glare_min_dark_share = -0.1;
+  EXPECT_NE(message(o).find("match.glare_min_dark_share"), std::string::npos);
   o = MatchOptions();
   o.min_curvature = std::nan("");
   EXPECT_NE(message(o).find("match.min_curvature"), std::string::npos);

@@ -23,6 +23,20 @@ TEST(ClusterPoints, NearbyPointsMergeIntoTheirRunningMean) {
   EXPECT_NEAR(clusters[0].cluster.disparity_px, kFocalPx * testing::kBaselineM / 1000.0, 1e-4);
 }
 
+TEST(ClusterPoints, GlareMatchesCountASixteenthOfAPlainOne) {
+  // Two plain points at 1000 m and two glare-cost ones at 1010 m: the mean is weighted by
+  // inverse variance, the glare points being four times less precise in disparity.
+  std::vector<MeasuredPoint> points = {PointAt(0.0, 5.0, 1000.0, 1), PointAt(1.0, 5.0, 1000.0, 1),
+                                       PointAt(0.0, 6.0, 1010.0, 1), PointAt(1.0, 6.0, 1010.0, 1)};
+  points[2].match.glare = points[3].match.glare = true;
+  const auto clusters = ClusterPoints(points, kFocalPx, ClusterOptions{});
+  ASSERT_EQ(clusters.size(), 1u);
+  EXPECT_NEAR(clusters[0].cluster.world_m.z(), (2 * 1000.0 + 2 * 1010.0 / 16) / (2 + 2.0 / 16), 1e-6);
+  // Glare points alone place their cluster as they are.
+  const std::vector<MeasuredPoint> glare_only(points.begin() + 2, points.end());
+  EXPECT_NEAR(ClusterPoints(glare_only, kFocalPx, ClusterOptions{}).at(0).cluster.world_m.z(), 1010.0, 1e-6);
+}
+
 TEST(ClusterPoints, SplitsByDistanceDisparityAndPolarity) {
   ClusterOptions options;
   options.min_points = 1;
