@@ -2,12 +2,15 @@
 // [SECONDS] [--no-plan]` under a real X server (xvfb-run) opens the recording in the
 // MainWindow, plays it at its own rate for SECONDS (default 10) and prints the frames processed
 // and presented per second, frames dropped, latency from the source to the screen, and how late
-// the GUI thread's event loop ran (99th percentile and maximum). Measured, never asserted.
-// --no-plan hides the plan view's dock: with an OpenGL widget inside, Qt composes the whole
-// window through OpenGL on every repaint, which is what software OpenGL makes slow.
+// the GUI thread's event loop ran (99th percentile and maximum), then how fast the whole
+// window can repaint. Measured, never asserted.
+// --no-plan hides the plan view's dock, to see what the plan view costs the GUI thread. (As a
+// QOpenGLWidget it made Qt compose the whole window through OpenGL on every repaint, slow on
+// software OpenGL; it now renders offscreen and paints a picture, src/gui/plan_view.h.)
 #include "gui/event_loop_probe.h"
 #include "gui/main_window.h"
 #include "gui/palette.h"
+#include "gui/plan_view.h"
 
 #include <algorithm>
 #include <chrono>
@@ -18,12 +21,9 @@
 
 #include <QApplication>
 #include <QDockWidget>
-#include <QSurfaceFormat>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
 
 int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   if (argc < 2) {
     std::fprintf(stderr, "usage: display_bench RECORDING [SECONDS] [--no-plan]\n");
@@ -83,5 +83,21 @@ int main(int argc, char** argv) {
   }
   std::printf("  GUI event loop lateness: p99 %.1f ms, max %.1f ms (%zu samples of %d ms)\n",
               probe->QuantileMs(0.99), probe->MaxMs(), probe->samples(), probe->interval_ms());
+
+  // How fast the whole window can repaint: the last frame presented again (video, overlays,
+  // table, the plan's targets rebuilt and rendered) and painted at once.
+  window.Pause();
+  constexpr int kRepaints = 40;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < kRepaints; ++i) {
+    if (window.shown_frame() && window.shown_frame()->result) {
+      window.plan_view()->SetTargets(window.shown_frame()->result->targets);
+    }
+    window.PresentNow();
+    window.repaint();
+  }
+  const double repaint_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kRepaints;
+  std::printf("  whole-window repaint: %.1f ms, %.0f fps possible\n", repaint_ms, 1000.0 / repaint_ms);
   return 0;
 }

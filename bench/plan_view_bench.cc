@@ -1,7 +1,8 @@
 // Plan view render time (issue 6: at most 15 ms with 40 targets and 10-minute trails).
 // A plain program, run under a real X server (xvfb-run): it shows a PlanView, moves 40
 // targets with 60 past positions each frame by frame, and prints the time of each Render()
-// (geometry rebuild and VTK draw, finished with glFinish) as mean, 95th percentile and max.
+// (geometry rebuild, VTK's offscreen draw and reading the picture back, which waits for the
+// draw to finish) and of painting that picture, as median, mean, 95th percentile and max.
 #include "core/track/target.h"
 #include "gui/plan_view.h"
 
@@ -12,9 +13,6 @@
 #include <vector>
 
 #include <QApplication>
-#include <QSurfaceFormat>
-#include <QVTKOpenGLNativeWidget.h>
-#include <vtkRenderWindow.h>
 
 namespace {
 
@@ -46,7 +44,6 @@ lookout::Target MakeTarget(int id, int frame) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   lookout::gui::PlanView view;
   view.resize(560, 560);
@@ -55,21 +52,23 @@ int main(int argc, char** argv) {
   view.SetSelectedTarget(3);
   for (int i = 0; i < 20; ++i) QApplication::processEvents();  // context and first paint
 
-  std::vector<double> ms, draw_ms;
+  std::vector<double> ms, draw_ms, paint_ms;
   for (int frame = 0; frame < kFrames; ++frame) {
     std::vector<lookout::Target> targets;
     for (int id = 1; id <= kTargets; ++id) targets.push_back(MakeTarget(id, frame));
     const auto start = std::chrono::steady_clock::now();
     view.SetTargets(targets);
     view.Render();
-    view.renderWindow()->WaitForCompletion();
     const auto drawn = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(drawn - start).count());
-    // The same scene again: VTK's draw alone, without the geometry rebuild.
+    // The same scene again: VTK's draw and the read-back alone, without the geometry rebuild.
     view.Render();
-    view.renderWindow()->WaitForCompletion();
-    draw_ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - drawn)
+    const auto redrawn = std::chrono::steady_clock::now();
+    draw_ms.push_back(std::chrono::duration<double, std::milli>(redrawn - drawn).count());
+    // What the GUI thread then spends showing it: the paint into the window.
+    view.repaint();
+    paint_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - redrawn)
             .count());
     QApplication::processEvents();
   }
@@ -85,5 +84,6 @@ int main(int argc, char** argv) {
   };
   print("update + render:", ms);
   print("render of an unchanged scene:", draw_ms);
+  print("paint of the rendered picture:", paint_ms);
   return 0;
 }

@@ -15,8 +15,12 @@ pkg_check_modules(GSTREAMER REQUIRED IMPORTED_TARGET gstreamer-1.0 gstreamer-app
 
 if(LOOKOUT_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Concurrent Test)
-  find_package(VTK 9 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 RenderingCore
-               RenderingAnnotation RenderingFreeType InteractionStyle CommonCore)
+  # No GUISupportQt: the plan view renders offscreen and paints a QImage (src/gui/plan_view.h).
+  find_package(VTK 9 REQUIRED COMPONENTS RenderingOpenGL2 RenderingCore RenderingAnnotation
+               RenderingFreeType CommonCore)
+  # Asked directly whether GLX is there before VTK, which aborts without it (src/gui/glx_probe.h).
+  find_package(X11 REQUIRED)
+  find_package(OpenGL REQUIRED COMPONENTS GLX)
 endif()
 
 if(LOOKOUT_BUILD_TESTS)

@@ -23,6 +23,7 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     display_colors.cc
     display_format.cc
     event_loop_probe.cc
+    glx_probe.cc
     dispose_later.h
     image_convert.cc
     live_bar.cc
@@ -33,6 +34,7 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     main_window_live.cc
     main_window_menus.cc
     media_icons.cc
+    offscreen_vtk_window.cc
     options_panel.cc
     overlay_geometry.cc
     palette.cc
@@ -50,7 +52,8 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     target_table_model.cc
     video_overlays.cc
     video_view.cc
-  PUBLIC_LINK lookout::core Qt5::Core Qt5::Gui Qt5::Widgets Qt5::Concurrent ${VTK_LIBRARIES})
+  PUBLIC_LINK lookout::core Qt5::Core Qt5::Gui Qt5::Widgets Qt5::Concurrent ${VTK_LIBRARIES}
+  PRIVATE_LINK X11::X11 OpenGL::GLX)
 set_target_properties(lookout_gui PROPERTIES AUTOMOC ON)
 target_compile_definitions(lookout_gui PRIVATE LOOKOUT_VERSION="${PROJECT_VERSION}")
 # VTK's object factories (OpenGL2 rendering, FreeType text) register through autoinit.

@@ -16,8 +16,6 @@
 #include <QFileInfo>
 #include <QSettings>
 #include <QStatusBar>
-#include <QSurfaceFormat>
-#include <QVTKOpenGLNativeWidget.h>
 
 namespace lookout::gui {
 namespace {
@@ -161,8 +159,6 @@ std::optional<CommandLine> ParseCommandLine(const QApplication& app) {
 }  // namespace
 
 int RunApplication(int argc, char** argv) {
-  // Before the QApplication exists, or the VTK view gets a context it cannot use (GUIDE §4).
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName(QStringLiteral("Lookout"));
   QCoreApplication::setOrganizationDomain(QStringLiteral("lookout.github.io"));

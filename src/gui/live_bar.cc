@@ -77,8 +77,8 @@ void LiveBar::SetConnection(const LiveConnection& connection) {
 }
 
 void LiveBar::ShowRecording(const RecorderStatus* status) {
-  // Polled a few times a second: widgets change only when what they show does, since with
-  // the OpenGL plan view inside every repaint composes the whole window.
+  // Polled a few times a second: widgets change only when what they show does, so the window
+  // repaints no more than it must.
   const bool recording = status != nullptr;
   if (recording != recording_now_ || record_->text().isEmpty()) {
     recording_now_ = recording;

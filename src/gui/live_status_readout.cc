@@ -90,8 +90,8 @@ void LiveStatusReadout::Show(const LiveStatus& status, const WallClock& wall) {
                            ? ColorsFor(CurrentPalette()).target_lost
                            : label_->parentWidget()->palette().color(QPalette::WindowText);
   label_->show();
-  // Polled a few times a second: with the OpenGL plan view inside, every repaint composes the
-  // whole window, so the label changes only when what it says does.
+  // Polled a few times a second: the label changes only when what it says does, so the window
+  // repaints no more than it must.
   if (shown == label_->text() && color == label_->palette().color(QPalette::WindowText)) return;
   label_->setText(shown);
   label_->setToolTip(text_);

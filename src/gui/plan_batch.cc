@@ -14,6 +14,7 @@ namespace lookout::gui {
 PlanBatch::PlanBatch(Kind kind, double depth, float width_px)
     : kind_(kind),
       depth_(depth),
+      width_px_(width_px),
       points_(vtkSmartPointer<vtkPoints>::New()),
       cells_(vtkSmartPointer<vtkCellArray>::New()),
       colors_(vtkSmartPointer<vtkUnsignedCharArray>::New()),
@@ -33,16 +34,17 @@ PlanBatch::PlanBatch(Kind kind, double depth, float width_px)
   mapper->SetColorModeToDirectScalars();  // the bytes are the colours, no lookup table
   actor_->SetMapper(mapper);
   actor_->GetProperty()->SetLighting(false);
-  SetWidth(width_px);
+  SetDevicePixelRatio(1.0);
 }
 
 PlanBatch::~PlanBatch() = default;
 
-void PlanBatch::SetWidth(float width_px) {
+void PlanBatch::SetDevicePixelRatio(double ratio) {
+  const float width = width_px_ * static_cast<float>(ratio);
   if (kind_ == Kind::kLines) {
-    actor_->GetProperty()->SetLineWidth(width_px);
+    actor_->GetProperty()->SetLineWidth(width);
   } else {
-    actor_->GetProperty()->SetPointSize(width_px);
+    actor_->GetProperty()->SetPointSize(width);
   }
 }
 

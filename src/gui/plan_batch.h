@@ -30,7 +30,8 @@ class PlanBatch {
   void AddDot(const Eigen::Vector2d& at, const QColor& color);
   // Hands the new geometry to VTK; call after the Add()s.
   void Commit();
-  void SetWidth(float width_px);
+  // Keeps lines and dots `width_px` widget pixels wide when each is `ratio` device pixels.
+  void SetDevicePixelRatio(double ratio);
 
   vtkActor* actor() const { return actor_; }
 
@@ -39,6 +40,7 @@ class PlanBatch {
 
   Kind kind_;
   double depth_;
+  float width_px_;
   vtkSmartPointer<vtkPoints> points_;
   vtkSmartPointer<vtkCellArray> cells_;
   vtkSmartPointer<vtkUnsignedCharArray> colors_;

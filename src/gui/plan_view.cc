@@ -12,12 +12,10 @@
 
 #include <QEvent>
 #include <QMouseEvent>
+#include <QPainter>
 #include <QWheelEvent>
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkInteractorStyleUser.h>
-#include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -65,7 +63,7 @@ double RingIntervalNm(double range_nm) {
 }
 
 PlanView::PlanView(QWidget* parent)
-    : QVTKOpenGLNativeWidget(parent),
+    : QWidget(parent),
       renderer_(vtkSmartPointer<vtkRenderer>::New()),
       frame_lines_(std::make_unique<PlanBatch>(PlanBatch::Kind::kLines, 0.0, 1.0f)),
       trails_(std::make_unique<PlanBatch>(PlanBatch::Kind::kDots, 0.1, 3.0f)),
@@ -73,16 +71,9 @@ PlanView::PlanView(QWidget* parent)
       symbols_(std::make_unique<PlanBatch>(PlanBatch::Kind::kLines, 0.3, 2.0f)),
       highlight_(std::make_unique<PlanBatch>(PlanBatch::Kind::kLines, 0.4, 2.0f)),
       colors_(ColorsFor(CurrentPalette())) {
-  auto window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
-  setRenderWindow(window);
-  // No multisampling and no FXAA: on software OpenGL (Xvfb, bridge PCs without a GPU driver)
-  // 8x MSAA doubles the draw time and FXAA triples it (bench/plan_view_bench.cc).
-  window->SetMultiSamples(0);
-  window->AddRenderer(renderer_);
-  // The view handles mouse and wheel itself: VTK's camera interaction stays off.
-  if (vtkRenderWindowInteractor* interactor = window->GetInteractor()) {
-    interactor->SetInteractorStyle(vtkSmartPointer<vtkInteractorStyleUser>::New());
-  }
+  window_.AddRenderer(renderer_);
+  // The picture covers every pixel: no background to erase first.
+  setAttribute(Qt::WA_OpaquePaintEvent);
   vtkCamera* camera = renderer_->GetActiveCamera();
   camera->ParallelProjectionOn();
   camera->SetPosition(0.0, 0.0, 100.0);
@@ -165,6 +156,12 @@ void PlanView::SetTrueVectors(bool true_vectors) {
 double PlanView::MetresPerPixel() const {
   const double half_min_px = std::max(60.0, std::min(width(), height()) / 2.0);
   return range_nm_ * kMetresPerNauticalMile / (half_min_px - kBearingMarginPx);
+}
+
+QSize PlanView::DeviceSize() const {
+  const double ratio = devicePixelRatioF();
+  return {static_cast<int>(std::lround(width() * ratio)),
+          static_cast<int>(std::lround(height() * ratio))};
 }
 
 QPointF PlanView::PlanToWidget(const Eigen::Vector2d& plan_m) const {
@@ -323,24 +320,58 @@ void PlanView::RebuildTargets() {
 }
 
 void PlanView::Render() {
+  // Hidden (its dock closed): a render would be thrown away; the next paint draws what changed.
+  if (!isVisible()) return;
+  RenderImage();
+  update();
+}
+
+bool PlanView::NeedsRender() const {
+  return frame_dirty_ || targets_dirty_ || image_.size() != DeviceSize();
+}
+
+void PlanView::RenderImage() {
+  if (!window_.available()) return;
   const auto start = std::chrono::steady_clock::now();
+  const double ratio = devicePixelRatioF();
+  if (ratio != batch_pixel_ratio_) {
+    for (PlanBatch* batch :
+         {frame_lines_.get(), trails_.get(), vectors_.get(), symbols_.get(), highlight_.get()}) {
+      batch->SetDevicePixelRatio(ratio);
+    }
+    batch_pixel_ratio_ = ratio;
+  }
   UpdateCamera();
   if (frame_dirty_) RebuildFrame();
   if (targets_dirty_) RebuildTargets();
-  renderWindow()->Render();
+  image_ = window_.Render(DeviceSize(), ratio);
   last_render_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void PlanView::paintEvent(QPaintEvent* /*event*/) {
+  QPainter painter(this);
+  if (!window_.available()) {
+    PaintUnavailable(&painter);
+    return;
+  }
+  // Normally Render() has drawn the picture already; a resize, a palette change or a first
+  // show leaves it stale, and it is drawn here, once.
+  if (NeedsRender()) RenderImage();
+  painter.drawImage(QPointF(0.0, 0.0), image_);
+}
+
+void PlanView::PaintUnavailable(QPainter* painter) {
+  painter->fillRect(rect(), colors_.plan_background);
+  painter->setPen(colors_.plan_text);
+  painter->drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
+                    tr("Plan view unavailable: %1").arg(window_.error()));
 }
 
 void PlanView::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::LeftButton) emit TargetClicked(TargetAt(MousePosition(event)));
   event->accept();
 }
-
-// Mouse moves, releases and double-clicks are swallowed: VTK's camera must not move.
-void PlanView::mouseMoveEvent(QMouseEvent* event) { event->accept(); }
-void PlanView::mouseReleaseEvent(QMouseEvent* event) { event->accept(); }
-void PlanView::mouseDoubleClickEvent(QMouseEvent* event) { event->accept(); }
 
 void PlanView::wheelEvent(QWheelEvent* event) {
   const std::vector<double>& ranges = PlanRangesNm();
@@ -356,20 +387,18 @@ void PlanView::wheelEvent(QWheelEvent* event) {
   event->accept();
 }
 
+// Both leave the picture stale; the repaint Qt sends (or update()) draws it anew.
 void PlanView::resizeEvent(QResizeEvent* event) {
-  QVTKOpenGLNativeWidget::resizeEvent(event);
-  frame_dirty_ = targets_dirty_ = true;
-  UpdateCamera();
-  RebuildFrame();
-  RebuildTargets();
+  QWidget::resizeEvent(event);
+  frame_dirty_ = targets_dirty_ = true;  // symbols and labels are sized in pixels
 }
 
 void PlanView::changeEvent(QEvent* event) {
-  QVTKOpenGLNativeWidget::changeEvent(event);
+  QWidget::changeEvent(event);
   if (event->type() != QEvent::PaletteChange) return;
   colors_ = ColorsFor(CurrentPalette());
   frame_dirty_ = targets_dirty_ = true;
-  if (isVisible()) Render();
+  update();
 }
 
 }  // namespace lookout::gui

@@ -2,15 +2,18 @@
 
 #include "core/track/target.h"
 #include "gui/display_colors.h"
+#include "gui/offscreen_vtk_window.h"
 
 #include <map>
 #include <memory>
 #include <vector>
 
+#include <QImage>
 #include <QPointF>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QWidget>
 #include <vtkSmartPointer.h>
 
+class QPainter;
 class vtkRenderer;
 class vtkTextActor;
 
@@ -28,7 +31,14 @@ double RingIntervalNm(double range_nm);
 // course/speed vectors (true or relative), CPA point and line of the selected target.
 // Symbols keep their size on screen at every scale. Id-keyed like RTAB-Map's CloudViewer:
 // AddOrUpdateTarget(id, ...), RemoveTarget(id). Changes are drawn by the next Render().
-class PlanView : public QVTKOpenGLNativeWidget {
+//
+// A plain QWidget: VTK draws the scene offscreen and the widget paints the picture. As a
+// QVTKOpenGLNativeWidget (a QOpenGLWidget) it made Qt 5.15 compose the whole main window
+// through OpenGL on every repaint; on software OpenGL (Mesa llvmpipe: Xvfb, CI, bridge PCs
+// without a GPU driver) that cost 15-40 ms a repaint and made the GUI event loop late by up to
+// 46 ms (p99 25 ms) playing 1080p, against 13 ms (p99 8 ms) with the plan hidden
+// (bench/display_bench.cc). Without OpenGL it shows a line saying it is unavailable.
+class PlanView : public QWidget {
   Q_OBJECT
 
  public:
@@ -50,7 +60,8 @@ class PlanView : public QVTKOpenGLNativeWidget {
   void SetTrueVectors(bool true_vectors);
   bool true_vectors() const { return true_vectors_; }
 
-  // Rebuilds what changed and renders at once; call it before grabbing the widget.
+  // Rebuilds what changed, renders at once and schedules a repaint; call it before grabbing
+  // the widget. Does nothing while hidden: the scene is drawn when the widget shows again.
   void Render();
   double last_render_ms() const { return last_render_ms_; }
 
@@ -64,21 +75,24 @@ class PlanView : public QVTKOpenGLNativeWidget {
   void RangeChanged(double range_nm);
 
  protected:
+  void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
-  void mouseMoveEvent(QMouseEvent* event) override;
-  void mouseReleaseEvent(QMouseEvent* event) override;
-  void mouseDoubleClickEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
   void changeEvent(QEvent* event) override;
 
  private:
   double MetresPerPixel() const;
+  QSize DeviceSize() const;  // the widget in device pixels
+  bool NeedsRender() const;  // the picture is stale: scene, colours or size changed
+  void RenderImage();        // Render() without the repaint
+  void PaintUnavailable(QPainter* painter);
   void UpdateCamera();
   void RebuildFrame();    // rings, bearing ring, own ship, captions
   void RebuildTargets();  // symbols, vectors, trails, labels, CPA
   vtkTextActor* AddText(int size_px, bool world);
 
+  OffscreenVtkWindow window_;  // first: destroyed last, after what it draws
   vtkSmartPointer<vtkRenderer> renderer_;
   std::unique_ptr<PlanBatch> frame_lines_;
   std::unique_ptr<PlanBatch> trails_;
@@ -96,6 +110,8 @@ class PlanView : public QVTKOpenGLNativeWidget {
   DisplayColors colors_;
   bool frame_dirty_ = true;
   bool targets_dirty_ = true;
+  QImage image_;  // the last render, in device pixels
+  double batch_pixel_ratio_ = 1.0;
   double last_render_ms_ = 0.0;
 };
 

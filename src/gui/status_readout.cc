@@ -72,8 +72,7 @@ void StatusReadout::CountFrame() {
 }
 
 void StatusReadout::ShowFrame(const DisplayFrame& frame) {
-  // Labels change only here, with the rest of the window: with an OpenGL view inside, every
-  // repaint composes the whole window, so one per presented frame.
+  // Labels change only here, with the rest of the window: one repaint per presented frame.
   rate_->setText(tr("%1 fps").arg(frames_per_s_, 0, 'f', 1));
   dropped_->setText(tr("dropped %1").arg(frame.dropped_frames));
   latency_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - frame.read_at).count();

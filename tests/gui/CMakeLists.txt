@@ -1,6 +1,7 @@
 # GUI tests: QTest in a real window on a real X server (GUIDE §7). With xvfb-run installed
 # each test starts its own virtual screen, so it runs the same on a desktop, over ssh and in CI;
-# QT_QPA_PLATFORM=offscreen is not used (it gives black VTK grabs, GUIDE §4).
+# QT_QPA_PLATFORM=offscreen is not used: the tests run on the platform the app runs on, and
+# the plan view's offscreen VTK window needs an X server with GLX anyway.
 find_program(LOOKOUT_XVFB_RUN xvfb-run)
 
 # lookout_add_gui_test(NAME name SRCS ... LINK ...)

@@ -1,7 +1,7 @@
 #pragma once
 
 // Shared by the GUI tests: the output folder for screenshots, small and damaged recordings,
-// the demo rendered once for all runs, and a main() that sets up VTK's surface format.
+// the demo rendered once for all runs, and a main() for QTest.
 
 #include "core/geometry/camera.h"
 #include "core/geometry/rig.h"
@@ -23,8 +23,6 @@
 #include <QFileInfo>
 #include <QStandardPaths>
 #include <QString>
-#include <QSurfaceFormat>
-#include <QVTKOpenGLNativeWidget.h>
 #include <QtTest>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -113,11 +111,9 @@ inline void WriteDamagedRecording(const QString& dir) {
   video.write(QByteArray(static_cast<int>(size / 5), '\x55'));
 }
 
-// main() of a GUI test: VTK's surface format before the QApplication (GUIDE §4), QSettings
-// kept away from the user's.
+// main() of a GUI test: QSettings kept away from the user's.
 template <typename Test>
 int RunGuiTest(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName(QStringLiteral("LookoutTest"));
   QCoreApplication::setApplicationName(QStringLiteral("lookout-gui-test"));

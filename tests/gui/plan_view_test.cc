@@ -67,7 +67,7 @@ class PlanViewTest : public QObject {
  private:
   QImage Rendered() {
     view_->Render();
-    return view_->grabFramebuffer();
+    return view_->grab().toImage();
   }
   std::unique_ptr<PlanView> view_;
 };
