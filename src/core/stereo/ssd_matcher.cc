@@ -364,9 +364,9 @@ PointSearch PlanPoint(const cv::Mat& left, const SalientPoint& p, const float* l
     return plan;
   }
   const Exposure exposure = WindowExposure(left, u, v, half);
-  plan.glare = exposure.clipped > options.max_saturated_share;
-  plan.decision = plan.glare && exposure.dark < options.glare_min_dark_share ? SearchDecision::kSaturated
-                                                                           : SearchDecision::kSearch;
+  const bool saturated = exposure.clipped > options.max_saturated_share;
+  plan.glare = saturated && exposure.dark >= options.glare_min_dark_share;
+  plan.decision = saturated && !plan.glare ? SearchDecision::kSaturated : SearchDecision::kSearch;
   return plan;
 }
 
