@@ -97,7 +97,9 @@ int main(int argc, char** argv) {
     window.repaint();
   }
   const double repaint_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kRepaints;
-  std::printf("  whole-window repaint: %.1f ms, %.0f fps possible\n", repaint_ms, 1000.0 / repaint_ms);
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
+      kRepaints;
+  std::printf("  whole-window repaint: %.1f ms, %.0f fps possible\n", repaint_ms,
+              1000.0 / repaint_ms);
   return 0;
 }

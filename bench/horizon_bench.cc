@@ -53,7 +53,8 @@ double MedianMs(F run) {
   for (int i = 0; i < 7; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     run();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::nth_element(ms.begin(), ms.begin() + 3, ms.end());
   return ms[3];
@@ -121,9 +122,18 @@ void BM_SeaSkyLineTracked(benchmark::State& state) {
   Report(state, w, h, line, run);
 }
 
-BENCHMARK(BM_BilateralFullFrame)->Args({720, 480})->Args({1920, 1080})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SeaSkyLineFullSearch)->Args({720, 480})->Args({1920, 1080})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SeaSkyLineTracked)->Args({720, 480})->Args({1920, 1080})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BilateralFullFrame)
+    ->Args({720, 480})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SeaSkyLineFullSearch)
+    ->Args({720, 480})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SeaSkyLineTracked)
+    ->Args({720, 480})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace lookout

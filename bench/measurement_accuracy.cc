@@ -8,32 +8,32 @@
 //    of those matched with the glare cost.
 // 3. Middlebury cones and aloe (../shared/data): sub-pixel disparity at salient points against
 //    the ground truth, beside OpenCV's StereoSGBM at the same pixels.
-#include <cmath>
-#include <cstdio>
-#include <algorithm>
-#include <cstring>
-#include <filesystem>
-#include <map>
-#include <string>
-
-#include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <nlohmann/json.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "core/eval/measurement_score.h"
 #include "core/geometry/error_model.h"
 #include "core/pipeline/measurement.h"
 #include "core/sim/frame_renderer.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 namespace lookout {
 namespace {
 
 struct Bin {
-  int n = 0, gross = 0;          // gross: disparity off by more than 1 px
-  int depth_edge = 0;            // the window holds depths more than 1 px of disparity apart
+  int n = 0, gross = 0;  // gross: disparity off by more than 1 px
+  int depth_edge = 0;    // the window holds depths more than 1 px of disparity apart
   double d_sq = 0, r_sq = 0, r_pct_sq = 0;
-  std::vector<double> d_abs;     // for the median
+  std::vector<double> d_abs;  // for the median
   double Median() {
     if (d_abs.empty()) return 0.0;
     std::nth_element(d_abs.begin(), d_abs.begin() + d_abs.size() / 2, d_abs.end());
@@ -75,7 +75,8 @@ Scenario RangeLadder(const RigCase& rig, int ladder, double glitter) {
     const double bearing = (-0.75 + 1.5 * ((i * 3) % 8) / 7.0) * half_fov;
     TargetSpec t;
     t.name = "ship" + std::to_string(bin);
-    t.type = i % 3 == 0 ? VesselType::kFerry : (i % 3 == 1 ? VesselType::kCargo : VesselType::kFishing);
+    t.type =
+        i % 3 == 0 ? VesselType::kFerry : (i % 3 == 1 ? VesselType::kCargo : VesselType::kFishing);
     t.length_m = t.type == VesselType::kFishing ? 30.0 : 60.0 + 15.0 * i;
     t.start_x_m = range * std::sin(DegToRad(bearing));
     t.start_z_m = range * std::cos(DegToRad(bearing));
@@ -131,7 +132,6 @@ void Accumulate(const Scenario& scenario, int frames, CaseResult* out) {
       if (view.value("pixels", 0) < 20) continue;
       ++out->visible;
       out->visible_with_point += per_vessel[k] > 0 ? 1 : 0;
-
     }
   }
 }
@@ -143,45 +143,61 @@ void PrintRig(const RigCase& rig, int frames, bool json_out, nlohmann::json* rep
   const StereoErrorModel model{rig.baseline_m, rig.hfov_deg, rig.width, 0.1};
   nlohmann::json bins = nlohmann::json::array();
   if (!json_out) {
-    std::printf("\n%s: %dx%d, %.0f deg, baseline %.2f m, %d frames x 2 scenes\n", rig.name, rig.width,
-                rig.height, rig.hfov_deg, rig.baseline_m, frames);
-    std::printf("  %-11s %6s %11s %10s %7s %7s %11s %8s %13s %9s\n", "range_m", "points", "disp_rms_px",
-                "median_px", "gross_%", "edge_%", "range_rms_m", "range_%", "theory(0.1)_m", "theory_%");
+    std::printf("\n%s: %dx%d, %.0f deg, baseline %.2f m, %d frames x 2 scenes\n", rig.name,
+                rig.width, rig.height, rig.hfov_deg, rig.baseline_m, frames);
+    std::printf("  %-11s %6s %11s %10s %7s %7s %11s %8s %13s %9s\n", "range_m", "points",
+                "disp_rms_px", "median_px", "gross_%", "edge_%", "range_rms_m", "range_%",
+                "theory(0.1)_m", "theory_%");
   }
   for (auto& [index, b] : r.bins) {
     if (index >= 16 || b.n == 0) continue;
     const double centre = 250.0 * index + 125.0;
-    const double d = b.DisparityRms(), rm = std::sqrt(b.r_sq / b.n), rp = std::sqrt(b.r_pct_sq / b.n);
+    const double d = b.DisparityRms(), rm = std::sqrt(b.r_sq / b.n),
+                 rp = std::sqrt(b.r_pct_sq / b.n);
     const double tm = model.RangeErrorM(centre), tp = model.RangeErrorPercent(centre);
-    const double median = b.Median(), gross = 100.0 * b.gross / b.n, edge = 100.0 * b.depth_edge / b.n;
+    const double median = b.Median(), gross = 100.0 * b.gross / b.n,
+                 edge = 100.0 * b.depth_edge / b.n;
     if (!json_out) {
-      std::printf("  %4.0f-%-6.0f %6d %11.3f %10.3f %7.1f %7.1f %11.1f %8.2f %13.1f %9.2f\n", 250.0 * index,
-                  250.0 * (index + 1), b.n, d, median, gross, edge, rm, rp, tm, tp);
+      std::printf("  %4.0f-%-6.0f %6d %11.3f %10.3f %7.1f %7.1f %11.1f %8.2f %13.1f %9.2f\n",
+                  250.0 * index, 250.0 * (index + 1), b.n, d, median, gross, edge, rm, rp, tm, tp);
     }
-    bins.push_back({{"range_from_m", 250 * index}, {"points", b.n}, {"disparity_rms_px", d},
-                    {"disparity_median_px", median}, {"gross_percent", gross}, {"depth_edge_percent", edge},
-                    {"range_rms_m", rm}, {"range_rms_percent", rp}, {"theory_m", tm},
+    bins.push_back({{"range_from_m", 250 * index},
+                    {"points", b.n},
+                    {"disparity_rms_px", d},
+                    {"disparity_median_px", median},
+                    {"gross_percent", gross},
+                    {"depth_edge_percent", edge},
+                    {"range_rms_m", rm},
+                    {"range_rms_percent", rp},
+                    {"theory_m", tm},
                     {"theory_percent", tp}});
   }
   const double on_share = double(r.on) / std::max(1, r.on + r.off);
   const double seen_share = double(r.visible_with_point) / std::max(1, r.visible);
   if (!json_out) {
-    std::printf("  verified points on targets: %.1f %% (%d of %d)\n", 100 * on_share, r.on, r.on + r.off);
+    std::printf("  verified points on targets: %.1f %% (%d of %d)\n", 100 * on_share, r.on,
+                r.on + r.off);
     std::printf("  visible targets with a verified point: %.1f %% (%d of %d)\n", 100 * seen_share,
                 r.visible_with_point, r.visible);
   }
-  (*report)[rig.name] = {{"bins", bins}, {"on_target_share", on_share}, {"visible_with_point_share", seen_share}};
+  (*report)[rig.name] = {
+      {"bins", bins}, {"on_target_share", on_share}, {"visible_with_point_share", seen_share}};
 
   CaseResult g;
   Accumulate(RangeLadder(rig, 0, 1.0), frames, &g);
   const double glitter_share = double(g.on) / std::max(1, g.on + g.off);
   Bin& glare = g.glare;
   if (!json_out) {
-    std::printf("  glitter-heavy (sun 15 deg up ahead, sea state 4): %.1f %% of %d verified points on targets\n",
-                100 * glitter_share, g.on + g.off);
-    std::printf("    of them matched with the glare cost: %d, disparity RMS %.3f px, median %.3f px, gross %.1f %%, "
-                "range RMS %.2f %%\n", glare.n, glare.DisparityRms(), glare.Median(),
-                100.0 * glare.gross / std::max(1, glare.n), std::sqrt(glare.r_pct_sq / std::max(1, glare.n)));
+    std::printf(
+        "  glitter-heavy (sun 15 deg up ahead, sea state 4): %.1f %% of %d verified points on "
+        "targets\n",
+        100 * glitter_share, g.on + g.off);
+    std::printf(
+        "    of them matched with the glare cost: %d, disparity RMS %.3f px, median %.3f px, gross "
+        "%.1f %%, "
+        "range RMS %.2f %%\n",
+        glare.n, glare.DisparityRms(), glare.Median(), 100.0 * glare.gross / std::max(1, glare.n),
+        std::sqrt(glare.r_pct_sq / std::max(1, glare.n)));
   }
   (*report)[rig.name]["glitter_on_target_share"] = glitter_share;
   (*report)[rig.name]["glitter_glare_points"] = glare.n;
@@ -189,9 +205,9 @@ void PrintRig(const RigCase& rig, int frames, bool json_out, nlohmann::json* rep
 }
 
 // Middlebury: salient points of the left image matched by the chain's SSD stage.
-void PrintMiddlebury(const std::string& name, const std::string& left_path, const std::string& right_path,
-                     const std::string& gt_path, double gt_scale, int max_disparity, bool json_out,
-                     nlohmann::json* report) {
+void PrintMiddlebury(const std::string& name, const std::string& left_path,
+                     const std::string& right_path, const std::string& gt_path, double gt_scale,
+                     int max_disparity, bool json_out, nlohmann::json* report) {
   const cv::Mat left = cv::imread(left_path), right = cv::imread(right_path);
   const cv::Mat gt = cv::imread(gt_path, cv::IMREAD_GRAYSCALE);
   if (left.empty() || right.empty() || gt.empty()) {
@@ -201,7 +217,8 @@ void PrintMiddlebury(const std::string& name, const std::string& left_path, cons
   cv::Mat red;
   cv::extractChannel(left, red, 2);
   const SalientOptions salient;
-  const std::vector<SalientPoint> points = DetectSalientPoints(Smooth(red, SmoothingOptions{}), salient, cv::Range(0, left.rows));
+  const std::vector<SalientPoint> points =
+      DetectSalientPoints(Smooth(red, SmoothingOptions{}), salient, cv::Range(0, left.rows));
   MatchOptions options;
   // Disparities 0 .. max_disparity with focal x baseline = 1: range = 1 / disparity.
   options.min_range_m = 1.0 / max_disparity;
@@ -211,8 +228,8 @@ void PrintMiddlebury(const std::string& name, const std::string& left_path, cons
   cv::cvtColor(left, gl, cv::COLOR_BGR2GRAY);
   cv::cvtColor(right, gr, cv::COLOR_BGR2GRAY);
   const int num = (max_disparity + 15) / 16 * 16;
-  cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(0, num, 5, 8 * 3 * 25, 32 * 3 * 25, 1, 0, 10, 100, 1,
-                                                        cv::StereoSGBM::MODE_SGBM);
+  cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(0, num, 5, 8 * 3 * 25, 32 * 3 * 25, 1, 0,
+                                                        10, 100, 1, cv::StereoSGBM::MODE_SGBM);
   sgbm->compute(gl, gr, sgbm_disparity);
   int n = 0, ours_05 = 0, ours_1 = 0, sgbm_05 = 0, sgbm_1 = 0, sgbm_valid = 0;
   double ours_abs = 0, sgbm_abs = 0;
@@ -234,14 +251,20 @@ void PrintMiddlebury(const std::string& name, const std::string& left_path, cons
   }
   const auto pct = [](int a, int b) { return 100.0 * a / std::max(1, b); };
   if (!json_out) {
-    std::printf("\n%s: %zu salient points, %d verified with ground truth\n", name.c_str(), points.size(), n);
-    std::printf("  ours:        within 0.5 px %5.1f %%, within 1 px %5.1f %%, mean abs error %.3f px\n",
-                pct(ours_05, n), pct(ours_1, n), ours_abs / std::max(1, n));
-    std::printf("  StereoSGBM:  within 0.5 px %5.1f %%, within 1 px %5.1f %%, mean abs error %.3f px (%d valid of %d)\n",
-                pct(sgbm_05, sgbm_valid), pct(sgbm_1, sgbm_valid), sgbm_abs / std::max(1, sgbm_valid), sgbm_valid, n);
+    std::printf("\n%s: %zu salient points, %d verified with ground truth\n", name.c_str(),
+                points.size(), n);
+    std::printf(
+        "  ours:        within 0.5 px %5.1f %%, within 1 px %5.1f %%, mean abs error %.3f px\n",
+        pct(ours_05, n), pct(ours_1, n), ours_abs / std::max(1, n));
+    std::printf(
+        "  StereoSGBM:  within 0.5 px %5.1f %%, within 1 px %5.1f %%, mean abs error %.3f px (%d "
+        "valid of %d)\n",
+        pct(sgbm_05, sgbm_valid), pct(sgbm_1, sgbm_valid), sgbm_abs / std::max(1, sgbm_valid),
+        sgbm_valid, n);
   }
   (*report)[name] = {{"verified", n},
-                     {"ours_within_0_5", pct(ours_05, n) / 100}, {"ours_within_1", pct(ours_1, n) / 100},
+                     {"ours_within_0_5", pct(ours_05, n) / 100},
+                     {"ours_within_1", pct(ours_1, n) / 100},
                      {"ours_mae_px", ours_abs / std::max(1, n)},
                      {"sgbm_within_0_5", pct(sgbm_05, sgbm_valid) / 100},
                      {"sgbm_within_1", pct(sgbm_1, sgbm_valid) / 100},
@@ -264,10 +287,12 @@ int main(int argc, char** argv) {
   const std::string data = LOOKOUT_SHARED_DATA_DIR;
   lookout::PrintMiddlebury("middlebury cones", data + "/middlebury2003-cones/cones/im2.png",
                            data + "/middlebury2003-cones/cones/im6.png",
-                           data + "/middlebury2003-cones/cones/disp2.pgm", 4.0, 64, json_out, &report);
+                           data + "/middlebury2003-cones/cones/disp2.pgm", 4.0, 64, json_out,
+                           &report);
   lookout::PrintMiddlebury("middlebury aloe", data + "/middlebury-aloe-opencv/aloeL.jpg",
                            data + "/middlebury-aloe-opencv/aloeR.jpg",
-                           data + "/middlebury-aloe-opencv/aloeGT.png", 1.0, 240, json_out, &report);
+                           data + "/middlebury-aloe-opencv/aloeGT.png", 1.0, 240, json_out,
+                           &report);
   if (json_out) std::printf("%s\n", report.dump(2).c_str());
   return 0;
 }

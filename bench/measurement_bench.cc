@@ -2,15 +2,14 @@
 // simulator frames, against two baselines run on the same frames in the same process:
 // OpenCV's StereoSGBM (dense disparity) and a full-frame bilateral filter (d = 9).
 //   build/bench/measurement_bench --benchmark_counters_tabular=true
-#include <benchmark/benchmark.h>
-
-#include <opencv2/calib3d.hpp>
-#include <opencv2/core/utility.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "core/pipeline/measurement.h"
 #include "core/sim/frame_renderer.h"
 #include "core/util/resources.h"
+
+#include <benchmark/benchmark.h>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace lookout {
 namespace {
@@ -49,7 +48,8 @@ void BM_Measurement(benchmark::State& state) {
   StageTimes sum;
   size_t i = 0, points = 0, salient = 0;
   for (auto _ : state) {
-    const FrameResult r = measurement.ProcessFrame(f.frames[i++ % f.frames.size()], Attitude{}, options);
+    const FrameResult r =
+        measurement.ProcessFrame(f.frames[i++ % f.frames.size()], Attitude{}, options);
     sum.rectify_ms += r.times.rectify_ms;
     sum.preprocess_ms += r.times.preprocess_ms;
     sum.detect_ms += r.times.detect_ms;
@@ -68,8 +68,13 @@ void BM_Measurement(benchmark::State& state) {
   state.counters["points"] = points / n;
   cv::setNumThreads(-1);
 }
-BENCHMARK(BM_Measurement)->Args({720, 1})->Args({720, 2})->Args({1920, 1})->Args({1920, 2})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Measurement)
+    ->Args({720, 1})
+    ->Args({720, 2})
+    ->Args({1920, 1})
+    ->Args({1920, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_StereoSGBM(benchmark::State& state) {
   cv::setNumThreads(static_cast<int>(state.range(1)));
@@ -90,8 +95,13 @@ void BM_StereoSGBM(benchmark::State& state) {
   state.counters["num_disparities"] = max_d;
   cv::setNumThreads(-1);
 }
-BENCHMARK(BM_StereoSGBM)->Args({720, 1})->Args({720, 2})->Args({1920, 1})->Args({1920, 2})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StereoSGBM)
+    ->Args({720, 1})
+    ->Args({720, 2})
+    ->Args({1920, 1})
+    ->Args({1920, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_FullFrameBilateral(benchmark::State& state) {
   cv::setNumThreads(static_cast<int>(state.range(1)));
@@ -104,7 +114,11 @@ void BM_FullFrameBilateral(benchmark::State& state) {
   }
   cv::setNumThreads(-1);
 }
-BENCHMARK(BM_FullFrameBilateral)->Args({720, 1})->Args({1920, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FullFrameBilateral)
+    ->Args({720, 1})
+    ->Args({1920, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace lookout

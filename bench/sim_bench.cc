@@ -1,16 +1,15 @@
 // Simulator speed: ms per stereo pair rendered, at the dissertation's 720x480 and at 1080p,
 // on one core and on all; and the cost of writing a pair to a recording (FFV1).
 //   build/bench/sim_bench --benchmark_counters_tabular=true
-#include <benchmark/benchmark.h>
-
-#include <filesystem>
-
-#include <opencv2/core/utility.hpp>
-
 #include "core/geometry/rig_io.h"
 #include "core/io/recording.h"
 #include "core/sim/frame_renderer.h"
 #include "core/util/resources.h"
+
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/core/utility.hpp>
 
 namespace lookout {
 namespace {
@@ -57,7 +56,11 @@ void BM_WriteStereoPair(benchmark::State& state) {
   }
   std::filesystem::remove_all(dir);
 }
-BENCHMARK(BM_WriteStereoPair)->Args({720, 480})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WriteStereoPair)
+    ->Args({720, 480})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace lookout

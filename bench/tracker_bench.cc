@@ -1,12 +1,11 @@
 // Tracker update per frame with 40 ships and 3000 verified points (issue goal: at most 1 ms),
 // beside OpenCV's cv::partition clustering the same points as a baseline in the same run.
-#include <benchmark/benchmark.h>
+#include "core/track/tracker.h"
 
 #include <cmath>
 
+#include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
-
-#include "core/track/tracker.h"
 
 namespace lookout {
 namespace {
@@ -31,9 +30,11 @@ std::vector<MeasuredPoint> Frame(double t) {
   std::vector<MeasuredPoint> points;
   for (int ship = 0; ship < 40; ++ship) {
     const double b = (ship % 10 - 4.5) * 0.08, r = 800.0 + 60.0 * ship;
-    const double x = r * std::sin(b) + (ship % 7 - 3) * 2.0 * t, z = r * std::cos(b) + (ship % 5 - 2) * 3.0 * t;
+    const double x = r * std::sin(b) + (ship % 7 - 3) * 2.0 * t,
+                 z = r * std::cos(b) + (ship % 5 - 2) * 3.0 * t;
     for (int e = 0; e < 15; ++e) {
-      for (int k = 0; k < 5; ++k) points.push_back(PointAt(x + 1.0 * e, 3.0 + 2.0 * k, z, e % 2 ? 1 : -1));
+      for (int k = 0; k < 5; ++k)
+        points.push_back(PointAt(x + 1.0 * e, 3.0 + 2.0 * k, z, e % 2 ? 1 : -1));
     }
   }
   return points;
@@ -63,7 +64,8 @@ void BM_CvPartitionBaseline(benchmark::State& state) {
   const std::vector<MeasuredPoint> points = Frame(0.0);
   std::vector<cv::Point3f> p;
   for (const MeasuredPoint& m : points) {
-    p.emplace_back(static_cast<float>(m.left_px.x()), static_cast<float>(m.left_px.y()), m.match.disparity_px);
+    p.emplace_back(static_cast<float>(m.left_px.x()), static_cast<float>(m.left_px.y()),
+                   m.match.disparity_px);
   }
   std::vector<int> labels;
   for (auto _ : state) {

@@ -1,12 +1,12 @@
 #pragma once
 
-#include <string>
-
-#include <nlohmann/json.hpp>
-
 #include "core/calib/board_calibration.h"
 #include "core/calib/calibration_result.h"
 #include "core/calib/rig_calibration.h"
+
+#include <string>
+
+#include <nlohmann/json.hpp>
 
 namespace lookout::cli {
 

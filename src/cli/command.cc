@@ -1,12 +1,12 @@
 #include "cli/command.h"
 
-#include <unistd.h>
+#include "core/util/check.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
 
-#include "core/util/check.h"
+#include <unistd.h>
 
 namespace lookout::cli {
 

@@ -1,15 +1,15 @@
-#include <cmath>
-#include <cstdio>
-#include <memory>
-#include <sstream>
-#include <string>
-
 #include "cli/command.h"
 #include "core/eval/track_evaluation.h"
 #include "core/io/recording.h"
 #include "core/io/track_csv.h"
 #include "core/io/truth_file.h"
 #include "core/util/check.h"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
 
 namespace lookout::cli {
 namespace {
@@ -21,7 +21,9 @@ struct EvaluateArgs {
 };
 
 // NaN (unknown) is null in JSON and "-" in the table.
-nlohmann::json Value(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+nlohmann::json Value(double v) {
+  return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
+}
 
 std::string Cell(const char* format, double v) {
   if (std::isnan(v)) return "-";
@@ -141,8 +143,9 @@ void AddEvaluateCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("tracks", args->tracks, "Tracks CSV written by lookout process")->required();
   sub->add_option("--max-range-m", args->options.max_range_m,
                   "Score targets within this range, m (default 3000)");
-  sub->add_option("--settle-s", args->options.settle_s,
-                  "Score course, speed and CPA from this long after the first track, s (default 60)");
+  sub->add_option(
+      "--settle-s", args->options.settle_s,
+      "Score course, speed and CPA from this long after the first track, s (default 60)");
   sub->callback([args, &global] { RunEvaluate(*args, global); });
 }
 

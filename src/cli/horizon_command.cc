@@ -1,6 +1,13 @@
 // `lookout horizon INPUT`: the sea-sky line (ch. 7.3) of every frame of an image, a folder of
 // images, a video or a recording, to a CSV file; roll and pitch (ch. 7.2.3) for recordings,
 // whose calibration says where the cameras are.
+#include "cli/command.h"
+#include "core/geometry/rig_io.h"
+#include "core/horizon/sea_sky_line.h"
+#include "core/horizon/ship_attitude.h"
+#include "core/io/recording.h"
+#include "core/util/check.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,13 +21,6 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
-
-#include "cli/command.h"
-#include "core/geometry/rig_io.h"
-#include "core/horizon/sea_sky_line.h"
-#include "core/horizon/ship_attitude.h"
-#include "core/io/recording.h"
-#include "core/util/check.h"
 
 namespace lookout::cli {
 namespace {
@@ -36,7 +36,8 @@ struct HorizonArgs {
 
 bool IsImageFile(const fs::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   for (const char* known : {".png", ".jpg", ".jpeg", ".tif", ".tiff", ".bmp", ".ppm", ".pgm"}) {
     if (ext == known) return true;
   }
@@ -50,14 +51,16 @@ class HorizonInput {
     const fs::path path(input);
     if (!fs::exists(path)) throw Error(input + ": no such file or directory");
     if (fs::is_directory(path)) {
-      if (fs::exists(path / recording_files::kInfo) || fs::exists(path / recording_files::kLeftVideo)) {
+      if (fs::exists(path / recording_files::kInfo) ||
+          fs::exists(path / recording_files::kLeftVideo)) {
         recording_ = std::make_unique<RecordingReader>(input);
         rig_ = LoadRig(recording_->CalibrationPath());
         fps_ = recording_->info().fps;
         return;
       }
       for (const auto& entry : fs::directory_iterator(path)) {
-        if (entry.is_regular_file() && IsImageFile(entry.path())) images_.push_back(entry.path().string());
+        if (entry.is_regular_file() && IsImageFile(entry.path()))
+          images_.push_back(entry.path().string());
       }
       std::sort(images_.begin(), images_.end());
       if (images_.empty()) throw Error(input + ": a folder with neither a recording nor images");
@@ -68,7 +71,8 @@ class HorizonInput {
       return;
     }
     video_.open(input);
-    if (!video_.isOpened()) throw Error(input + ": cannot be opened as an image, a video or a recording");
+    if (!video_.isOpened())
+      throw Error(input + ": cannot be opened as an image, a video or a recording");
     const double fps = video_.get(cv::CAP_PROP_FPS);
     if (fps > 0.0 && fps < 1000.0) fps_ = fps;
   }
@@ -125,11 +129,12 @@ void DrawLine(cv::Mat* image, const SeaSkyLine& line, double u0) {
   }
   const double slope = -std::tan(line.theta_deg * CV_PI / 180.0);  // v = vH - tan θH (u - u0)
   const double last = image->cols - 1;
-  cv::line(*image, cv::Point2d(0, line.v_px - slope * u0), cv::Point2d(last, line.v_px + slope * (last - u0)),
-           cv::Scalar(0, 0, 255), 2, cv::LINE_AA);
+  cv::line(*image, cv::Point2d(0, line.v_px - slope * u0),
+           cv::Point2d(last, line.v_px + slope * (last - u0)), cv::Scalar(0, 0, 255), 2,
+           cv::LINE_AA);
   char text[96];
-  std::snprintf(text, sizeof(text), "theta %+.2f deg  v %.1f px  conf %.2f", line.theta_deg, line.v_px,
-                line.confidence);
+  std::snprintf(text, sizeof(text), "theta %+.2f deg  v %.1f px  conf %.2f", line.theta_deg,
+                line.v_px, line.confidence);
   cv::putText(*image, text, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 255), 2);
 }
 
@@ -158,7 +163,10 @@ void RunHorizon(const HorizonArgs& args, const GlobalOptions& global) {
       }
       const auto t0 = std::chrono::steady_clock::now();
       lines[k] = detectors[k]->Detect(images[k], options);
-      if (k == 0) detect_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (k == 0)
+        detect_ms +=
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
     }
     const SeaSkyLine& line = lines[0];
     std::string roll, pitch;
@@ -176,16 +184,18 @@ void RunHorizon(const HorizonArgs& args, const GlobalOptions& global) {
     }
     char row[160];
     if (line.found) {
-      std::snprintf(row, sizeof(row), "%lld,1,%.4f,%.3f,%s,%s,%.3f\n", static_cast<long long>(frames),
-                    line.theta_deg, line.v_px, roll.c_str(), pitch.c_str(), line.confidence);
+      std::snprintf(row, sizeof(row), "%lld,1,%.4f,%.3f,%s,%s,%.3f\n",
+                    static_cast<long long>(frames), line.theta_deg, line.v_px, roll.c_str(),
+                    pitch.c_str(), line.confidence);
     } else {
-      std::snprintf(row, sizeof(row), "%lld,0,,,%s,%s,0\n", static_cast<long long>(frames), roll.c_str(),
-                    pitch.c_str());
+      std::snprintf(row, sizeof(row), "%lld,0,,,%s,%s,0\n", static_cast<long long>(frames),
+                    roll.c_str(), pitch.c_str());
     }
     csv << row;
     if (!args.overlay.empty()) {
       if (!overlay.isOpened()) {
-        overlay.open(args.overlay, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), input.fps(), images[0].size());
+        overlay.open(args.overlay, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), input.fps(),
+                     images[0].size());
         if (!overlay.isOpened()) throw Error(args.overlay + ": cannot write the overlay video");
       }
       cv::Mat drawn = images[0].clone();
@@ -204,12 +214,18 @@ void RunHorizon(const HorizonArgs& args, const GlobalOptions& global) {
        << args.output << "\n"
        << "  found in " << found << " frames, " << ms << " ms per frame\n"
        << "  roll and pitch: "
-       << (input.is_recording() ? "from both cameras' lines and the calibration" : "none (no calibration)")
+       << (input.is_recording() ? "from both cameras' lines and the calibration"
+                                : "none (no calibration)")
        << "\n";
   if (!args.overlay.empty()) text << "  overlay: " << args.overlay << "\n";
   Emit(global,
-       {{"input", args.input}, {"output", args.output}, {"camera", args.camera}, {"frames", frames},
-        {"found", found}, {"ms_per_frame", ms}, {"attitude", input.is_recording()},
+       {{"input", args.input},
+        {"output", args.output},
+        {"camera", args.camera},
+        {"frames", frames},
+        {"found", found},
+        {"ms_per_frame", ms},
+        {"attitude", input.is_recording()},
         {"overlay", args.overlay}},
        text.str());
 }
@@ -219,12 +235,16 @@ void RunHorizon(const HorizonArgs& args, const GlobalOptions& global) {
 void AddHorizonCommand(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<HorizonArgs>();
   CLI::App* sub = app.add_subcommand(
-      "horizon", "Detect the sea-sky line in every frame: angle, row, roll and pitch to a CSV file");
-  sub->add_option("input", args->input, "An image, a folder of images, a video or a recording")->required();
-  sub->add_option("-o,--output", args->output, "CSV to write (frame,found,theta_deg,v_px,roll_deg,pitch_deg,confidence)");
+      "horizon",
+      "Detect the sea-sky line in every frame: angle, row, roll and pitch to a CSV file");
+  sub->add_option("input", args->input, "An image, a folder of images, a video or a recording")
+      ->required();
+  sub->add_option("-o,--output", args->output,
+                  "CSV to write (frame,found,theta_deg,v_px,roll_deg,pitch_deg,confidence)");
   sub->add_option("--camera", args->camera, "Which camera of a recording: left or right")
       ->check(CLI::IsMember({"left", "right"}));
-  sub->add_option("--overlay", args->overlay, "Write a video of the frames with the line drawn (MP4)");
+  sub->add_option("--overlay", args->overlay,
+                  "Write a video of the frames with the line drawn (MP4)");
   sub->callback([args, &global] { RunHorizon(*args, global); });
 }
 

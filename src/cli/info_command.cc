@@ -1,9 +1,9 @@
-#include <memory>
-#include <sstream>
-
 #include "cli/command.h"
 #include "core/geometry/rig_io.h"
 #include "core/io/recording.h"
+
+#include <memory>
+#include <sstream>
 
 namespace lookout::cli {
 namespace {
@@ -23,7 +23,8 @@ void RunInfo(const std::string& dir, const GlobalOptions& global) {
        << "  rig:         baseline " << rig.BaselineM() << " m, height " << rig.HeightM()
        << " m, horizontal view " << rig.left.intrinsics.HfovDeg() << " deg\n"
        << "  truth:       " << (reader.HasTruth() ? "yes (truth.jsonl)" : "no") << "\n";
-  if (reader.IndexWasRebuilt()) text << "  note:        frames.csv was missing or cut and was rebuilt\n";
+  if (reader.IndexWasRebuilt())
+    text << "  note:        frames.csv was missing or cut and was rebuilt\n";
   Emit(global,
        {{"recording", dir},
         {"source", info.source},
@@ -46,7 +47,8 @@ void RunInfo(const std::string& dir, const GlobalOptions& global) {
 
 void AddInfoCommand(CLI::App& app, const GlobalOptions& global) {
   auto dir = std::make_shared<std::string>();
-  CLI::App* sub = app.add_subcommand("info", "Describe a stereo recording: frames, size, rig, truth");
+  CLI::App* sub =
+      app.add_subcommand("info", "Describe a stereo recording: frames, size, rig, truth");
   sub->add_option("recording", *dir, "Recording directory")->required();
   sub->callback([dir, &global] { RunInfo(*dir, global); });
 }

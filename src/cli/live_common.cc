@@ -1,5 +1,7 @@
 #include "cli/live_common.h"
 
+#include "core/util/check.h"
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -7,8 +9,6 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
-
-#include "core/util/check.h"
 
 namespace lookout::cli {
 namespace {
@@ -64,8 +64,7 @@ std::optional<StereoFrame> WaitForPairs(LiveStereoSource* source, double timeout
   while (!Interrupted()) {
     // The camera clocks count from the source's start, which is a moment before ours.
     LOOKOUT_CHECK(seconds() < timeout_s)
-        << "no stereo pair within " << timeout_s << " s: "
-        << LiveStatusLine(*source, nullptr);
+        << "no stereo pair within " << timeout_s << " s: " << LiveStatusLine(*source, nullptr);
     // A second of pairs: enough to measure the frame rate (and the cameras have settled).
     if (source->NextFor(&frame, std::chrono::milliseconds(100)) && !frame.left.empty() &&
         !frame.right.empty() && ++pairs >= 10 && seconds() > 1.0) {

@@ -1,11 +1,11 @@
 #pragma once
 
 // What `lookout record` and `lookout watch` share: Ctrl-C, status lines, the first pairs.
-#include <optional>
-#include <string>
-
 #include "core/live/live_recorder.h"
 #include "core/live/live_stereo_source.h"
+
+#include <optional>
+#include <string>
 
 namespace lookout::cli {
 

@@ -1,8 +1,8 @@
 // lookout: the headless command line on lookout_core (docs/ARCHITECTURE.md, README "User guide").
-#include <iostream>
-
 #include "cli/command.h"
 #include "core/util/check.h"
+
+#include <iostream>
 
 int main(int argc, char** argv) {
   CLI::App app{"Lookout: stereo-vision lookout assistant for ships (command line)"};

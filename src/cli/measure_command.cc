@@ -1,8 +1,3 @@
-#include <chrono>
-#include <fstream>
-#include <memory>
-#include <sstream>
-
 #include "cli/command.h"
 #include "core/geometry/rig_io.h"
 #include "core/io/recording.h"
@@ -10,6 +5,11 @@
 #include "core/pipeline/measurement.h"
 #include "core/pipeline/options_io.h"
 #include "core/util/check.h"
+
+#include <chrono>
+#include <fstream>
+#include <memory>
+#include <sstream>
 
 namespace lookout::cli {
 namespace {
@@ -30,7 +30,8 @@ void RunMeasure(const MeasureArgs& args, const GlobalOptions& global) {
   std::vector<Attitude> attitudes;
   if (args.attitude == "truth") {
     if (!reader.HasTruth()) {
-      throw Error(args.recording + ": --attitude truth needs truth.jsonl, which this recording lacks");
+      throw Error(args.recording +
+                  ": --attitude truth needs truth.jsonl, which this recording lacks");
     }
     attitudes = ReadTruthAttitudes(reader.TruthPath());
   }
@@ -38,7 +39,8 @@ void RunMeasure(const MeasureArgs& args, const GlobalOptions& global) {
   if (!csv) throw Error(args.output + ": cannot write the points file");
   csv << "frame,time_s,u_px,v_px,disparity_px,polarity,x_m,y_m,z_m,range_m,bearing_deg\n";
   StereoMeasurement measurement(rig);
-  const int64_t total = args.frames >= 0 ? std::min(args.frames, reader.frame_count()) : reader.frame_count();
+  const int64_t total =
+      args.frames >= 0 ? std::min(args.frames, reader.frame_count()) : reader.frame_count();
   ProgressBar bar(global, "measuring");
   int64_t points = 0, frames = 0;
   double process_ms = 0.0;
@@ -71,10 +73,15 @@ void RunMeasure(const MeasureArgs& args, const GlobalOptions& global) {
        << "  " << points << " verified 3D points (" << (frames ? double(points) / frames : 0.0)
        << " per frame) from " << sum.candidates << " salient points\n"
        << "  " << ms << " ms per frame in the measurement chain\n"
-       << "  attitude: " << (args.attitude == "truth" ? "from truth.jsonl" : "level (no roll or pitch)") << "\n";
+       << "  attitude: "
+       << (args.attitude == "truth" ? "from truth.jsonl" : "level (no roll or pitch)") << "\n";
   Emit(global,
-       {{"recording", args.recording}, {"output", args.output}, {"frames", frames},
-        {"points", points}, {"salient_points", sum.candidates}, {"ms_per_frame", ms},
+       {{"recording", args.recording},
+        {"output", args.output},
+        {"frames", frames},
+        {"points", points},
+        {"salient_points", sum.candidates},
+        {"ms_per_frame", ms},
         {"attitude", args.attitude}},
        text.str());
 }
@@ -91,7 +98,8 @@ void AddMeasureCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--attitude", args->attitude,
                   "Own-ship attitude for the world frame: level, or truth (simulated recordings)")
       ->check(CLI::IsMember({"level", "truth"}));
-  sub->add_option("--frames", args->frames, "Measure only the first N frames")->check(CLI::NonNegativeNumber);
+  sub->add_option("--frames", args->frames, "Measure only the first N frames")
+      ->check(CLI::NonNegativeNumber);
   sub->callback([args, &global] { RunMeasure(*args, global); });
 }
 

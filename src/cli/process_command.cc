@@ -1,19 +1,19 @@
 // lookout process: the whole pipeline over a recording, one CSV row per target per frame.
-#include <fstream>
-#include <map>
-#include <memory>
-#include <sstream>
-
 #include "cli/command.h"
 #include "core/geometry/rig_io.h"
-#include "core/io/recording.h"
 #include "core/horizon/motion_csv.h"
+#include "core/io/recording.h"
 #include "core/io/track_csv.h"
 #include "core/pipeline/options_io.h"
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/recording_processor.h"
 #include "core/pipeline/track_rows.h"
 #include "core/util/check.h"
+
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
 
 namespace lookout::cli {
 namespace {
@@ -34,7 +34,8 @@ std::vector<OwnShipState> OwnShipPerFrame(const RecordingReader& reader, const P
                                           std::string* described) {
   const bool truth = reader.HasTruth();
   if (args.attitude == "truth" && !truth) {
-    throw Error(args.recording + ": --attitude truth needs truth.jsonl, which this recording lacks");
+    throw Error(args.recording +
+                ": --attitude truth needs truth.jsonl, which this recording lacks");
   }
   std::vector<OwnShipState> states = TruthOwnShip(reader);
   const bool level = args.attitude == "level";
@@ -47,13 +48,13 @@ std::vector<OwnShipState> OwnShipPerFrame(const RecordingReader& reader, const P
   }
   std::ostringstream d;
   d << "attitude "
-    << (level ? "level (no roll or pitch)"
-              : args.attitude == "truth" ? "from truth.jsonl"
-                                         : "from the sea-sky line and hull points (ch. 7)")
+    << (level                      ? "level (no roll or pitch)"
+        : args.attitude == "truth" ? "from truth.jsonl"
+                                   : "from the sea-sky line and hull points (ch. 7)")
     << ", own speed "
     << (args.own_speed_kn >= 0.0 ? std::to_string(args.own_speed_kn) + " kn (--own-speed-kn)"
-                                 : truth ? std::string("from truth.jsonl")
-                                         : std::string("0 kn (no truth; give --own-speed-kn)"));
+        : truth                  ? std::string("from truth.jsonl")
+                                 : std::string("0 kn (no truth; give --own-speed-kn)"));
   *described = d.str();
   return states;
 }
@@ -90,7 +91,8 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
   StereoFrame frame;
   while (frames < total && reader.ReadNext(&frame)) {
     const size_t i = static_cast<size_t>(frame.index);
-    const FrameResult r = pipeline.ProcessFrame(frame, i < own_ship.size() ? own_ship[i] : fallback, options);
+    const FrameResult r =
+        pipeline.ProcessFrame(frame, i < own_ship.size() ? own_ship[i] : fallback, options);
     motion_ms += r.times.motion_ms;
     measure_ms += r.times.total_ms - r.times.track_ms - r.times.motion_ms;
     track_ms += r.times.track_ms;
@@ -107,7 +109,8 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
   }
   csv.flush();
   if (!csv) throw Error(args.output + ": write failed (disk full?)");
-  if (motion_csv.is_open() && !motion_csv.flush()) throw Error(args.motion_csv + ": write failed (disk full?)");
+  if (motion_csv.is_open() && !motion_csv.flush())
+    throw Error(args.motion_csv + ": write failed (disk full?)");
 
   std::ostringstream text;
   text << "processed " << frames << " frames of " << args.recording << " -> " << args.output << " ("
@@ -128,19 +131,30 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
                   id, TrackStateName(t.state), t.first_seen_s, t.range_m, t.bearing_deg,
                   t.course_deg, t.speed_kn, t.cpa_m, t.tcpa_s);
     text << line;
-    const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
-    targets.push_back({{"id", id}, {"state", TrackStateName(t.state)}, {"first_seen_s", t.first_seen_s},
-                       {"range_m", number(t.range_m)}, {"bearing_deg", number(t.bearing_deg)},
-                       {"course_deg", number(t.course_deg)}, {"speed_kn", number(t.speed_kn)},
-                       {"cpa_m", number(t.cpa_m)}, {"tcpa_s", number(t.tcpa_s)},
+    const auto number = [](double v) {
+      return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+    };
+    targets.push_back({{"id", id},
+                       {"state", TrackStateName(t.state)},
+                       {"first_seen_s", t.first_seen_s},
+                       {"range_m", number(t.range_m)},
+                       {"bearing_deg", number(t.bearing_deg)},
+                       {"course_deg", number(t.course_deg)},
+                       {"speed_kn", number(t.speed_kn)},
+                       {"cpa_m", number(t.cpa_m)},
+                       {"tcpa_s", number(t.tcpa_s)},
                        {"numbered_targets", lives[id]}});
   }
   Emit(global,
-       {{"recording", args.recording}, {"output", args.output}, {"frames", frames}, {"rows", rows},
+       {{"recording", args.recording},
+        {"output", args.output},
+        {"frames", frames},
+        {"rows", rows},
         {"motion_ms_per_frame", frames ? motion_ms / frames : 0.0},
         {"measure_ms_per_frame", frames ? measure_ms / frames : 0.0},
         {"attitude_sources", attitude_sources},
-        {"track_ms_per_frame", frames ? track_ms / frames : 0.0}, {"own_ship", own_ship_text},
+        {"track_ms_per_frame", frames ? track_ms / frames : 0.0},
+        {"own_ship", own_ship_text},
         {"targets", targets}},
        text.str());
 }
@@ -155,15 +169,18 @@ void AddProcessCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("-o,--output", args->output, "Tracks CSV to write")->required();
   sub->add_option("--options", args->options_file,
                   "Pipeline options (YAML: measurement keys, and tracking: {...})");
-  sub->add_option("--motion-csv", args->motion_csv,
-                  "Also write each frame's attitude, sea-sky lines and hull-point camera rotations (CSV)");
+  sub->add_option(
+      "--motion-csv", args->motion_csv,
+      "Also write each frame's attitude, sea-sky lines and hull-point camera rotations (CSV)");
   sub->add_option("--attitude", args->attitude,
-                  "Own-ship attitude: auto (measured from the sea-sky line and hull points), level, truth (simulations)")
+                  "Own-ship attitude: auto (measured from the sea-sky line and hull points), "
+                  "level, truth (simulations)")
       ->check(CLI::IsMember({"auto", "level", "truth"}));
   sub->add_option("--own-speed-kn", args->own_speed_kn,
                   "Own speed over ground for true vectors (default: from truth, else 0)")
       ->check(CLI::Range(0.0, 60.0));
-  sub->add_option("--frames", args->frames, "Process only the first N frames")->check(CLI::NonNegativeNumber);
+  sub->add_option("--frames", args->frames, "Process only the first N frames")
+      ->check(CLI::NonNegativeNumber);
   sub->callback([args, &global] { RunProcess(*args, global); });
 }
 

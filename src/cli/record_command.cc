@@ -1,4 +1,11 @@
 // lookout record LEFT RIGHT -o DIR: live stereo cameras to a recording (issue 8).
+#include "cli/command.h"
+#include "cli/live_common.h"
+#include "core/geometry/rig_io.h"
+#include "core/live/live_recorder.h"
+#include "core/live/live_stereo_source.h"
+#include "core/util/check.h"
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -7,13 +14,6 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
-
-#include "cli/command.h"
-#include "cli/live_common.h"
-#include "core/geometry/rig_io.h"
-#include "core/live/live_recorder.h"
-#include "core/live/live_stereo_source.h"
-#include "core/util/check.h"
 
 namespace lookout::cli {
 namespace {
@@ -49,7 +49,8 @@ void RunRecord(RecordArgs args, const GlobalOptions& global) {
 
   CatchInterrupts();
   LiveStereoSource source(args.live);
-  const std::optional<StereoFrame> first = WaitForPairs(&source, args.connect_timeout_s, global.json);
+  const std::optional<StereoFrame> first =
+      WaitForPairs(&source, args.connect_timeout_s, global.json);
   if (!first) throw Error("interrupted before the cameras delivered a pair; nothing recorded");
 
   const cv::Size size = first->left.size();
@@ -90,9 +91,8 @@ void RunRecord(RecordArgs args, const GlobalOptions& global) {
   std::ostringstream text;
   text << std::fixed << std::setprecision(1);
   text << "recorded " << status.frames_written << " stereo pairs (" << size.width << "x"
-       << size.height << ", " << fps << " fps nominal, " << args.codec << ", "
-       << status.elapsed_s << " s) to "
-       << args.output << "\n"
+       << size.height << ", " << fps << " fps nominal, " << args.codec << ", " << status.elapsed_s
+       << " s) to " << args.output << "\n"
        << "  dropped by the recorder: " << status.frames_dropped
        << ", left out while a camera was lost: " << status.single_frames
        << ", unpaired images: left " << live.pairing.unpaired[0] << ", right "

@@ -1,10 +1,10 @@
-#include <chrono>
-#include <memory>
-#include <sstream>
-
 #include "cli/command.h"
 #include "core/sim/scenario.h"
 #include "core/sim/simulate.h"
+
+#include <chrono>
+#include <memory>
+#include <sstream>
 
 namespace lookout::cli {
 namespace {
@@ -23,11 +23,11 @@ void RunSim(const SimArgs& args, const GlobalOptions& global) {
   options.threads = args.threads;
   ProgressBar bar(global, "simulating");
   const auto start = std::chrono::steady_clock::now();
-  const int64_t written = SimulateRecording(scenario, args.out_dir, options,
-                                            [&bar](int64_t done, int64_t total) {
-                                              bar.Update(done, total);
-                                              return true;
-                                            });
+  const int64_t written =
+      SimulateRecording(scenario, args.out_dir, options, [&bar](int64_t done, int64_t total) {
+        bar.Update(done, total);
+        return true;
+      });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double ms_per_frame = written > 0 ? 1000.0 * seconds / written : 0.0;

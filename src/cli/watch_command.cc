@@ -1,5 +1,13 @@
 // lookout watch LEFT RIGHT --rig RIG: the whole pipeline on live cameras, headless (issue 8):
 // a target line each second, optionally a tracks file and a recording of the watch.
+#include "cli/command.h"
+#include "cli/live_common.h"
+#include "core/io/track_csv.h"
+#include "core/pipeline/options_io.h"
+#include "core/pipeline/recording_processor.h"
+#include "core/pipeline/track_rows.h"
+#include "core/util/check.h"
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -9,14 +17,6 @@
 #include <memory>
 #include <sstream>
 
-#include "cli/command.h"
-#include "cli/live_common.h"
-#include "core/io/track_csv.h"
-#include "core/pipeline/options_io.h"
-#include "core/pipeline/recording_processor.h"
-#include "core/pipeline/track_rows.h"
-#include "core/util/check.h"
-
 namespace lookout::cli {
 namespace {
 
@@ -25,11 +25,11 @@ using Clock = std::chrono::steady_clock;
 struct WatchArgs {
   LiveOptions live;
   std::string rig;
-  std::string tracks;        // empty: no tracks file
-  std::string record;        // empty: no recording
+  std::string tracks;  // empty: no tracks file
+  std::string record;  // empty: no recording
   std::string options_file;
   std::string attitude = "auto";
-  double duration_s = 0.0;   // 0: until Ctrl-C
+  double duration_s = 0.0;  // 0: until Ctrl-C
   double connect_timeout_s = 15.0;
   double tolerance_ms = 0.0;
   std::string codec = "h264";
@@ -71,7 +71,8 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
 
   CatchInterrupts();
   LiveStereoSource source(args.live);
-  const std::optional<StereoFrame> first = WaitForPairs(&source, args.connect_timeout_s, global.json);
+  const std::optional<StereoFrame> first =
+      WaitForPairs(&source, args.connect_timeout_s, global.json);
   if (!first) throw Error("interrupted before the cameras delivered a pair");
   std::unique_ptr<LiveRecorder> recorder;
   if (!args.record.empty()) {
@@ -128,7 +129,9 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
   for (const auto& [id, t] : last_of) {
     text << "  #" << id << " " << TrackStateName(t.state) << ", last at " << std::setprecision(0)
          << t.range_m << " m, bearing " << std::setprecision(1) << t.bearing_deg << " deg\n";
-    targets.push_back({{"id", id}, {"state", TrackStateName(t.state)}, {"range_m", t.range_m},
+    targets.push_back({{"id", id},
+                       {"state", TrackStateName(t.state)},
+                       {"range_m", t.range_m},
                        {"bearing_deg", t.bearing_deg}});
   }
   if (recorder) {

@@ -82,8 +82,9 @@ std::optional<CommandLine> ParseCommandLine(const QApplication& app) {
       QStringLiteral("name"));
   const QCommandLineOption levelled_option(
       QStringLiteral("levelled"),
-      QCoreApplication::translate("main", "Show the video levelled: each sea-sky line level "
-                                          "at a fixed row (Fig. 7-1b)."));
+      QCoreApplication::translate("main",
+                                  "Show the video levelled: each sea-sky line level "
+                                  "at a fixed row (Fig. 7-1b)."));
   const QCommandLineOption options_panel_option(
       QStringLiteral("options-panel"),
       QCoreApplication::translate("main", "Show the Options panel (View ▸ Options)."));

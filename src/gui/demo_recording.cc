@@ -6,9 +6,6 @@
 #include "core/util/check.h"
 #include "core/util/resources.h"
 
-#include <QEventLoop>
-#include <QProgressDialog>
-#include <QTimer>
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
@@ -17,6 +14,10 @@
 #include <string>
 #include <system_error>
 #include <thread>
+
+#include <QEventLoop>
+#include <QProgressDialog>
+#include <QTimer>
 
 namespace lookout::gui {
 namespace fs = std::filesystem;

@@ -20,13 +20,21 @@ std::string GlxProblem() {
     problem = "the X display " + display_name + " offers no GLX (OpenGL)";
   } else {
     // What VTK asks for at the least: RGB and depth, drawn into a window.
-    const int attributes[] = {GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT, GLX_RENDER_TYPE, GLX_RGBA_BIT,
-                              GLX_RED_SIZE,      1,              GLX_GREEN_SIZE,  1,
-                              GLX_BLUE_SIZE,     1,              GLX_DEPTH_SIZE,  1,
+    const int attributes[] = {GLX_DRAWABLE_TYPE,
+                              GLX_WINDOW_BIT,
+                              GLX_RENDER_TYPE,
+                              GLX_RGBA_BIT,
+                              GLX_RED_SIZE,
+                              1,
+                              GLX_GREEN_SIZE,
+                              1,
+                              GLX_BLUE_SIZE,
+                              1,
+                              GLX_DEPTH_SIZE,
+                              1,
                               None};
     int count = 0;
-    GLXFBConfig* configs =
-        glXChooseFBConfig(display, DefaultScreen(display), attributes, &count);
+    GLXFBConfig* configs = glXChooseFBConfig(display, DefaultScreen(display), attributes, &count);
     if (!configs || count == 0) {
       problem = "the X display " + display_name + " has no OpenGL frame buffer configuration";
     }

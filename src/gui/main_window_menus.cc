@@ -1,8 +1,8 @@
 // MainWindow's menus and the view settings they carry (kept apart from the assembly in
 // main_window.cc). Each choice is applied and stored in QSettings when made.
-#include "gui/main_window.h"
 #include "gui/calibration/camera_pair_wizard.h"
 #include "gui/calibration/hull_points_wizard.h"
+#include "gui/main_window.h"
 #include "gui/plan_view.h"
 #include "gui/playback_bar.h"
 #include "gui/recent_recordings.h"

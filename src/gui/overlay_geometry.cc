@@ -39,7 +39,8 @@ OverlayGeometry MakeOverlayGeometry(const FrameResult& result,
     const Intrinsics& k = rectification->camera_intrinsics(static_cast<Side>(c));
     const double slope = -std::tan(line.theta_deg * M_PI / 180.0);
     const double u1 = k.width_px - 1.0;
-    overlay.horizon[c] = QLineF(0.0, line.v_px + slope * (0.0 - k.u0), u1, line.v_px + slope * (u1 - k.u0));
+    overlay.horizon[c] =
+        QLineF(0.0, line.v_px + slope * (0.0 - k.u0), u1, line.v_px + slope * (u1 - k.u0));
   }
   return overlay;
 }

@@ -1,8 +1,4 @@
 // The `lookout` command line as a user runs it: real process, real files, exit codes.
-#include <gtest/gtest.h>
-
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 namespace {
 
@@ -25,9 +23,9 @@ struct CliRun {
 CliRun Lookout(const std::string& args) {
   // Per process and call: ctest runs these tests in parallel processes.
   static int calls = 0;
-  const fs::path err_file = fs::temp_directory_path() /
-                            ("lookout_cli_test_stderr_" + std::to_string(getpid()) + "_" +
-                             std::to_string(++calls) + ".txt");
+  const fs::path err_file =
+      fs::temp_directory_path() / ("lookout_cli_test_stderr_" + std::to_string(getpid()) + "_" +
+                                   std::to_string(++calls) + ".txt");
   const std::string command = std::string(LOOKOUT_CLI) + " " + args + " 2>" + err_file.string();
   CliRun run;
   FILE* pipe = popen(command.c_str(), "r");
@@ -53,11 +51,12 @@ fs::path TempDir(const std::string& name) {
 
 TEST(Cli, SimThenInfo) {
   const fs::path dir = TempDir("sim");
-  std::ofstream(dir / "s.yaml") << "duration_s: 1\nfps: 10\n"
-                                   "rig: {camera: {width_px: 160, height_px: 120, hfov_deg: 30}}\n"
-                                   "targets: [{name: a, start: {x_m: 10, z_m: 700}, course_deg: 90, speed_kn: 8}]\n";
+  std::ofstream(dir / "s.yaml")
+      << "duration_s: 1\nfps: 10\n"
+         "rig: {camera: {width_px: 160, height_px: 120, hfov_deg: 30}}\n"
+         "targets: [{name: a, start: {x_m: 10, z_m: 700}, course_deg: 90, speed_kn: 8}]\n";
   const CliRun sim = Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string() +
-                          " --frames 3 --json");
+                             " --frames 3 --json");
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   const nlohmann::json result = nlohmann::json::parse(sim.out);
   EXPECT_EQ(result["frames"], 3);
@@ -85,11 +84,13 @@ TEST(Cli, SimThenInfo) {
 TEST(Cli, BadScenarioNamesTheKeyAndFails) {
   const fs::path dir = TempDir("bad");
   std::ofstream(dir / "bad.yaml") << "rig: {baselin_m: 3}\n";
-  const CliRun run = Lookout("sim " + (dir / "bad.yaml").string() + " -o " + (dir / "rec").string());
+  const CliRun run =
+      Lookout("sim " + (dir / "bad.yaml").string() + " -o " + (dir / "rec").string());
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("bad.yaml: rig.baselin_m: unknown key"), std::string::npos) << run.err;
   // With --json the error is the JSON object on stdout.
-  const CliRun json = Lookout("sim " + (dir / "bad.yaml").string() + " -o " + (dir / "rec").string() + " --json");
+  const CliRun json =
+      Lookout("sim " + (dir / "bad.yaml").string() + " -o " + (dir / "rec").string() + " --json");
   EXPECT_EQ(json.exit_code, 1);
   EXPECT_NE(nlohmann::json::parse(json.out)["error"].get<std::string>().find("rig.baselin_m"),
             std::string::npos);
@@ -97,9 +98,8 @@ TEST(Cli, BadScenarioNamesTheKeyAndFails) {
 
 TEST(Cli, SimCalibrationWritesASession) {
   const fs::path dir = TempDir("sim_calibration");
-  std::ofstream(dir / "s.yaml")
-      << "rig: {camera: {width_px: 320, height_px: 240, hfov_deg: 43,"
-         " distortion_model: radial_corrective, k1: -0.08, k2: 0.02}}\n";
+  std::ofstream(dir / "s.yaml") << "rig: {camera: {width_px: 320, height_px: 240, hfov_deg: 43,"
+                                   " distortion_model: radial_corrective, k1: -0.08, k2: 0.02}}\n";
   const std::string args = "sim-calibration " + (dir / "s.yaml").string() + " -o " +
                            (dir / "session").string() + " --landmarks 6";
   const CliRun run = Lookout(args + " --views 2 --json");
@@ -121,9 +121,7 @@ TEST(Cli, MissingRecordingNamesThePath) {
   EXPECT_NE(run.err.find("/nonexistent/recording"), std::string::npos) << run.err;
 }
 
-TEST(Cli, UnknownSubcommandFails) {
-  EXPECT_NE(Lookout("frobnicate").exit_code, 0);
-}
+TEST(Cli, UnknownSubcommandFails) { EXPECT_NE(Lookout("frobnicate").exit_code, 0); }
 
 // A tiny recording and a tracks file built from its truth with known errors: 30 m to
 // starboard, range 2 % long, course 3 deg off once tracking (from frame 5), and a second track
@@ -135,7 +133,8 @@ TEST(Cli, EvaluateScoresHandcraftedTracks) {
          "own_ship: {speed_kn: 10}\n"
          "targets: [{name: crosser, length_m: 120, start: {x_m: 300, z_m: 2000}, course_deg: 270,"
          " speed_kn: 10}]\n";
-  const CliRun sim = Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string() + " --json");
+  const CliRun sim =
+      Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string() + " --json");
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   std::ifstream truth(dir / "rec" / "truth.jsonl");
   std::ofstream tracks(dir / "tracks.csv");
@@ -158,7 +157,8 @@ TEST(Cli, EvaluateScoresHandcraftedTracks) {
   }
   tracks.close();
 
-  const std::string args = "evaluate " + (dir / "rec").string() + " " + (dir / "tracks.csv").string();
+  const std::string args =
+      "evaluate " + (dir / "rec").string() + " " + (dir / "tracks.csv").string();
   const CliRun json = Lookout(args + " --json");
   ASSERT_EQ(json.exit_code, 0) << json.err;
   const nlohmann::json e = nlohmann::json::parse(json.out);
@@ -223,7 +223,8 @@ TEST(Cli, RigErrorJsonForTheDissertationsRig) {
 TEST(Cli, RigErrorTextUsesTheDefaultRanges) {
   const CliRun run = Lookout(kDissertationRig);
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  for (const char* expected : {"1852", "3704", "5000", "+13.625", "+55.254", "736.6 m", "3542.5 m"}) {
+  for (const char* expected :
+       {"1852", "3704", "5000", "+13.625", "+55.254", "736.6 m", "3542.5 m"}) {
     EXPECT_NE(run.out.find(expected), std::string::npos) << expected << " in\n" << run.out;
   }
   const CliRun json = Lookout(std::string(kDissertationRig) + " --json");
@@ -257,9 +258,11 @@ TEST(Cli, ProcessTracksASimulatedShip) {
          "own_ship: {speed_kn: 8}\n"
          "targets: [{name: crosser, type: cargo, length_m: 100, start: {x_m: -100, z_m: 900},"
          " course_deg: 90, speed_kn: 12}]\n";
-  ASSERT_EQ(Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string()).exit_code, 0);
-  const CliRun run = Lookout("process " + (dir / "rec").string() + " -o " + (dir / "tracks.csv").string() +
-                             " --motion-csv " + (dir / "motion.csv").string() + " --json");
+  ASSERT_EQ(Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string()).exit_code,
+            0);
+  const CliRun run =
+      Lookout("process " + (dir / "rec").string() + " -o " + (dir / "tracks.csv").string() +
+              " --motion-csv " + (dir / "motion.csv").string() + " --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json result = nlohmann::json::parse(run.out);
   EXPECT_EQ(result["frames"], 40);
@@ -281,7 +284,8 @@ TEST(Cli, ProcessTracksASimulatedShip) {
   // At 4 s the ship is at (-75, 900): range 903 m.
   EXPECT_NEAR(target["range_m"].get<double>(), 903.0, 0.05 * 903.0);
 
-  const CliRun scored = Lookout("evaluate " + (dir / "rec").string() + " " + (dir / "tracks.csv").string() + " --json");
+  const CliRun scored = Lookout("evaluate " + (dir / "rec").string() + " " +
+                                (dir / "tracks.csv").string() + " --json");
   ASSERT_EQ(scored.exit_code, 0) << scored.err;
   const nlohmann::json score = nlohmann::json::parse(scored.out);
   EXPECT_EQ(score["missed_targets"], 0);
@@ -292,12 +296,16 @@ TEST(Cli, ProcessTracksASimulatedShip) {
 TEST(Cli, ProcessBadOptionsNamesTheKey) {
   const fs::path dir = TempDir("process_bad");
   std::ofstream(dir / "o.yaml") << "tracking:\n  confirm_hits: 0\n";
-  std::ofstream(dir / "s.yaml") << "duration_s: 0.2\nfps: 10\nrig: {camera: {width_px: 160, height_px: 120}}\n";
-  ASSERT_EQ(Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string()).exit_code, 0);
-  const CliRun run = Lookout("process " + (dir / "rec").string() + " -o " + (dir / "t.csv").string() +
-                             " --options " + (dir / "o.yaml").string());
+  std::ofstream(dir / "s.yaml")
+      << "duration_s: 0.2\nfps: 10\nrig: {camera: {width_px: 160, height_px: 120}}\n";
+  ASSERT_EQ(Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string()).exit_code,
+            0);
+  const CliRun run = Lookout("process " + (dir / "rec").string() + " -o " +
+                             (dir / "t.csv").string() + " --options " + (dir / "o.yaml").string());
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.err.find("o.yaml:2: tracking.confirm_hits must be in [1, 100], got 0"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("o.yaml:2: tracking.confirm_hits must be in [1, 100], got 0"),
+            std::string::npos)
+      << run.err;
 }
 
 }  // namespace
@@ -307,15 +315,17 @@ TEST(Cli, ProcessBadOptionsNamesTheKey) {
 // missing input named in the error.
 TEST(Cli, HorizonOfARecordingAndAnImage) {
   const fs::path dir = TempDir("horizon");
-  std::ofstream(dir / "s.yaml") << "duration_s: 1\nfps: 10\n"
-                                   "rig: {camera: {width_px: 360, height_px: 240, hfov_deg: 43}}\n"
-                                   "own_ship: {roll: {amplitude_deg: 6, period_s: 8, phase_deg: 90}}\n"
-                                   "environment: {sun: {elevation_deg: 30, azimuth_deg: 60}}\n";
+  std::ofstream(dir / "s.yaml")
+      << "duration_s: 1\nfps: 10\n"
+         "rig: {camera: {width_px: 360, height_px: 240, hfov_deg: 43}}\n"
+         "own_ship: {roll: {amplitude_deg: 6, period_s: 8, phase_deg: 90}}\n"
+         "environment: {sun: {elevation_deg: 30, azimuth_deg: 60}}\n";
   const CliRun sim = Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string() +
                              " --frames 3 --json");
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
-  const CliRun run = Lookout("horizon " + (dir / "rec").string() + " -o " + (dir / "h.csv").string() +
-                             " --overlay " + (dir / "overlay.mp4").string() + " --json");
+  const CliRun run =
+      Lookout("horizon " + (dir / "rec").string() + " -o " + (dir / "h.csv").string() +
+              " --overlay " + (dir / "overlay.mp4").string() + " --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(nlohmann::json::parse(run.out)["found"], 3);
   EXPECT_GT(fs::file_size(dir / "overlay.mp4"), 0u);
@@ -371,8 +381,10 @@ TEST(Cli, CalibrateBoardOnOpenCVsSamples) {
                                "' --board 7x7 --square-m 0.025 -o " + (dir / "x.yaml").string());
   EXPECT_EQ(wrong.exit_code, 1);
   EXPECT_NE(wrong.err.find("not found in any of the 9 images"), std::string::npos) << wrong.err;
-  const CliRun none = Lookout("calibrate board --images '/nonexistent/*.png' --square-m 0.025 -o x.yaml");
-  EXPECT_NE(none.err.find("--images '/nonexistent/*.png': no file matches"), std::string::npos) << none.err;
+  const CliRun none =
+      Lookout("calibrate board --images '/nonexistent/*.png' --square-m 0.025 -o x.yaml");
+  EXPECT_NE(none.err.find("--images '/nonexistent/*.png': no file matches"), std::string::npos)
+      << none.err;
 }
 
 TEST(Cli, CalibratePointsThenRig) {
@@ -395,26 +407,31 @@ TEST(Cli, CalibratePointsThenRig) {
     std::ofstream(dir / "k.yaml") << "format_version: 1\ncamera: {width_px: 720, height_px: 480, "
                                      "alpha_u: 900, alpha_v: 900, u0: 359.5, v0: 239.5, "
                                      "position_ship_m: [0, 0, 0]}\n";
-    const CliRun run = Lookout("calibrate points --points " + (dir / (std::string(side) + ".csv")).string() +
-                               " --intrinsics " + (dir / "k.yaml").string() + " -o " +
-                               (dir / (std::string(side) + ".yaml")).string());
+    const CliRun run =
+        Lookout("calibrate points --points " + (dir / (std::string(side) + ".csv")).string() +
+                " --intrinsics " + (dir / "k.yaml").string() + " -o " +
+                (dir / (std::string(side) + ".yaml")).string());
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_NE(run.out.find("reprojection RMS 0.000 px over 12 points"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("reprojection RMS 0.000 px over 12 points"), std::string::npos)
+        << run.out;
   }
-  const CliRun rig = Lookout("--json calibrate rig --left " + (dir / "left.yaml").string() + " --right " +
-                             (dir / "right.yaml").string() + " -o " + (dir / "rig.yaml").string());
+  const CliRun rig =
+      Lookout("--json calibrate rig --left " + (dir / "left.yaml").string() + " --right " +
+              (dir / "right.yaml").string() + " -o " + (dir / "rig.yaml").string());
   ASSERT_EQ(rig.exit_code, 0) << rig.err;
   const nlohmann::json r = nlohmann::json::parse(rig.out);
   EXPECT_NEAR(r["report"]["baseline_m"].get<double>(), 8.0, 1e-6);
   EXPECT_NEAR(r["left"]["position_ship_m"][1].get<double>(), 20.0, 1e-6);
   EXPECT_TRUE(fs::exists(dir / "rig.yaml"));
   // Five points cannot make a DLT, and the message says what to do.
-  std::ofstream(dir / "few.csv") << "x_m,y_m,z_m,u_px,v_px\n1,2,30,1,1\n2,3,40,2,2\n3,1,50,3,3\n4,5,60,4,4\n5,2,70,5,5\n";
+  std::ofstream(dir / "few.csv")
+      << "x_m,y_m,z_m,u_px,v_px\n1,2,30,1,1\n2,3,40,2,2\n3,1,50,3,3\n4,5,60,4,4\n5,2,70,5,5\n";
   const CliRun few = Lookout("calibrate points --points " + (dir / "few.csv").string() +
                              " --width-px 720 --height-px 480 -o " + (dir / "x.yaml").string());
   EXPECT_EQ(few.exit_code, 1);
   EXPECT_NE(few.err.find("5 points, at least 6 are needed"), std::string::npos) << few.err;
-  const CliRun no_size = Lookout("calibrate points --points " + (dir / "few.csv").string() + " -o x.yaml");
+  const CliRun no_size =
+      Lookout("calibrate points --points " + (dir / "few.csv").string() + " -o x.yaml");
   EXPECT_NE(no_size.err.find("--width-px and --height-px"), std::string::npos) << no_size.err;
 }
 
@@ -427,13 +444,14 @@ TEST(Cli, RecordAndWatchTwoFileCameras) {
          "own_ship: {speed_kn: 0}\n"
          "targets: [{name: anchored, type: cargo, length_m: 100, start: {x_m: -60, z_m: 800},"
          " course_deg: 90, speed_kn: 0}]\n";
-  ASSERT_EQ(Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string()).exit_code, 0);
-  const std::string cameras = "file:" + (dir / "rec" / "left.mkv").string() + " file:" +
-                              (dir / "rec" / "right.mkv").string();
+  ASSERT_EQ(Lookout("sim " + (dir / "s.yaml").string() + " -o " + (dir / "rec").string()).exit_code,
+            0);
+  const std::string cameras = "file:" + (dir / "rec" / "left.mkv").string() +
+                              " file:" + (dir / "rec" / "right.mkv").string();
 
-  const CliRun recorded = Lookout("record " + cameras + " -o " + (dir / "live").string() +
-                                  " --duration-s 3 --rig " + (dir / "rec" / "calibration.yaml").string() +
-                                  " --json");
+  const CliRun recorded =
+      Lookout("record " + cameras + " -o " + (dir / "live").string() + " --duration-s 3 --rig " +
+              (dir / "rec" / "calibration.yaml").string() + " --json");
   ASSERT_EQ(recorded.exit_code, 0) << recorded.err;
   const nlohmann::json record = nlohmann::json::parse(recorded.out);
   EXPECT_NEAR(record["frames_written"].get<double>(), 30.0, 8.0) << recorded.out;
@@ -447,10 +465,9 @@ TEST(Cli, RecordAndWatchTwoFileCameras) {
   EXPECT_EQ(described["video_codec"], "h264");
   EXPECT_EQ(described["width_px"], 480);
 
-  const CliRun watched = Lookout("watch " + cameras + " --rig " +
-                                 (dir / "rec" / "calibration.yaml").string() +
-                                 " --duration-s 5 --attitude level -o " +
-                                 (dir / "tracks.csv").string() + " --json");
+  const CliRun watched =
+      Lookout("watch " + cameras + " --rig " + (dir / "rec" / "calibration.yaml").string() +
+              " --duration-s 5 --attitude level -o " + (dir / "tracks.csv").string() + " --json");
   ASSERT_EQ(watched.exit_code, 0) << watched.err;
   const nlohmann::json watch = nlohmann::json::parse(watched.out);
   // How many of the 50 frames get processed depends on the machine's speed and load (the

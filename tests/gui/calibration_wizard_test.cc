@@ -4,12 +4,11 @@
 // the saved rig compared with the session's rig_truth.yaml. Screenshots of each page go to the
 // test output folder.
 
-#include "gui/calibration/camera_pair_wizard.h"
-
 #include "core/calib/surveyed_points.h"
-#include "core/pipeline/frame_processor.h"
 #include "core/geometry/rig_io.h"
+#include "core/pipeline/frame_processor.h"
 #include "core/sim/calibration_session.h"
+#include "gui/calibration/camera_pair_wizard.h"
 #include "gui/calibration/click_image_view.h"
 #include "gui/calibration/hull_points_wizard.h"
 #include "gui/calibration/intrinsics_page.h"
@@ -28,10 +27,10 @@
 #include <QAction>
 #include <QLabel>
 #include <QListWidget>
-#include <QTemporaryDir>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
+#include <QTemporaryDir>
 
 namespace lookout::gui {
 namespace {
@@ -51,8 +50,9 @@ QString Session() {
   spec.landmarks = kLandmarks;
   const QString partial = dir + QStringLiteral(".partial");
   QDir(partial).removeRecursively();
-  RenderCalibrationSession(LoadScenario(ResourcePath("scenarios/calibration/dissertation_rig.yaml")),
-                           spec, partial.toStdString());
+  RenderCalibrationSession(
+      LoadScenario(ResourcePath("scenarios/calibration/dissertation_rig.yaml")), spec,
+      partial.toStdString());
   QDir(dir).removeRecursively();
   QDir().rename(partial, dir);
   return dir;
@@ -70,7 +70,8 @@ double WorstPointingErrorDeg(const RigCamera& a, const RigCamera& b) {
   double worst = 0.0;
   for (int i = 0; i <= 8; ++i) {
     for (int j = 0; j <= 6; ++j) {
-      const Eigen::Vector2d px(i * (a.intrinsics.width_px - 1) / 8.0, j * (a.intrinsics.height_px - 1) / 6.0);
+      const Eigen::Vector2d px(i * (a.intrinsics.width_px - 1) / 8.0,
+                               j * (a.intrinsics.height_px - 1) / 6.0);
       const double cos_angle = std::clamp(ca.Unproject(px).dot(cb.Unproject(px)), -1.0, 1.0);
       worst = std::max(worst, std::acos(cos_angle) * 180.0 / M_PI);
     }
@@ -162,10 +163,10 @@ void CalibrationWizardTest::CameraPairFromBoardAndClickedLandmarksMatchesTheTrut
                qPrintable(page->message()));
     }
     QVERIFY(page->table()->rowCount() > 0);  // the right page takes the left's survey
-    const std::vector<SurveyedPoint> truth = LoadSurveyedPoints(
-        SessionFile(session_, side == Side::kLeft ? "landmarks/points_left.csv"
-                                                  : "landmarks/points_right.csv")
-            .toStdString());
+    const std::vector<SurveyedPoint> truth =
+        LoadSurveyedPoints(SessionFile(session_, side == Side::kLeft ? "landmarks/points_left.csv"
+                                                                     : "landmarks/points_right.csv")
+                               .toStdString());
     for (const SurveyedPoint& p : truth) {
       QVERIFY(page->SelectPoint(QString::fromStdString(p.name)));
       // 1 px off along both axes: the corner refinement has to bring it back.
@@ -174,7 +175,8 @@ void CalibrationWizardTest::CameraPairFromBoardAndClickedLandmarksMatchesTheTrut
     const std::vector<SurveyedPoint> placed = page->PlacedPoints();
     QCOMPARE(placed.size(), truth.size());
     for (size_t i = 0; i < placed.size(); ++i) {
-      worst_click_error_px = std::max(worst_click_error_px, (placed[i].pixel - truth[i].pixel).norm());
+      worst_click_error_px =
+          std::max(worst_click_error_px, (placed[i].pixel - truth[i].pixel).norm());
     }
     QVERIFY2(page->calibration().has_value(), qPrintable(page->message()));
     QVERIFY(wizard.button(QWizard::NextButton)->isEnabled());
@@ -213,10 +215,11 @@ void CalibrationWizardTest::CameraPairFromBoardAndClickedLandmarksMatchesTheTrut
     const double position_error = (got.position_ship_m - want.position_ship_m).norm();
     const double fx_error = got.intrinsics.alpha_u / want.intrinsics.alpha_u - 1.0;
     const double pointing_deg = WorstPointingErrorDeg(got, want);
-    qInfo("%s: phi error %.4f %.4f %.4f deg, position error %.3f m, fx error %.3f %%, "
-          "u0 error %.2f px, worst pointing error %.4f deg",
-          SideName(side), phi_error.x(), phi_error.y(), phi_error.z(), position_error,
-          100.0 * fx_error, got.intrinsics.u0 - want.intrinsics.u0, pointing_deg);
+    qInfo(
+        "%s: phi error %.4f %.4f %.4f deg, position error %.3f m, fx error %.3f %%, "
+        "u0 error %.2f px, worst pointing error %.4f deg",
+        SideName(side), phi_error.x(), phi_error.y(), phi_error.z(), position_error,
+        100.0 * fx_error, got.intrinsics.u0 - want.intrinsics.u0, pointing_deg);
     // What biases the range is where each pixel's ray points (Eq. 4-3): within 0.02°, about
     // 0.3 px. Yaw alone is looser, since the pose refinement may trade it against u0
     // (PoseOptions::refine_intrinsics): 0.5 px of u0 is 0.03° of yaw.
@@ -262,10 +265,11 @@ void CalibrationWizardTest::CameraPairFromPointFilesWithoutABoard() {
     const double fx_error = c.camera.intrinsics.alpha_u / want.intrinsics.alpha_u - 1.0;
     const double position_error = (c.camera.position_ship_m - want.position_ship_m).norm();
     const double pointing_deg = WorstPointingErrorDeg(c.camera, want);
-    qInfo("%s from points alone: rms %.3f px, phi error %.4f %.4f %.4f deg, position error "
-          "%.3f m, fx error %.3f %%, worst pointing error %.4f deg",
-          SideName(side), c.rms_px, phi_error.x(), phi_error.y(), phi_error.z(), position_error,
-          100.0 * fx_error, pointing_deg);
+    qInfo(
+        "%s from points alone: rms %.3f px, phi error %.4f %.4f %.4f deg, position error "
+        "%.3f m, fx error %.3f %%, worst pointing error %.4f deg",
+        SideName(side), c.rms_px, phi_error.x(), phi_error.y(), phi_error.z(), position_error,
+        100.0 * fx_error, pointing_deg);
     QVERIFY(c.rms_px < 0.3);
     // The lens is estimated from the points alone, and none lies in the image's corners, where
     // the worst pointing is found: a looser bound than with a board.
@@ -354,12 +358,14 @@ void CalibrationWizardTest::ToolsMenuOpensTheWizardAndApplyReachesTheWindow() {
                                            SessionFile(session_, "landmarks/right.png"));
   wizard->next();
   for (Side side : {Side::kLeft, Side::kRight}) {
-    QVERIFY(wizard->points_page(side)->LoadPoints(SessionFile(
-        session_, side == Side::kLeft ? "landmarks/points_left.csv" : "landmarks/points_right.csv")));
+    QVERIFY(wizard->points_page(side)->LoadPoints(
+        SessionFile(session_, side == Side::kLeft ? "landmarks/points_left.csv"
+                                                  : "landmarks/points_right.csv")));
     if (side == Side::kLeft) Shot(wizard, QStringLiteral("calibration_wizard_points_night.png"));
     wizard->next();
   }
-  const QString path = QDir(testing::OutputDir()).filePath(QStringLiteral("wizard_rig_applied.yaml"));
+  const QString path =
+      QDir(testing::OutputDir()).filePath(QStringLiteral("wizard_rig_applied.yaml"));
   QVERIFY(wizard->result_page()->SaveTo(path));
   Shot(wizard, QStringLiteral("calibration_wizard_result_night.png"));
   const QColor window_color = wizard->palette().color(QPalette::Window);

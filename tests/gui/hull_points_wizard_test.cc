@@ -35,14 +35,16 @@ constexpr int kFrames = 8;
 
 // The hull-marker scenario's first frames, rendered once into the output folder.
 QString HullRecording() {
-  const QString dir = QDir(testing::OutputDir()).filePath(QStringLiteral("hull-markers-%1").arg(kFrames));
-  if (QFileInfo::exists(QDir(dir).filePath(QString::fromLatin1(recording_files::kInfo)))) return dir;
+  const QString dir =
+      QDir(testing::OutputDir()).filePath(QStringLiteral("hull-markers-%1").arg(kFrames));
+  if (QFileInfo::exists(QDir(dir).filePath(QString::fromLatin1(recording_files::kInfo))))
+    return dir;
   const QString partial = dir + QStringLiteral(".partial");
   QDir(partial).removeRecursively();
   SimulateOptions options;
   options.max_frames = kFrames;
-  SimulateRecording(LoadScenario(ResourcePath("scenarios/hull_markers.yaml")), partial.toStdString(),
-                    options);
+  SimulateRecording(LoadScenario(ResourcePath("scenarios/hull_markers.yaml")),
+                    partial.toStdString(), options);
   QDir(dir).removeRecursively();
   QDir().rename(partial, dir);
   return dir;
@@ -93,7 +95,8 @@ void HullPointsWizardTest::initTestCase() {
 }
 
 void HullPointsWizardTest::ClickedMarkersTrackTheTrueRotationAndSave() {
-  const StereoRig truth = LoadRig(QDir(recording_).filePath(QStringLiteral("calibration.yaml")).toStdString());
+  const StereoRig truth =
+      LoadRig(QDir(recording_).filePath(QStringLiteral("calibration.yaml")).toStdString());
   QVERIFY(truth.hull_points.size() >= 2);
   StereoRig plain = truth;
   plain.hull_points.clear();

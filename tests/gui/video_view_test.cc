@@ -69,12 +69,14 @@ void VideoViewTest::LevelledViewTurnsTheSeaSkyLineLevel() {
   view_->SetLevelled(true);
   const QPointF a = *view_->LeftImageToWidget({0.0, 170.0});
   const QPointF b = *view_->LeftImageToWidget({399.0, 120.0});
-  QVERIFY2(std::abs(a.y() - b.y()) < 1e-6, qPrintable(QStringLiteral("%1 vs %2").arg(a.y()).arg(b.y())));
+  QVERIFY2(std::abs(a.y() - b.y()) < 1e-6,
+           qPrintable(QStringLiteral("%1 vs %2").arg(a.y()).arg(b.y())));
   const QPointF on_line = *view_->LeftImageToWidget(frame->overlay.horizon[0]->pointAt(0.5));
   QVERIFY(std::abs(on_line.y() - middle_row.y()) < 1e-6);
   QSignalSpy acquire(view_.get(), &VideoView::AcquireRequested);
   view_->SetAcquireArmed(true);
-  QTest::mouseClick(view_.get(), Qt::LeftButton, {}, view_->LeftImageToWidget({300, 200})->toPoint());
+  QTest::mouseClick(view_.get(), Qt::LeftButton, {},
+                    view_->LeftImageToWidget({300, 200})->toPoint());
   QCOMPARE(acquire.count(), 1);
   const QPointF picked = acquire[0][0].toPointF();
   QVERIFY(std::abs(picked.x() - 300) < 1.5 && std::abs(picked.y() - 200) < 1.5);

@@ -1,11 +1,11 @@
 #include "live/demo_frames.h"
 
-#include <map>
-#include <mutex>
-
 #include "core/sim/frame_renderer.h"
 #include "core/sim/scenario.h"
 #include "core/util/resources.h"
+
+#include <map>
+#include <mutex>
 
 namespace lookout::testing {
 

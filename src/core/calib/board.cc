@@ -1,5 +1,7 @@
 #include "core/calib/board.h"
 
+#include "core/util/check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -8,17 +10,19 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "core/util/check.h"
-
 namespace lookout {
 namespace {
 
 const std::map<std::string, int>& Dictionaries() {
   static const std::map<std::string, int> names = {
-      {"DICT_4X4_50", cv::aruco::DICT_4X4_50},     {"DICT_4X4_100", cv::aruco::DICT_4X4_100},
-      {"DICT_4X4_250", cv::aruco::DICT_4X4_250},   {"DICT_5X5_50", cv::aruco::DICT_5X5_50},
-      {"DICT_5X5_100", cv::aruco::DICT_5X5_100},   {"DICT_5X5_250", cv::aruco::DICT_5X5_250},
-      {"DICT_6X6_50", cv::aruco::DICT_6X6_50},     {"DICT_6X6_250", cv::aruco::DICT_6X6_250},
+      {"DICT_4X4_50", cv::aruco::DICT_4X4_50},
+      {"DICT_4X4_100", cv::aruco::DICT_4X4_100},
+      {"DICT_4X4_250", cv::aruco::DICT_4X4_250},
+      {"DICT_5X5_50", cv::aruco::DICT_5X5_50},
+      {"DICT_5X5_100", cv::aruco::DICT_5X5_100},
+      {"DICT_5X5_250", cv::aruco::DICT_5X5_250},
+      {"DICT_6X6_50", cv::aruco::DICT_6X6_50},
+      {"DICT_6X6_250", cv::aruco::DICT_6X6_250},
       {"DICT_ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL}};
   return names;
 }
@@ -32,9 +36,12 @@ cv::Ptr<cv::aruco::CharucoBoard> MakeCharuco(const BoardSpec& b) {
 
 cv::Mat Gray(const cv::Mat& image) {
   cv::Mat gray;
-  if (image.channels() == 3) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
-  else if (image.channels() == 4) cv::cvtColor(image, gray, cv::COLOR_BGRA2GRAY);
-  else gray = image;
+  if (image.channels() == 3)
+    cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  else if (image.channels() == 4)
+    cv::cvtColor(image, gray, cv::COLOR_BGRA2GRAY);
+  else
+    gray = image;
   if (gray.depth() != CV_8U) gray.convertTo(gray, CV_8U, gray.depth() == CV_16U ? 1.0 / 256 : 1.0);
   return gray;
 }
@@ -84,7 +91,8 @@ BoardSpec BoardSpec::Parse(const std::string& text, double square_m) {
     b.rows = static_cast<int>(std::strtol(dims.c_str() + x + 1, &end2, 10));
   }
   if (x == std::string::npos || end1 != dims.c_str() + x || *end2 != '\0') {
-    throw Error("board '" + text + "': expected COLSxROWS inner corners (e.g. 9x6), or "
+    throw Error("board '" + text +
+                "': expected COLSxROWS inner corners (e.g. 9x6), or "
                 "charuco:COLSxROWS squares");
   }
   b.square_m = square_m;
@@ -155,8 +163,9 @@ BoardView DetectBoard(const cv::Mat& image, const BoardSpec& board,
     for (size_t i = 0; i < view.corners.size(); ++i)
       for (size_t j = i + 1; j < view.corners.size(); ++j)
         spacing = std::min(spacing, cv::norm(view.corners[i] - view.corners[j]));
-    const int w = options.subpix_window_px > 0 ? options.subpix_window_px
-                                               : std::clamp(static_cast<int>(0.12 * spacing), 2, 11);
+    const int w = options.subpix_window_px > 0
+                      ? options.subpix_window_px
+                      : std::clamp(static_cast<int>(0.12 * spacing), 2, 11);
     cv::cornerSubPix(gray, view.corners, cv::Size(w, w), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-3));
   }
@@ -172,7 +181,8 @@ cv::Mat1i CornerCoverage(const std::vector<BoardView>& views, cv::Size image_siz
     if (!v.found || v.rejected) continue;
     for (const cv::Point2f& p : v.corners) {
       const int cx = std::clamp(static_cast<int>(p.x * cells_x / image_size.width), 0, cells_x - 1);
-      const int cy = std::clamp(static_cast<int>(p.y * cells_y / image_size.height), 0, cells_y - 1);
+      const int cy =
+          std::clamp(static_cast<int>(p.y * cells_y / image_size.height), 0, cells_y - 1);
       ++counts(cy, cx);
     }
   }

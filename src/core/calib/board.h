@@ -12,10 +12,10 @@ namespace lookout {
 struct BoardSpec {
   enum class Kind { kChessboard, kCharuco };
   Kind kind = Kind::kChessboard;
-  int cols = 9;   // chessboard: inner corners per row; ChArUco: squares per row
+  int cols = 9;  // chessboard: inner corners per row; ChArUco: squares per row
   int rows = 6;
   double square_m = 0.025;
-  double marker_m = 0.0;  // ChArUco marker side (0: 0.7 of the square)
+  double marker_m = 0.0;                    // ChArUco marker side (0: 0.7 of the square)
   std::string dictionary = "DICT_5X5_100";  // ChArUco: cv::aruco predefined dictionary name
   void Check() const;
   // "9x6" (or "charuco:5x7") -> cols, rows; throws lookout::Error naming the text.
@@ -27,7 +27,7 @@ struct BoardSpec {
 
 // The board found in one image.
 struct BoardView {
-  std::string label;                 // file name or "frame 12"
+  std::string label;  // file name or "frame 12"
   bool found = false;
   std::string reason;                // why not found, or why rejected
   std::vector<cv::Point2f> corners;  // sub-pixel image corners

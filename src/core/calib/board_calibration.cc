@@ -1,11 +1,11 @@
 #include "core/calib/board_calibration.h"
 
+#include "core/util/check.h"
+
 #include <algorithm>
 #include <cmath>
 
 #include <opencv2/calib3d.hpp>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
@@ -103,9 +103,9 @@ BoardCalibration CalibrateBoard(std::vector<BoardView> views, const BoardSpec& b
                  options.min_views, "board calibration");
     cv::Mat k, d, per_view;
     std::vector<cv::Mat> rvecs, tvecs;
-    out.rms_px = cv::calibrateCamera(vp.object, vp.image, image_size, k, d, rvecs, tvecs,
-                                     cv::noArray(), cv::noArray(), per_view,
-                                     CalibrationFlags(options));
+    out.rms_px =
+        cv::calibrateCamera(vp.object, vp.image, image_size, k, d, rvecs, tvecs, cv::noArray(),
+                            cv::noArray(), per_view, CalibrationFlags(options));
     out.intrinsics = IntrinsicsOf(k, image_size);
     out.distortion = DistortionOf(d);
     out.views_used = static_cast<int>(vp.object.size());

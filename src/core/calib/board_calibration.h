@@ -1,13 +1,13 @@
 #pragma once
 
+#include "core/calib/board.h"
+#include "core/geometry/camera.h"
+
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
-
-#include "core/calib/board.h"
-#include "core/geometry/camera.h"
 
 namespace lookout {
 
@@ -25,8 +25,8 @@ struct BoardCalibrationOptions {
 // Intrinsics of one camera from board views (Zhang's method, cv::calibrateCamera).
 struct BoardCalibration {
   Intrinsics intrinsics;
-  Distortion distortion;  // kOpenCV
-  double rms_px = 0.0;    // over the views kept
+  Distortion distortion;         // kOpenCV
+  double rms_px = 0.0;           // over the views kept
   std::vector<BoardView> views;  // every view given, with its RMS and rejection
   int views_used = 0;
 };

@@ -1,11 +1,11 @@
 #pragma once
 
+#include "core/geometry/rig.h"
+
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
-
-#include "core/geometry/rig.h"
 
 namespace lookout {
 

@@ -1,12 +1,12 @@
 #include "core/calib/camera_file.h"
 
-#include <fstream>
-
-#include <yaml-cpp/yaml.h>
-
 #include "core/geometry/rig_io.h"
 #include "core/util/check.h"
 #include "core/util/yaml_fields.h"
+
+#include <fstream>
+
+#include <yaml-cpp/yaml.h>
 
 namespace lookout {
 namespace {
@@ -56,8 +56,9 @@ CameraFile LoadCameraFile(const std::string& path) {
 void SaveCameraFile(const CameraFile& file, const std::string& path) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
-  out << YAML::Comment("Lookout camera calibration (one camera). Pose in the ship frame: X "
-                       "starboard, Y up, Z ahead.");
+  out << YAML::Comment(
+      "Lookout camera calibration (one camera). Pose in the ship frame: X "
+      "starboard, Y up, Z ahead.");
   out << YAML::BeginMap;
   out << YAML::Key << "format_version" << YAML::Value << kCameraFormatVersion;
   out << YAML::Key << "camera" << YAML::Value;

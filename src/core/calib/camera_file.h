@@ -1,8 +1,8 @@
 #pragma once
 
-#include <string>
-
 #include "core/calib/calibration_result.h"
+
+#include <string>
 
 namespace lookout {
 
@@ -14,7 +14,7 @@ struct CameraFile {
   bool has_pose = false;  // position_ship_m and phi_deg were calibrated
   std::string method;     // "board", "points", ...
   double rms_px = 0.0;
-  int observations = 0;   // views or points used
+  int observations = 0;  // views or points used
   Eigen::Vector3d sigma_phi_deg = Eigen::Vector3d::Zero();
   Eigen::Vector3d sigma_position_m = Eigen::Vector3d::Zero();
   double sigma_center_bearing_deg = 0.0;

@@ -1,11 +1,11 @@
 #include "core/calib/camera_refine.h"
 
+#include "core/util/check.h"
+
 #include <cmath>
 #include <limits>
 
 #include <Eigen/Dense>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
@@ -16,8 +16,8 @@ constexpr int kParams = 13;
 Eigen::Matrix<double, kParams, 1> Pack(const RigCamera& c) {
   Eigen::Matrix<double, kParams, 1> x;
   const Intrinsics& in = c.intrinsics;
-  x << c.phi_deg, c.position_ship_m, in.alpha_u, in.alpha_v, in.u0, in.v0, in.beta,
-      c.distortion.k1, c.distortion.k2;
+  x << c.phi_deg, c.position_ship_m, in.alpha_u, in.alpha_v, in.u0, in.v0, in.beta, c.distortion.k1,
+      c.distortion.k2;
   return x;
 }
 
@@ -36,19 +36,24 @@ RigCamera Unpack(const Eigen::Matrix<double, kParams, 1>& x, RigCamera c) {
 
 std::vector<int> FreeParameters(const RefineMask& m) {
   std::vector<int> free;
-  if (m.pose) for (int i = 0; i < 6; ++i) free.push_back(i);
-  if (m.intrinsics) for (int i = 6; i < 10; ++i) free.push_back(i);
+  if (m.pose)
+    for (int i = 0; i < 6; ++i) free.push_back(i);
+  if (m.intrinsics)
+    for (int i = 6; i < 10; ++i) free.push_back(i);
   if (m.skew) free.push_back(10);
-  if (m.radial) { free.push_back(11); free.push_back(12); }
+  if (m.radial) {
+    free.push_back(11);
+    free.push_back(12);
+  }
   return free;
 }
 
 // Finite-difference steps that move a pixel by roughly 1e-4 px.
 double Step(int i, const RigCamera& c) {
-  if (i < 3) return 1e-6;                      // degrees
+  if (i < 3) return 1e-6;  // degrees
   if (i < 6) return 1e-6 * std::max(1.0, c.position_ship_m.norm());
-  if (i < 11) return 1e-4;                     // pixels
-  return 1e-7;                                 // k1, k2
+  if (i < 11) return 1e-4;  // pixels
+  return 1e-7;              // k1, k2
 }
 
 Eigen::VectorXd Residuals(const std::vector<SurveyedPoint>& points, const RigCamera& c) {
@@ -61,7 +66,8 @@ Eigen::VectorXd Residuals(const std::vector<SurveyedPoint>& points, const RigCam
   for (size_t i = 0; i < points.size(); ++i) {
     const std::optional<Eigen::Vector2d> px = cam.Project(points[i].position_m);
     // A point behind the camera is pushed far off rather than dropped, so the fit avoids it.
-    const Eigen::Vector2d e = px ? Eigen::Vector2d(*px - points[i].pixel) : Eigen::Vector2d(1e6, 1e6);
+    const Eigen::Vector2d e =
+        px ? Eigen::Vector2d(*px - points[i].pixel) : Eigen::Vector2d(1e6, 1e6);
     r.segment<2>(2 * i) = e;
   }
   return r;
@@ -76,7 +82,8 @@ Eigen::MatrixXd Jacobian(const std::vector<SurveyedPoint>& points,
     Eigen::Matrix<double, kParams, 1> hi = x, lo = x;
     hi(free[k]) += h;
     lo(free[k]) -= h;
-    j.col(k) = (Residuals(points, Unpack(hi, base)) - Residuals(points, Unpack(lo, base))) / (2 * h);
+    j.col(k) =
+        (Residuals(points, Unpack(hi, base)) - Residuals(points, Unpack(lo, base))) / (2 * h);
   }
   return j;
 }
@@ -134,15 +141,19 @@ CameraCalibration RefineCamera(const std::vector<SurveyedPoint>& points, const R
   const Eigen::MatrixXd j = Jacobian(points, x, initial, free);
   const int dof = static_cast<int>(2 * points.size() - free.size());
   const double sigma2 = dof > 0 ? cost / dof : 0.0;
-  const Eigen::MatrixXd cov = sigma2 * (j.transpose() * j).ldlt().solve(
-                                           Eigen::MatrixXd::Identity(free.size(), free.size()));
+  const Eigen::MatrixXd cov =
+      sigma2 *
+      (j.transpose() * j).ldlt().solve(Eigen::MatrixXd::Identity(free.size(), free.size()));
   Eigen::VectorXd bearing_grad(free.size());
   const double b0 = CenterBearingDeg(out.camera);
   for (size_t k = 0; k < free.size(); ++k) {
     const int i = free[k];
-    if (i < 3) out.sigma_phi_deg(i) = std::sqrt(cov(k, k));
-    else if (i < 6) out.sigma_position_m(i - 3) = std::sqrt(cov(k, k));
-    else if (i >= 11) out.sigma_k12(i - 11) = std::sqrt(cov(k, k));
+    if (i < 3)
+      out.sigma_phi_deg(i) = std::sqrt(cov(k, k));
+    else if (i < 6)
+      out.sigma_position_m(i - 3) = std::sqrt(cov(k, k));
+    else if (i >= 11)
+      out.sigma_k12(i - 11) = std::sqrt(cov(k, k));
     Eigen::Matrix<double, kParams, 1> hi = x;
     hi(i) += Step(i, initial);
     bearing_grad(k) = (CenterBearingDeg(Unpack(hi, initial)) - b0) / Step(i, initial);

@@ -1,9 +1,9 @@
 #pragma once
 
-#include <vector>
-
 #include "core/calib/calibration_result.h"
 #include "core/calib/surveyed_points.h"
+
+#include <vector>
 
 namespace lookout {
 

@@ -10,8 +10,10 @@ std::optional<Eigen::Vector2d> RefineCorner(const cv::Mat& image, const Eigen::V
                                             const CornerRefineOptions& options) {
   if (image.empty() || !click_px.allFinite()) return std::nullopt;
   cv::Mat gray;
-  if (image.channels() == 3) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
-  else gray = image;
+  if (image.channels() == 3)
+    cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  else
+    gray = image;
   if (gray.depth() != CV_8U) gray.convertTo(gray, CV_8U, gray.depth() == CV_16U ? 1.0 / 256 : 1.0);
   const int w = options.half_window_px;
   const cv::Rect inside(w + 1, w + 1, gray.cols - 2 * w - 2, gray.rows - 2 * w - 2);

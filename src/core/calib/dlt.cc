@@ -1,10 +1,10 @@
 #include "core/calib/dlt.h"
 
+#include "core/util/check.h"
+
 #include <cmath>
 
 #include <Eigen/Dense>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {

@@ -1,12 +1,12 @@
 #pragma once
 
-#include <vector>
-
-#include <Eigen/Core>
-
 #include "core/calib/calibration_result.h"
 #include "core/calib/surveyed_points.h"
 #include "core/geometry/camera.h"
+
+#include <vector>
+
+#include <Eigen/Core>
 
 namespace lookout {
 

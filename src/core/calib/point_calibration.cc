@@ -1,14 +1,14 @@
 #include "core/calib/point_calibration.h"
 
+#include "core/calib/camera_refine.h"
+#include "core/geometry/rotation.h"
+#include "core/util/check.h"
+
 #include <cmath>
 #include <limits>
 
 #include <Eigen/Dense>
 #include <opencv2/calib3d.hpp>
-
-#include "core/calib/camera_refine.h"
-#include "core/geometry/rotation.h"
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
@@ -45,8 +45,10 @@ CameraCalibration FitWithoutOutliers(const std::vector<SurveyedPoint>& points, d
   cal.outliers = 0;
   std::vector<PointResidual> used;
   for (const PointResidual& r : cal.residuals) {
-    if (r.outlier) ++cal.outliers;
-    else used.push_back(r);
+    if (r.outlier)
+      ++cal.outliers;
+    else
+      used.push_back(r);
   }
   cal.rms_px = RmsError(used);
   return cal;
@@ -73,8 +75,8 @@ RigCamera CameraFromDlt(const DltResult& dlt, const Distortion& distortion,
 
 void PointCalibrationOptions::Check() const {
   LOOKOUT_CHECK(width_px > 0 && height_px > 0)
-      << "width_px, height_px: the image size must be given (got " << width_px << "x"
-      << height_px << ")";
+      << "width_px, height_px: the image size must be given (got " << width_px << "x" << height_px
+      << ")";
   LOOKOUT_CHECK(outlier_px >= 0 && std::isfinite(outlier_px)) << "outlier_px must be >= 0";
   LOOKOUT_CHECK(max_refine_iterations >= 0) << "max_refine_iterations must be >= 0";
 }
@@ -112,7 +114,8 @@ CameraCalibration CalibrateCameraFromPoints(const std::vector<SurveyedPoint>& po
       iterations = rd.iterations;
     }
     Distortion none;
-    none.model = options.estimate_distortion ? DistortionModel::kRadialCorrective : DistortionModel::kNone;
+    none.model =
+        options.estimate_distortion ? DistortionModel::kRadialCorrective : DistortionModel::kNone;
     starts.push_back(CameraFromDlt(SolveDlt(pts, options.radial.dlt), none, options));
     CameraCalibration best;
     best.rms_px = std::numeric_limits<double>::infinity();
@@ -132,7 +135,9 @@ CameraCalibration CalibrateCameraFromPoints(const std::vector<SurveyedPoint>& po
       if (cal.rms_px < best.rms_px) best = cal;
       if (!options.refine) break;  // the dissertation's result as it is
     }
-    best.method = options.refine ? "dlt+refined" : options.estimate_distortion ? "dlt+distortion" : "dlt";
+    best.method = options.refine                ? "dlt+refined"
+                  : options.estimate_distortion ? "dlt+distortion"
+                                                : "dlt";
     best.iterations = iterations;
     return best;
   };
@@ -158,8 +163,9 @@ CameraCalibration CalibratePoseFromPoints(const std::vector<SurveyedPoint>& poin
       image.emplace_back(n.x(), n.y());
     }
     cv::Mat rvec, tvec;
-    const bool ok = cv::solvePnP(object, image, cv::Mat::eye(3, 3, CV_64F), cv::noArray(), rvec,
-                                 tvec, false, pts.size() >= 6 ? cv::SOLVEPNP_ITERATIVE : cv::SOLVEPNP_SQPNP);
+    const bool ok =
+        cv::solvePnP(object, image, cv::Mat::eye(3, 3, CV_64F), cv::noArray(), rvec, tvec, false,
+                     pts.size() >= 6 ? cv::SOLVEPNP_ITERATIVE : cv::SOLVEPNP_SQPNP);
     LOOKOUT_CHECK(ok) << "camera pose from points: PnP found no solution (check the pixel and "
                          "3D columns belong to the same points)";
     cv::Mat rm;

@@ -1,15 +1,15 @@
 #pragma once
 
-#include <optional>
-#include <vector>
-
 #include "core/calib/calibration_result.h"
 #include "core/calib/radial_distortion.h"
+
+#include <optional>
+#include <vector>
 
 namespace lookout {
 
 struct PointCalibrationOptions {
-  int width_px = 0;   // image size (required)
+  int width_px = 0;  // image size (required)
   int height_px = 0;
   // Eq. (2-31) to (2-37) before the refinement; off: no lens distortion is estimated.
   bool estimate_distortion = true;

@@ -1,10 +1,10 @@
 #include "core/calib/radial_distortion.h"
 
+#include "core/util/check.h"
+
 #include <cmath>
 
 #include <Eigen/Dense>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
@@ -80,7 +80,8 @@ RadialDistortionResult CalibrateWithRadialDistortion(const std::vector<SurveyedP
     // changes it.
     const Eigen::Vector2d next = EstimateRadialDistortion(points, result.dlt);
     std::vector<SurveyedPoint> corrected = points;
-    for (SurveyedPoint& p : corrected) p.pixel = Corrected(p.pixel, result.dlt.parts.intrinsics, next);
+    for (SurveyedPoint& p : corrected)
+      p.pixel = Corrected(p.pixel, result.dlt.parts.intrinsics, next);
     result.dlt = SolveDlt(corrected, options.dlt);
     const double change = (next - k12).cwiseAbs().maxCoeff();
     k12 = next;

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <vector>
-
 #include "core/calib/dlt.h"
+
+#include <vector>
 
 namespace lookout {
 

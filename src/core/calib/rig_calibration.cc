@@ -1,10 +1,10 @@
 #include "core/calib/rig_calibration.h"
 
-#include <cmath>
-
 #include "core/geometry/error_model.h"
 #include "core/geometry/rotation.h"
 #include "core/util/units.h"
+
+#include <cmath>
 
 namespace lookout {
 
@@ -28,7 +28,8 @@ StereoRig RigFromStereoBoard(const StereoBoardCalibration& stereo, double height
   rig.right.distortion = stereo.right.distortion;
   // x_right = R x_left + T: the right centre is -Rᵀ T in the left camera's frame, which for a
   // level left camera is the ship frame with Y flipped.
-  const Eigen::Vector3d right_in_left = -stereo.right_from_left.transpose() * stereo.left_in_right_m;
+  const Eigen::Vector3d right_in_left =
+      -stereo.right_from_left.transpose() * stereo.left_in_right_m;
   const Eigen::Vector3d offset_ship = kYFlip * right_in_left;
   rig.left.position_ship_m = Eigen::Vector3d(0, height_m, 0) - offset_ship / 2;
   rig.right.position_ship_m = Eigen::Vector3d(0, height_m, 0) + offset_ship / 2;
@@ -46,8 +47,8 @@ RigCalibrationReport ReportRig(const CameraCalibration& left, const CameraCalibr
   const Eigen::Matrix3d right_from_left =
       rig.right.CameraFromShip() * rig.left.CameraFromShip().transpose();
   report.relative_phi_deg = PhiFromCameraFromShip(right_from_left * kYFlip);
-  report.sigma_relative_yaw_deg = std::hypot(left.sigma_center_bearing_deg,
-                                             right.sigma_center_bearing_deg);
+  report.sigma_relative_yaw_deg =
+      std::hypot(left.sigma_center_bearing_deg, right.sigma_center_bearing_deg);
   report.focal_px = 0.5 * (rig.left.intrinsics.alpha_u + rig.right.intrinsics.alpha_u);
   report.sigma_disparity_px = report.focal_px * DegToRad(report.sigma_relative_yaw_deg);
   report.matching_error_px = matching_error_px;

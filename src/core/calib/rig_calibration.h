@@ -1,10 +1,10 @@
 #pragma once
 
-#include <Eigen/Core>
-
 #include "core/calib/board_calibration.h"
 #include "core/calib/calibration_result.h"
 #include "core/geometry/rig.h"
+
+#include <Eigen/Core>
 
 namespace lookout {
 

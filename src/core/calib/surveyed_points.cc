@@ -1,14 +1,14 @@
 #include "core/calib/surveyed_points.h"
 
+#include "core/util/check.h"
+#include "core/util/yaml_fields.h"
+
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include <Eigen/Dense>
-
-#include "core/util/check.h"
-#include "core/util/yaml_fields.h"
 
 namespace lookout {
 namespace {
@@ -108,8 +108,8 @@ void SaveSurveyedPoints(const std::vector<SurveyedPoint>& points, const std::str
   out.precision(12);
   out << "name,x_m,y_m,z_m,u_px,v_px\n";
   for (const SurveyedPoint& p : points) {
-    out << p.name << ',' << p.position_m.x() << ',' << p.position_m.y() << ','
-        << p.position_m.z() << ',' << p.pixel.x() << ',' << p.pixel.y() << '\n';
+    out << p.name << ',' << p.position_m.x() << ',' << p.position_m.y() << ',' << p.position_m.z()
+        << ',' << p.pixel.x() << ',' << p.pixel.y() << '\n';
   }
   if (!out) throw Error(path + ": write failed (disk full?)");
 }
@@ -139,7 +139,8 @@ void CheckPointSet(const std::vector<SurveyedPoint>& points, int min_points,
   for (const SurveyedPoint& p : points) mean += p.position_m;
   mean /= n;
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const SurveyedPoint& p : points) scatter += (p.position_m - mean) * (p.position_m - mean).transpose();
+  for (const SurveyedPoint& p : points)
+    scatter += (p.position_m - mean) * (p.position_m - mean).transpose();
   const Eigen::Vector3d sd = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter / n)
                                  .eigenvalues()
                                  .cwiseMax(0.0)

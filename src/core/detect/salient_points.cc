@@ -1,10 +1,10 @@
 #include "core/detect/salient_points.h"
 
+#include "core/util/check.h"
+
 #include <cmath>
 
 #include <opencv2/core/utility.hpp>
-
-#include "core/util/check.h"
 
 namespace lookout {
 
@@ -13,7 +13,8 @@ void SalientOptions::Check() const {
       << "salient.window_px must be odd and in [3, 101], got " << window_px;
   LOOKOUT_CHECK(min_area > 0.0 && std::isfinite(min_area))
       << "salient.min_area must be positive, got " << min_area;
-  LOOKOUT_CHECK(row_step >= 1 && row_step <= 64) << "salient.row_step must be in [1, 64], got " << row_step;
+  LOOKOUT_CHECK(row_step >= 1 && row_step <= 64)
+      << "salient.row_step must be in [1, 64], got " << row_step;
 }
 
 namespace {
@@ -24,12 +25,12 @@ constexpr float kAreaScale = 256.0f;
 
 // Per-thread scratch of one scan line.
 struct LineBuffers {
-  std::vector<int> prefix;       // prefix[i]: sum of the first i intensities
-  std::vector<float> diff;       // intensity - centred moving average
-  std::vector<int> magnitude;    // |diff| in 1/256 grey levels
-  std::vector<uchar> positive;   // diff > 0
-  std::vector<int> run_end;      // last column of each run of one sign
-  std::vector<int> run_area;     // its area, in 1/256 grey levels x px
+  std::vector<int> prefix;      // prefix[i]: sum of the first i intensities
+  std::vector<float> diff;      // intensity - centred moving average
+  std::vector<int> magnitude;   // |diff| in 1/256 grey levels
+  std::vector<uchar> positive;  // diff > 0
+  std::vector<int> run_end;     // last column of each run of one sign
+  std::vector<int> run_area;    // its area, in 1/256 grey levels x px
 };
 
 // One scan line: difference to the centred moving average; the window shrinks at the ends.
@@ -45,7 +46,8 @@ void DifferenceToAverage(const uchar* row, int width, int half, LineBuffers* b) 
   for (int u = 0; u < width; ++u) prefix[u + 1] = prefix[u] + row[u];
   const auto at_edge = [&](int u) {
     const int lo = std::max(0, u - half), hi = std::min(width - 1, u + half);
-    diff[u] = row[u] - static_cast<float>(prefix[hi + 1] - prefix[lo]) / static_cast<float>(hi - lo + 1);
+    diff[u] =
+        row[u] - static_cast<float>(prefix[hi + 1] - prefix[lo]) / static_cast<float>(hi - lo + 1);
   };
   const int first = std::min(half, width), last = std::max(first, width - half);  // full windows
   for (int u = 0; u < first; ++u) at_edge(u);
@@ -123,7 +125,8 @@ std::vector<SalientPoint> DetectSalientPoints(const cv::Mat& channel, const Sali
     }
   });
   std::vector<SalientPoint> points;
-  for (const std::vector<SalientPoint>& row : per_row) points.insert(points.end(), row.begin(), row.end());
+  for (const std::vector<SalientPoint>& row : per_row)
+    points.insert(points.end(), row.begin(), row.end());
   return points;
 }
 
@@ -133,12 +136,14 @@ namespace lookout {
 
 const ParameterTable<SalientOptions>& SalientParameters() {
   using O = SalientOptions;
-  static const ParameterTable<O> table = ParameterTable<O>()
-      .Int("window_px", "Moving-average window along the scan line (odd), ch. 3.2", "px", 3, 101,
-           [](O& o) -> int& { return o.window_px; })
-      .Double("min_area", "Area between intensity and its average on each side of a crossing", "grey px", 0.001, 1e6,
-              [](O& o) -> double& { return o.min_area; })
-      .Int("row_step", "Scan every n-th row", "", 1, 64, [](O& o) -> int& { return o.row_step; });
+  static const ParameterTable<O> table =
+      ParameterTable<O>()
+          .Int("window_px", "Moving-average window along the scan line (odd), ch. 3.2", "px", 3,
+               101, [](O& o) -> int& { return o.window_px; })
+          .Double("min_area", "Area between intensity and its average on each side of a crossing",
+                  "grey px", 0.001, 1e6, [](O& o) -> double& { return o.min_area; })
+          .Int("row_step", "Scan every n-th row", "", 1, 64,
+               [](O& o) -> int& { return o.row_step; });
   return table;
 }
 

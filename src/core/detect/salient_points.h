@@ -1,17 +1,17 @@
 #pragma once
 
+#include "core/util/parameters.h"
+
 #include <vector>
 
 #include <opencv2/core.hpp>
 
-#include "core/util/parameters.h"
-
 namespace lookout {
 
 struct SalientOptions {
-  int window_px = 15;        // moving-average window along the scan line, odd, 3..101
-  double min_area = 30.0;    // area between intensity and its average, each side (ch. 3.2)
-  int row_step = 1;          // scan every n-th row
+  int window_px = 15;      // moving-average window along the scan line, odd, 3..101
+  double min_area = 30.0;  // area between intensity and its average, each side (ch. 3.2)
+  int row_step = 1;        // scan every n-th row
   // Throws lookout::Error naming the bad field.
   void Check() const;
 };

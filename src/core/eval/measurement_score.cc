@@ -1,12 +1,12 @@
 #include "core/eval/measurement_score.h"
 
+#include "core/sim/truth_probe.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include <Eigen/Dense>
-
-#include "core/sim/truth_probe.h"
 
 namespace lookout {
 
@@ -23,8 +23,8 @@ std::vector<PointTruth> ScorePoints(const SceneModel& scene, const StereoRectifi
     double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
     for (const ProbeHit& hit : ProbeWindow(scene, placed, left, p.left_px, window_radius_px)) {
       // The true point in the rectified frame: disparity f B / Z.
-      const Eigen::Vector3d in_rect =
-          rect.ship_from_rect().transpose() * (ship_from_world * hit.world_m - rect.center_ship_m());
+      const Eigen::Vector3d in_rect = rect.ship_from_rect().transpose() *
+                                      (ship_from_world * hit.world_m - rect.center_ship_m());
       const double disparity = rect.focal_px() * rect.baseline_m() / in_rect.z();
       lowest = std::min(lowest, disparity);
       highest = std::max(highest, disparity);

@@ -1,11 +1,11 @@
 #pragma once
 
-#include <optional>
-#include <vector>
-
 #include "core/image/rectification.h"
 #include "core/pipeline/frame_result.h"
 #include "core/sim/scene.h"
+
+#include <optional>
+#include <vector>
 
 namespace lookout {
 

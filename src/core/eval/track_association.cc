@@ -1,12 +1,12 @@
 #include "core/eval/track_association.h"
 
+#include "core/util/check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
 #include <tuple>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
@@ -22,8 +22,7 @@ std::vector<size_t> TruthFrameOfRows(const std::vector<TruthFrame>& truth,
     if (found == by_frame.end()) {
       throw Error("tracks: frame " + std::to_string(rows[r].frame) + " (track " +
                   std::to_string(rows[r].id) + ") is not in the ground truth, which has " +
-                  std::to_string(truth.size()) +
-                  " frames: are the tracks from another recording?");
+                  std::to_string(truth.size()) + " frames: are the tracks from another recording?");
     }
     row_frame[r] = found->second;
   }
@@ -65,8 +64,8 @@ void MatchFrame(const TruthFrame& frame, const std::vector<TrackRow>& rows,
   for (size_t r : frame_rows) {
     for (size_t t = 0; t < frame.targets.size(); ++t) {
       const TruthTarget& target = frame.targets[t];
-      const double d = std::hypot(rows[r].x_m - target.position_m.x(),
-                                  rows[r].z_m - target.position_m.z());
+      const double d =
+          std::hypot(rows[r].x_m - target.position_m.x(), rows[r].z_m - target.position_m.z());
       if (d <= gate.RadiusM(target)) pairs.push_back({d, r, static_cast<int>(t)});
     }
   }
@@ -84,7 +83,8 @@ void MatchFrame(const TruthFrame& frame, const std::vector<TrackRow>& rows,
 }  // namespace
 
 void AssociationGate::Check() const {
-  LOOKOUT_CHECK(min_m >= 1.0 && min_m <= 10000.0) << "gate min_m must be in [1, 10000], got " << min_m;
+  LOOKOUT_CHECK(min_m >= 1.0 && min_m <= 10000.0)
+      << "gate min_m must be in [1, 10000], got " << min_m;
   LOOKOUT_CHECK(range_share >= 0.0 && range_share <= 1.0)
       << "gate range_share must be in [0, 1], got " << range_share;
   LOOKOUT_CHECK(length_share >= 0.0 && length_share <= 2.0)

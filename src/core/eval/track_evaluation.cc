@@ -1,15 +1,15 @@
 #include "core/eval/track_evaluation.h"
 
+#include "core/geometry/rotation.h"
+#include "core/util/check.h"
+#include "core/util/units.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
 
 #include <Eigen/Core>
-
-#include "core/geometry/rotation.h"
-#include "core/util/check.h"
-#include "core/util/units.h"
 
 namespace lookout {
 namespace {
@@ -51,8 +51,8 @@ struct ErrorSums {
   }
 
   TrackErrors Result() const {
-    return {frames, position.Value(), range_percent.Value(), course.Value(), speed.Value(),
-            cpa.Value()};
+    return {frames,         position.Value(), range_percent.Value(),
+            course.Value(), speed.Value(),    cpa.Value()};
   }
 };
 
@@ -71,8 +71,8 @@ double FrameIntervalS(const std::vector<TruthFrame>& truth) {
 void CheckSameTargets(const std::vector<TruthFrame>& truth) {
   for (const TruthFrame& frame : truth) {
     LOOKOUT_CHECK(frame.targets.size() == truth.front().targets.size())
-        << "truth: frame " << frame.frame << " has " << frame.targets.size()
-        << " targets, frame " << truth.front().frame << " has " << truth.front().targets.size()
+        << "truth: frame " << frame.frame << " has " << frame.targets.size() << " targets, frame "
+        << truth.front().frame << " has " << truth.front().targets.size()
         << " (the simulator writes every target in every frame)";
   }
 }
@@ -93,8 +93,8 @@ std::vector<int> FollowingRows(size_t t, const std::vector<TruthFrame>& truth,
       if (assoc.tracks[track].truth_target != static_cast<int>(t) || rows[r].state != "tracking") {
         continue;
       }
-      const double d = std::hypot(rows[r].x_m - target.position_m.x(),
-                                  rows[r].z_m - target.position_m.z());
+      const double d =
+          std::hypot(rows[r].x_m - target.position_m.x(), rows[r].z_m - target.position_m.z());
       const bool incumbent = track == last_track;
       if (incumbent || d < best_m) {
         followers[f] = static_cast<int>(r);
@@ -209,9 +209,10 @@ TrackEvaluation EvaluateTracks(const std::vector<TruthFrame>& truth,
       out.false_track_ids.push_back(track.id);
     }
   }
-  out.false_tracks_per_min = out.duration_s > 0.0
-                                 ? static_cast<double>(out.false_track_ids.size()) / (out.duration_s / 60.0)
-                                 : kNan;
+  out.false_tracks_per_min =
+      out.duration_s > 0.0
+          ? static_cast<double>(out.false_track_ids.size()) / (out.duration_s / 60.0)
+          : kNan;
   return out;
 }
 

@@ -1,11 +1,11 @@
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include "core/eval/track_association.h"
 #include "core/io/track_csv.h"
 #include "core/io/truth_file.h"
+
+#include <string>
+#include <vector>
 
 namespace lookout {
 
@@ -16,14 +16,14 @@ struct TrackEvaluationOptions {
   AssociationGate gate;
   // A truth target is scored while its left view is visible or partly hull-down and it lies
   // within this range.
-  double max_range_m = 3000.0;       // 100..100000
+  double max_range_m = 3000.0;  // 100..100000
   // Course, speed and CPA are scored from this long after a target's first track on (the
   // filters have settled); shorter recordings report them as unknown.
-  double settle_s = 60.0;            // 0..3600
+  double settle_s = 60.0;  // 0..3600
   // A target visible at least this long that is never tracked is missed.
-  double min_visible_s = 3.0;        // 0..3600
+  double min_visible_s = 3.0;  // 0..3600
   // A track in state tracking for at least this many frames that matches no target is false.
-  int false_track_min_frames = 3;    // 1..100000
+  int false_track_min_frames = 3;  // 1..100000
   // Course of slower targets is not scored: a drifting buoy has none.
   double min_course_speed_kn = 1.0;  // 0..100
   void Check() const;
@@ -31,12 +31,12 @@ struct TrackEvaluationOptions {
 
 // RMS errors of a target's track over a set of frames; NaN where no frame had the value.
 struct TrackErrors {
-  int frames = 0;                      // frames with a track on the target
-  double position_rmse_m = 0.0;        // in the world's (x, z)
+  int frames = 0;                // frames with a track on the target
+  double position_rmse_m = 0.0;  // in the world's (x, z)
   double range_error_rms_percent = 0.0;
-  double course_error_rms_deg = 0.0;   // over ground
-  double speed_error_rms_kn = 0.0;     // over ground
-  double cpa_error_rms_m = 0.0;        // against the CPA of the true relative motion
+  double course_error_rms_deg = 0.0;  // over ground
+  double speed_error_rms_kn = 0.0;    // over ground
+  double cpa_error_rms_m = 0.0;       // against the CPA of the true relative motion
 };
 
 struct TargetEvaluation {
@@ -57,7 +57,7 @@ struct TargetEvaluation {
 struct TrackEvaluation {
   std::vector<TargetEvaluation> targets;  // in the truth's order
   double duration_s = 0.0;
-  int tracks = 0;                // tracks in the file (a reused number counts again)
+  int tracks = 0;  // tracks in the file (a reused number counts again)
   std::vector<int> false_track_ids;
   double false_tracks_per_min = 0.0;
   int id_switches = 0;

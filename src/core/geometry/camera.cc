@@ -1,19 +1,22 @@
 #include "core/geometry/camera.h"
 
+#include "core/geometry/rotation.h"
+#include "core/util/check.h"
+
 #include <cmath>
 
 #include <Eigen/Dense>
-
-#include "core/geometry/rotation.h"
-#include "core/util/check.h"
 
 namespace lookout {
 
 const char* DistortionModelName(DistortionModel model) {
   switch (model) {
-    case DistortionModel::kNone: return "none";
-    case DistortionModel::kRadialCorrective: return "radial_corrective";
-    case DistortionModel::kOpenCV: return "opencv";
+    case DistortionModel::kNone:
+      return "none";
+    case DistortionModel::kRadialCorrective:
+      return "radial_corrective";
+    case DistortionModel::kOpenCV:
+      return "opencv";
   }
   return "none";
 }
@@ -42,8 +45,10 @@ Eigen::Matrix3d Intrinsics::K() const {
 double Intrinsics::HfovDeg() const { return RadToDeg(2.0 * std::atan(0.5 * width_px / alpha_u)); }
 
 void Intrinsics::Check() const {
-  LOOKOUT_CHECK(std::isfinite(alpha_u) && alpha_u > 0) << "alpha_u must be positive, got " << alpha_u;
-  LOOKOUT_CHECK(std::isfinite(alpha_v) && alpha_v > 0) << "alpha_v must be positive, got " << alpha_v;
+  LOOKOUT_CHECK(std::isfinite(alpha_u) && alpha_u > 0)
+      << "alpha_u must be positive, got " << alpha_u;
+  LOOKOUT_CHECK(std::isfinite(alpha_v) && alpha_v > 0)
+      << "alpha_v must be positive, got " << alpha_v;
   LOOKOUT_CHECK(std::isfinite(beta)) << "beta must be finite";
   LOOKOUT_CHECK(std::isfinite(u0) && std::isfinite(v0)) << "u0 and v0 must be finite";
   LOOKOUT_CHECK(width_px > 0 && height_px > 0)
@@ -153,10 +158,10 @@ ProjectionParts DecomposeProjection(const Eigen::Matrix<double, 3, 4>& p_in,
   const Eigen::Vector3d p3 = p.block<1, 3>(2, 0).transpose();
   ProjectionParts parts;
   Intrinsics& in = parts.intrinsics;
-  in.u0 = p1.dot(p3);                                                 // Eq. (2-24)
-  in.v0 = p2.dot(p3);                                                 // Eq. (2-25)
-  in.alpha_v = p2.cross(p3).norm();                                   // Eq. (2-26)
-  in.beta = (p1.dot(p2) - in.u0 * in.v0) / in.alpha_v;                // Eq. (2-27)
+  in.u0 = p1.dot(p3);                                   // Eq. (2-24)
+  in.v0 = p2.dot(p3);                                   // Eq. (2-25)
+  in.alpha_v = p2.cross(p3).norm();                     // Eq. (2-26)
+  in.beta = (p1.dot(p2) - in.u0 * in.v0) / in.alpha_v;  // Eq. (2-27)
   const double a = p1.cross(p3).norm();
   in.alpha_u = std::sqrt(std::max(0.0, a * a - in.beta * in.beta));  // Eq. (2-28), exact form
   // Eq. (2-29), (2-30): [R | -R T] = K^-1 P.

@@ -1,11 +1,11 @@
 #include "core/geometry/horizon_geometry.h"
 
+#include "core/geometry/earth.h"
+#include "core/geometry/rotation.h"
+
 #include <cmath>
 
 #include <Eigen/Dense>
-
-#include "core/geometry/earth.h"
-#include "core/geometry/rotation.h"
 
 namespace lookout {
 

@@ -1,8 +1,8 @@
 #include "core/geometry/rig.h"
 
-#include <Eigen/Dense>
-
 #include "core/util/check.h"
+
+#include <Eigen/Dense>
 
 namespace lookout {
 
@@ -21,7 +21,9 @@ Camera RigCamera::InShip() const {
   return Camera(intrinsics, distortion, CameraFromShip(), position_ship_m);
 }
 
-double StereoRig::BaselineM() const { return (right.position_ship_m - left.position_ship_m).norm(); }
+double StereoRig::BaselineM() const {
+  return (right.position_ship_m - left.position_ship_m).norm();
+}
 
 double StereoRig::HeightM() const {
   return 0.5 * (left.position_ship_m.y() + right.position_ship_m.y());
@@ -38,8 +40,8 @@ void StereoRig::Check() const {
     LOOKOUT_CHECK(cam.position_ship_m.allFinite() && cam.phi_deg.allFinite())
         << SideName(side) << " camera: position or rotation holds NaN";
   }
-  LOOKOUT_CHECK(BaselineM() > 0.01) << "rig baseline is " << BaselineM()
-                                    << " m: the two cameras sit at the same place";
+  LOOKOUT_CHECK(BaselineM() > 0.01)
+      << "rig baseline is " << BaselineM() << " m: the two cameras sit at the same place";
 }
 
 StereoRig MakeStandardRig(double baseline_m, double height_m, const Intrinsics& intrinsics) {

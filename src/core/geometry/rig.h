@@ -1,12 +1,12 @@
 #pragma once
 
+#include "core/geometry/camera.h"
+#include "core/geometry/rotation.h"
+
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
-
-#include "core/geometry/camera.h"
-#include "core/geometry/rotation.h"
 
 namespace lookout {
 
@@ -18,7 +18,7 @@ struct RigCamera {
   Intrinsics intrinsics;
   Distortion distortion;
   Eigen::Vector3d position_ship_m = Eigen::Vector3d::Zero();  // optical centre, ship frame
-  Eigen::Vector3d phi_deg = Eigen::Vector3d::Zero();  // φx, φy, φz to the ship (Eq. 7-2)
+  Eigen::Vector3d phi_deg = Eigen::Vector3d::Zero();          // φx, φy, φz to the ship (Eq. 7-2)
 
   Eigen::Matrix3d CameraFromShip() const;
   // The camera placed in the world for a given own-ship attitude (Eq. 2-20).

@@ -1,11 +1,11 @@
 #include "core/geometry/rig_io.h"
 
+#include "core/util/check.h"
+#include "core/util/yaml_fields.h"
+
 #include <fstream>
 
 #include <yaml-cpp/yaml.h>
-
-#include "core/util/check.h"
-#include "core/util/yaml_fields.h"
 
 namespace lookout {
 namespace {
@@ -39,8 +39,8 @@ Eigen::Vector3d ReadVector3(const YamlFields& f, const char* key) {
 }  // namespace
 
 RigCamera ReadRigCamera(const YamlFields& f) {
-  f.RejectUnknown({"width_px", "height_px", "alpha_u", "alpha_v", "beta", "u0", "v0",
-                   "distortion", "position_ship_m", "phi_deg"});
+  f.RejectUnknown({"width_px", "height_px", "alpha_u", "alpha_v", "beta", "u0", "v0", "distortion",
+                   "position_ship_m", "phi_deg"});
   RigCamera cam;
   Intrinsics& in = cam.intrinsics;
   if (!f.Has("width_px")) f.Fail("width_px", "missing");
@@ -98,7 +98,6 @@ void WriteRigCamera(YAML::Emitter& out, const RigCamera& cam) {
   out << YAML::EndMap;
 }
 
-
 StereoRig ParseRig(const std::string& yaml_text, const std::string& file_label) {
   const YAML::Node root = ParseYamlText(yaml_text, file_label);
   const YamlFields top(root, file_label, "");
@@ -139,8 +138,9 @@ StereoRig LoadRig(const std::string& path) {
 std::string RigToYaml(const StereoRig& rig) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
-  out << YAML::Comment("Lookout stereo rig calibration. Ship frame: X starboard, Y up, Z ahead,"
-                       " origin on the waterline below the rig centre.");
+  out << YAML::Comment(
+      "Lookout stereo rig calibration. Ship frame: X starboard, Y up, Z ahead,"
+      " origin on the waterline below the rig centre.");
   out << YAML::BeginMap;
   out << YAML::Key << "format_version" << YAML::Value << kRigFormatVersion;
   out << YAML::Key << "name" << YAML::Value << rig.name;
@@ -163,7 +163,8 @@ std::string RigToYaml(const StereoRig& rig) {
         out << YAML::Key << SideName(side) << YAML::Value << YAML::Flow << YAML::BeginMap;
         out << YAML::Key << "u_px" << YAML::Value << v.pixel.x();
         out << YAML::Key << "v_px" << YAML::Value << v.pixel.y();
-        if (!v.template_file.empty()) out << YAML::Key << "template" << YAML::Value << v.template_file;
+        if (!v.template_file.empty())
+          out << YAML::Key << "template" << YAML::Value << v.template_file;
         out << YAML::EndMap;
       }
       out << YAML::EndMap;

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <string>
-
 #include "core/geometry/rig.h"
+
+#include <string>
 
 namespace YAML {
 class Emitter;

@@ -1,12 +1,12 @@
 #include "core/horizon/horizon_edges.h"
 
+#include "core/util/check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
 #include <opencv2/imgproc.hpp>
-
-#include "core/util/check.h"
 
 namespace lookout {
 
@@ -14,11 +14,13 @@ CoarseImage MakeCoarseImage(const cv::Mat& image, const SeaSkyLineOptions& optio
   LOOKOUT_CHECK(image.type() == CV_8UC3 || image.type() == CV_8UC1)
       << "sea-sky line: the image must be 8-bit BGR or grey, got type " << image.type();
   CoarseImage out;
-  out.scale = std::max(1, static_cast<int>(std::lround(double(image.cols) / options.coarse_width_px)));
+  out.scale =
+      std::max(1, static_cast<int>(std::lround(double(image.cols) / options.coarse_width_px)));
   const int s = out.scale;
   const int w = image.cols / s, h = image.rows / s;
   LOOKOUT_CHECK(w >= 8 && h >= 8) << "sea-sky line: image " << image.cols << "x" << image.rows
-                                  << " is too small for coarse_width_px " << options.coarse_width_px;
+                                  << " is too small for coarse_width_px "
+                                  << options.coarse_width_px;
   cv::Mat small;
   if (s == 1) {
     small = image;
@@ -27,7 +29,8 @@ CoarseImage MakeCoarseImage(const cv::Mat& image, const SeaSkyLineOptions& optio
     // INTER_AREA then averages exactly those (and takes its fast integer path).
     cv::resize(image(cv::Rect(0, 0, w * s, h * s)), small, cv::Size(w, h), 0, 0, cv::INTER_AREA);
   }
-  const cv::Mat gray = small.channels() == 3 ? ExtractChannel(small, DetectionChannel::kGray) : small;
+  const cv::Mat gray =
+      small.channels() == 3 ? ExtractChannel(small, DetectionChannel::kGray) : small;
   out.gray = Smooth(gray, options.smoothing);
   return out;
 }
@@ -59,7 +62,8 @@ double SobelThreshold(double contrast, const SeaSkyLineOptions& options) {
     if (contrast < options.high_contrast) return 50.0;
     return 75.0;
   }
-  return std::clamp(options.threshold_ratio * contrast, options.min_threshold, options.max_threshold);
+  return std::clamp(options.threshold_ratio * contrast, options.min_threshold,
+                    options.max_threshold);
 }
 
 HorizonEdges DetectHorizonEdges(const cv::Mat& gray, const SeaSkyLineOptions& options) {
@@ -79,7 +83,8 @@ HorizonEdges DetectHorizonEdges(const cv::Mat& gray, const SeaSkyLineOptions& op
     short* gv = grad_v.ptr<short>(y);
     for (int x = 1; x + 1 < w; ++x) {
       // (a) vertical edges [-1 0 1; -2 0 2; -1 0 1], (b) horizontal [-1 -2 -1; 0 0 0; 1 2 1].
-      const int a = (p0[x + 1] + 2 * p1[x + 1] + p2[x + 1]) - (p0[x - 1] + 2 * p1[x - 1] + p2[x - 1]);
+      const int a =
+          (p0[x + 1] + 2 * p1[x + 1] + p2[x + 1]) - (p0[x - 1] + 2 * p1[x - 1] + p2[x - 1]);
       const int b = (p2[x - 1] + 2 * p2[x] + p2[x + 1]) - (p0[x - 1] + 2 * p0[x] + p0[x + 1]);
       int m = std::max(std::abs(a), std::abs(b));
       if (options.diagonal_sobel) {
@@ -93,8 +98,10 @@ HorizonEdges DetectHorizonEdges(const cv::Mat& gray, const SeaSkyLineOptions& op
       gv[x] = static_cast<short>(b);
     }
   }
-  const double limit_deg = std::min(89.0, options.max_theta_deg + options.orientation_tolerance_deg);
-  const double max_tan = options.orientation_tolerance_deg > 0.0 ? std::tan(limit_deg * CV_PI / 180.0) : 1e9;
+  const double limit_deg =
+      std::min(89.0, options.max_theta_deg + options.orientation_tolerance_deg);
+  const double max_tan =
+      options.orientation_tolerance_deg > 0.0 ? std::tan(limit_deg * CV_PI / 180.0) : 1e9;
   const int threshold = static_cast<int>(std::floor(edges.threshold));
   for (int y = 1; y + 1 < h; ++y) {
     const short* s = strength.ptr<short>(y);

@@ -1,10 +1,10 @@
 #pragma once
 
+#include "core/horizon/sea_sky_line.h"
+
 #include <vector>
 
 #include <opencv2/core.hpp>
-
-#include "core/horizon/sea_sky_line.h"
 
 namespace lookout {
 
@@ -13,8 +13,8 @@ namespace lookout {
 
 // The image shrunk by an integer factor (area average), as Eq. (8-1) grey, smoothed (ch. 7.3.4).
 struct CoarseImage {
-  cv::Mat gray;  // CV_8UC1
-  int scale = 1; // full-resolution pixels per coarse pixel, each axis
+  cv::Mat gray;   // CV_8UC1
+  int scale = 1;  // full-resolution pixels per coarse pixel, each axis
 };
 CoarseImage MakeCoarseImage(const cv::Mat& image, const SeaSkyLineOptions& options);
 
@@ -41,6 +41,5 @@ struct HorizonEdges {
 // threshold. Kept only when its direction lies within θH's range (plus the orientation
 // tolerance), and, with thin_edges, when it is the vertical maximum of its edge.
 HorizonEdges DetectHorizonEdges(const cv::Mat& gray, const SeaSkyLineOptions& options);
-
 
 }  // namespace lookout

@@ -14,7 +14,8 @@ constexpr double kDegToRad = CV_PI / 180.0;
 int ColumnsCrossed(double theta, double r, const cv::Size& size) {
   const double xc = (size.width - 1) / 2.0, yc = (size.height - 1) / 2.0;
   const double slope = std::tan(theta), y_centre = yc + r / std::cos(theta);
-  if (std::abs(slope) < 1e-9) return (y_centre >= 0.0 && y_centre <= size.height - 1) ? size.width : 0;
+  if (std::abs(slope) < 1e-9)
+    return (y_centre >= 0.0 && y_centre <= size.height - 1) ? size.width : 0;
   double x_a = xc + (0.0 - y_centre) / slope, x_b = xc + (size.height - 1 - y_centre) / slope;
   if (x_a > x_b) std::swap(x_a, x_b);
   const double lo = std::max(0.0, x_a), hi = std::min(double(size.width - 1), x_b);
@@ -28,7 +29,8 @@ double HoughPeak::SlopeDvDu() const { return std::tan(theta_rad); }
 std::vector<HoughPeak> HoughSeaSkyLines(const HorizonEdges& edges, const cv::Size& coarse_size,
                                         const SeaSkyLineOptions& options, int max_peaks) {
   const double xc = (coarse_size.width - 1) / 2.0, yc = (coarse_size.height - 1) / 2.0;
-  const double max_theta = options.max_theta_deg * kDegToRad, step = options.theta_step_deg * kDegToRad;
+  const double max_theta = options.max_theta_deg * kDegToRad,
+               step = options.theta_step_deg * kDegToRad;
   const int n_theta = 2 * static_cast<int>(std::floor(max_theta / step + 1e-9)) + 1;
   const double theta_first = -(n_theta / 2) * step;
   // r spans half the diagonal each way (ch. 7.3.6).
@@ -44,14 +46,16 @@ std::vector<HoughPeak> HoughSeaSkyLines(const HorizonEdges& edges, const cv::Siz
   // while waves and glitter mix both.
   std::vector<int> accumulator[2] = {std::vector<int>(size_t(n_theta) * n_r, 0),
                                      std::vector<int>(size_t(n_theta) * n_r, 0)};
-  const int tolerance_cells = options.orientation_tolerance_deg > 0.0
-                                  ? static_cast<int>(std::ceil(options.orientation_tolerance_deg / options.theta_step_deg))
-                                  : n_theta;
+  const int tolerance_cells =
+      options.orientation_tolerance_deg > 0.0
+          ? static_cast<int>(std::ceil(options.orientation_tolerance_deg / options.theta_step_deg))
+          : n_theta;
   for (const HorizonEdgePixel& e : edges.pixels) {
     int* acc = accumulator[e.polarity > 0 ? 1 : 0].data();
     const double dx = e.x - xc, dy = e.y - yc;
     const int own = static_cast<int>(std::lround((e.theta_rad - theta_first) / step));
-    const int t_lo = std::max(0, own - tolerance_cells), t_hi = std::min(n_theta - 1, own + tolerance_cells);
+    const int t_lo = std::max(0, own - tolerance_cells),
+              t_hi = std::min(n_theta - 1, own + tolerance_cells);
     for (int t = t_lo; t <= t_hi; ++t) {
       // Eq. (7-11); r + r_half + 0.5 > 0, so truncation rounds (std::lround is slow here).
       const int r = static_cast<int>(-dx * sin_t[t] + dy * cos_t[t] + r_half + 0.5);
@@ -71,7 +75,8 @@ std::vector<HoughPeak> HoughSeaSkyLines(const HorizonEdges& edges, const cv::Siz
   const int t_reach = std::max(1, static_cast<int>(std::lround(3.0 / options.theta_step_deg)));
   const int r_reach = std::max(1, static_cast<int>(std::lround(4.0 / options.rho_step_px)));
   // A line needs this many to reach min_hough_coverage over a quarter of the width.
-  const int min_votes = std::max(8, static_cast<int>(options.min_hough_coverage * coarse_size.width / 4));
+  const int min_votes =
+      std::max(8, static_cast<int>(options.min_hough_coverage * coarse_size.width / 4));
   std::vector<HoughPeak> peaks;
   for (int p = 0; p < 2; ++p) {
     const std::vector<int>& acc = summed[p];
@@ -83,7 +88,8 @@ std::vector<HoughPeak> HoughSeaSkyLines(const HorizonEdges& edges, const cv::Siz
         if (acc[size_t(t) * n_r + r - 1] >= votes || acc[size_t(t) * n_r + r + 1] > votes) continue;
         // A local maximum of its neighbourhood (ties broken towards lower indices).
         bool is_max = true;
-        for (int tt = std::max(0, t - t_reach); is_max && tt <= std::min(n_theta - 1, t + t_reach); ++tt) {
+        for (int tt = std::max(0, t - t_reach); is_max && tt <= std::min(n_theta - 1, t + t_reach);
+             ++tt) {
           for (int rr = std::max(1, r - r_reach); rr <= std::min(n_r - 2, r + r_reach); ++rr) {
             const int other = acc[size_t(tt) * n_r + rr];
             if (other > votes || (other == votes && (tt < t || (tt == t && rr < r)))) {
@@ -111,7 +117,8 @@ std::vector<HoughPeak> HoughSeaSkyLines(const HorizonEdges& edges, const cv::Siz
       }
     }
   }
-  std::sort(peaks.begin(), peaks.end(), [](const HoughPeak& a, const HoughPeak& b) { return a.votes > b.votes; });
+  std::sort(peaks.begin(), peaks.end(),
+            [](const HoughPeak& a, const HoughPeak& b) { return a.votes > b.votes; });
   if (static_cast<int>(peaks.size()) > max_peaks) peaks.resize(max_peaks);
   return peaks;
 }

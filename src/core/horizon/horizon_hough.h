@@ -1,11 +1,11 @@
 #pragma once
 
+#include "core/horizon/horizon_edges.h"
+#include "core/horizon/sea_sky_line.h"
+
 #include <vector>
 
 #include <opencv2/core.hpp>
-
-#include "core/horizon/horizon_edges.h"
-#include "core/horizon/sea_sky_line.h"
 
 namespace lookout {
 
@@ -15,10 +15,10 @@ namespace lookout {
 struct HoughPeak {
   bool found = false;
   double theta_rad = 0.0;
-  double r = 0.0;          // coarse pixels
-  int votes = 0;           // in the peak's cell and its two neighbours in r
-  double coverage = 0.0;   // votes / coarse columns the line crosses inside the image
-  int polarity = 0;        // of the edge pixels that voted (one accumulator per polarity)
+  double r = 0.0;         // coarse pixels
+  int votes = 0;          // in the peak's cell and its two neighbours in r
+  double coverage = 0.0;  // votes / coarse columns the line crosses inside the image
+  int polarity = 0;       // of the edge pixels that voted (one accumulator per polarity)
   // The line in coarse pixels: y = y_at_x0 + tan θH (x - x0), x0 the coarse centre column.
   double SlopeDvDu() const;
 };

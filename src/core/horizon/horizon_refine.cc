@@ -72,10 +72,12 @@ bool WeightedFit(const std::vector<ColumnEdge>& edges, double u0, const std::vec
 }  // namespace
 
 ColumnScan MeasureColumnEdges(const cv::Mat& image, double u0, const ImageLine& line,
-                              double half_height_px, int polarity, const SeaSkyLineOptions& options) {
+                              double half_height_px, int polarity,
+                              const SeaSkyLineOptions& options) {
   ColumnScan scan;
   const int w = image.cols, h = image.rows;
-  const int step = options.column_step_px > 0 ? options.column_step_px : std::max(1, (w + 799) / 800);
+  const int step =
+      options.column_step_px > 0 ? options.column_step_px : std::max(1, (w + 799) / 800);
   const int k = options.strip_half_width_px;
   std::vector<float> profile;
   std::vector<float> gradient;
@@ -112,7 +114,8 @@ ColumnScan MeasureColumnEdges(const cv::Mat& image, double u0, const ImageLine& 
     const float wanted = float(options.first_edge_ratio) * gradient[strongest];
     int best = strongest;
     for (int i = 1; i < strongest; ++i) {
-      if (gradient[i] >= wanted && gradient[i] >= gradient[i - 1] && gradient[i] > gradient[i + 1]) {
+      if (gradient[i] >= wanted && gradient[i] >= gradient[i - 1] &&
+          gradient[i] > gradient[i + 1]) {
         best = i;
         break;
       }
@@ -122,7 +125,8 @@ ColumnScan MeasureColumnEdges(const cv::Mat& image, double u0, const ImageLine& 
     // A clipped (saturated) side flattens the profile and moves its steepest point towards the
     // other side: the sun's glitter just below the horizon would lift the edge. Skip such columns.
     // Such a column neither supports nor refutes the line: it leaves the counts too.
-    if (options.skip_saturated && Saturated(image, v_lo - 1 + best - 3, v_lo - 1 + best + 6, u_lo, u_hi)) {
+    if (options.skip_saturated &&
+        Saturated(image, v_lo - 1 + best - 3, v_lo - 1 + best + 6, u_lo, u_hi)) {
       --scan.columns_measured;
       --scan.columns_in_view;
       continue;
@@ -155,8 +159,8 @@ double TextureRatioBelowAbove(const cv::Mat& image, double u0, const ImageLine& 
   return (sum[1] / count[1] + 1.0) / (sum[0] / count[0] + 1.0);
 }
 
-RobustLineFit FitLineRansac(const std::vector<ColumnEdge>& edges, double u0, const ImageLine& initial,
-                            const SeaSkyLineOptions& options) {
+RobustLineFit FitLineRansac(const std::vector<ColumnEdge>& edges, double u0,
+                            const ImageLine& initial, const SeaSkyLineOptions& options) {
   RobustLineFit fit;
   if (edges.size() < 2) return fit;
   const double t = options.inlier_threshold_px, t2 = t * t;
@@ -221,7 +225,8 @@ RobustLineFit FitLineIrls(const std::vector<ColumnEdge>& edges, double u0, const
     ImageLine next;
     if (!WeightedFit(edges, u0, w, &next)) break;
     ok = true;
-    const double change = std::abs(next.v_at_u0 - fit.line.v_at_u0) + std::abs(next.slope - fit.line.slope) * 1000.0;
+    const double change =
+        std::abs(next.v_at_u0 - fit.line.v_at_u0) + std::abs(next.slope - fit.line.slope) * 1000.0;
     fit.line = next;
     if (change < 1e-4) break;
   }

@@ -1,10 +1,10 @@
 #pragma once
 
+#include "core/horizon/sea_sky_line.h"
+
 #include <vector>
 
 #include <opencv2/core.hpp>
-
-#include "core/horizon/sea_sky_line.h"
 
 namespace lookout {
 
@@ -28,8 +28,8 @@ struct ColumnEdge {
 
 struct ColumnScan {
   std::vector<ColumnEdge> edges;
-  int columns_measured = 0; // columns looked at, across the whole width
-  int columns_in_view = 0;  // of those, where the line lies inside the image
+  int columns_measured = 0;  // columns looked at, across the whole width
+  int columns_in_view = 0;   // of those, where the line lies inside the image
 };
 
 // For every column_step-th column where `line` is in the image: the grey profile of Eq. (8-1)
@@ -38,7 +38,8 @@ struct ColumnScan {
 // line (see first_edge_ratio), to sub-pixel by a
 // parabola through the peak and its neighbours (as Eq. 4-10 does for SSD minima).
 ColumnScan MeasureColumnEdges(const cv::Mat& image, double u0, const ImageLine& line,
-                              double half_height_px, int polarity, const SeaSkyLineOptions& options);
+                              double half_height_px, int polarity,
+                              const SeaSkyLineOptions& options);
 
 // Beyond ch. 7.3: how much more texture lies below `line` than above it, as
 // (T_below + 1) / (T_above + 1), T the mean absolute row-to-row difference of the Eq. (8-1)
@@ -51,13 +52,13 @@ double TextureRatioBelowAbove(const cv::Mat& image, double u0, const ImageLine& 
 struct RobustLineFit {
   bool ok = false;
   ImageLine line;
-  int inliers = 0;       // edges within inlier_threshold_px of the line
-  double rms_px = 0.0;   // their residual rms
+  int inliers = 0;      // edges within inlier_threshold_px of the line
+  double rms_px = 0.0;  // their residual rms
 };
 
 // RANSAC (MSAC score) over pairs of edges, `initial` as the first hypothesis; then IRLS.
-RobustLineFit FitLineRansac(const std::vector<ColumnEdge>& edges, double u0, const ImageLine& initial,
-                            const SeaSkyLineOptions& options);
+RobustLineFit FitLineRansac(const std::vector<ColumnEdge>& edges, double u0,
+                            const ImageLine& initial, const SeaSkyLineOptions& options);
 // Iteratively reweighted least squares from `initial` with the Tukey biweight or Huber loss,
 // scale from the MAD of the edges near the line (floored at min_scale_px).
 RobustLineFit FitLineIrls(const std::vector<ColumnEdge>& edges, double u0, const ImageLine& initial,

@@ -1,13 +1,13 @@
 #include "core/horizon/hull_point_match.h"
 
+#include "core/util/check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include <Eigen/Dense>
 #include <opencv2/imgproc.hpp>
-
-#include "core/util/check.h"
 
 namespace lookout {
 
@@ -51,7 +51,8 @@ void LanczosWeights(double frac, int a, double* w, double* d) {
       const double pt = M_PI * t, pa = M_PI * t / a;
       const double s1 = std::sin(pt), s2 = std::sin(pa), c1 = std::cos(pt), c2 = std::cos(pa);
       w[k] = a * s1 * s2 / (pt * pt);
-      d[k] = a / (M_PI * M_PI) * ((M_PI * c1 * s2 + M_PI / a * s1 * c2) / (t * t) - 2.0 * s1 * s2 / (t * t * t));
+      d[k] = a / (M_PI * M_PI) *
+             ((M_PI * c1 * s2 + M_PI / a * s1 * c2) / (t * t) - 2.0 * s1 * s2 / (t * t * t));
     }
     sum += w[k];
     sum_d += d[k];
@@ -201,15 +202,18 @@ TemplateLocation LocateTemplate(const cv::Mat& image, const cv::Mat& grey_templa
   const int ey = static_cast<int>(std::lround(expected_origin.y()));
   // Template origins searched, and the image around them (room for the interpolation).
   const cv::Rect image_rect(0, 0, image.cols, image.rows);
-  const cv::Rect origins = cv::Rect(ex - radius, ey - radius, 2 * radius + 1, 2 * radius + 1) &
-                           cv::Rect(0, 0, image.cols - grey_template.cols + 1, image.rows - grey_template.rows + 1);
+  const cv::Rect origins =
+      cv::Rect(ex - radius, ey - radius, 2 * radius + 1, 2 * radius + 1) &
+      cv::Rect(0, 0, image.cols - grey_template.cols + 1, image.rows - grey_template.rows + 1);
   if (origins.width < 3 || origins.height < 3) {
     out.failure = "out of view";
     return out;
   }
   const int pad = kLanczos + 1;
-  const cv::Rect roi = cv::Rect(origins.x - pad, origins.y - pad, origins.width + grey_template.cols - 1 + 2 * pad,
-                                origins.height + grey_template.rows - 1 + 2 * pad) & image_rect;
+  const cv::Rect roi =
+      cv::Rect(origins.x - pad, origins.y - pad, origins.width + grey_template.cols - 1 + 2 * pad,
+               origins.height + grey_template.rows - 1 + 2 * pad) &
+      image_rect;
   const cv::Mat grey = GreyFloat(image(roi));
   cv::Mat ncc;
   cv::matchTemplate(grey, grey_template, ncc, cv::TM_CCOEFF_NORMED);
@@ -233,7 +237,8 @@ TemplateLocation LocateTemplate(const cv::Mat& image, const cv::Mat& grey_templa
                       ParabolaPeak(at(peak.x, peak.y - 1), best, at(peak.x, peak.y + 1)));
   if (options.subpixel == HullSubPixel::kGaussNewton) {
     double score = 0.0;
-    if (!RefineShift(grey, grey_template, Eigen::Vector2i(peak.x, peak.y), options.max_iterations, &sub, &score)) {
+    if (!RefineShift(grey, grey_template, Eigen::Vector2i(peak.x, peak.y), options.max_iterations,
+                     &sub, &score)) {
       out.failure = "sub-pixel refinement diverged or reached the image border";
       return out;
     }

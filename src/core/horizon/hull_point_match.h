@@ -1,11 +1,11 @@
 #pragma once
 
+#include "core/horizon/hull_points.h"
+
 #include <string>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
-
-#include "core/horizon/hull_points.h"
 
 namespace lookout {
 
@@ -20,8 +20,8 @@ cv::Mat GreyFloat(const cv::Mat& image);
 struct TemplateLocation {
   bool found = false;
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // image position of template pixel (0, 0)
-  double score = 0.0;    // normalised correlation at the final position
-  std::string failure;   // why not found
+  double score = 0.0;                                // normalised correlation at the final position
+  std::string failure;                               // why not found
 };
 
 // Finds `grey_template` in `image` (BGR or grey, any depth GreyFloat takes) with its pixel

@@ -1,5 +1,9 @@
 #include "core/horizon/hull_points.h"
 
+#include "core/horizon/hull_point_match.h"
+#include "core/horizon/hull_rotation.h"
+#include "core/util/check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -7,35 +11,38 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "core/horizon/hull_point_match.h"
-#include "core/horizon/hull_rotation.h"
-#include "core/util/check.h"
-
 namespace lookout {
 
 const ParameterTable<HullPointOptions>& HullPointParameters() {
   using O = HullPointOptions;
-  static const ParameterTable<O> table = ParameterTable<O>()
-      .Double("search_radius_px", "Template search around a hull point's last good position, each way", "px",
-              1, 200, [](O& o) -> double& { return o.search_radius_px; })
-      .Double("min_score", "Lowest normalised correlation with the template of a found point", "", 0, 1,
-              [](O& o) -> double& { return o.min_score; })
-      .Choice("subpixel", "Sub-pixel method: correlation parabola (Eq. 4-10) or Gauss-Newton on the shift",
-              {"parabola", "gauss_newton"}, [](O& o) -> HullSubPixel& { return o.subpixel; })
-      .Int("max_iterations", "Gauss-Newton iterations of the sub-pixel refinement", "", 1, 200,
-           [](O& o) -> int& { return o.max_iterations; })
-      .Double("outlier_px", "Residual beyond which a point is left out (three or more points)", "px", 0.01, 50,
-              [](O& o) -> double& { return o.outlier_px; })
-      .Int("min_points", "Fewer points found: the camera keeps its last good rotation", "", 2, 64,
-           [](O& o) -> int& { return o.min_points; });
+  static const ParameterTable<O> table =
+      ParameterTable<O>()
+          .Double("search_radius_px",
+                  "Template search around a hull point's last good position, each way", "px", 1,
+                  200, [](O& o) -> double& { return o.search_radius_px; })
+          .Double("min_score", "Lowest normalised correlation with the template of a found point",
+                  "", 0, 1, [](O& o) -> double& { return o.min_score; })
+          .Choice("subpixel",
+                  "Sub-pixel method: correlation parabola (Eq. 4-10) or Gauss-Newton on the shift",
+                  {"parabola", "gauss_newton"}, [](O& o) -> HullSubPixel& { return o.subpixel; })
+          .Int("max_iterations", "Gauss-Newton iterations of the sub-pixel refinement", "", 1, 200,
+               [](O& o) -> int& { return o.max_iterations; })
+          .Double("outlier_px", "Residual beyond which a point is left out (three or more points)",
+                  "px", 0.01, 50, [](O& o) -> double& { return o.outlier_px; })
+          .Int("min_points", "Fewer points found: the camera keeps its last good rotation", "", 2,
+               64, [](O& o) -> int& { return o.min_points; });
   return table;
 }
 
-void HullPointOptions::Check() const { CheckParameters(HullPointParameters(), *this, "hull_points."); }
+void HullPointOptions::Check() const {
+  CheckParameters(HullPointParameters(), *this, "hull_points.");
+}
 
 namespace {
 
-const HullPoint::View& ViewOf(const HullPoint& p, Side side) { return side == Side::kLeft ? p.left : p.right; }
+const HullPoint::View& ViewOf(const HullPoint& p, Side side) {
+  return side == Side::kLeft ? p.left : p.right;
+}
 
 std::string PointLabel(const HullPoint& p, Side side) {
   return "hull point '" + p.name + "' (" + SideName(side) + " camera)";
@@ -52,10 +59,11 @@ HullTemplates LoadHullTemplates(const StereoRig& rig, const std::string& rig_dir
       const HullPoint::View& view = ViewOf(point, side);
       if (!view.seen) continue;
       LOOKOUT_CHECK(!view.template_file.empty())
-          << PointLabel(point, side) << ": the rig gives no template file; add one, or remove the view";
-      const std::filesystem::path path =
-          rig_dir.empty() ? std::filesystem::path(view.template_file)
-                          : std::filesystem::path(rig_dir) / view.template_file;
+          << PointLabel(point, side)
+          << ": the rig gives no template file; add one, or remove the view";
+      const std::filesystem::path path = rig_dir.empty()
+                                             ? std::filesystem::path(view.template_file)
+                                             : std::filesystem::path(rig_dir) / view.template_file;
       LOOKOUT_CHECK(std::filesystem::exists(path))
           << path.string() << ": " << PointLabel(point, side)
           << ": template file missing (it is looked for next to the rig file)";
@@ -77,14 +85,15 @@ HullPointTracker::HullPointTracker(const StereoRig& rig, const std::string& rig_
   Build(LoadHullTemplates(rig, rig_dir));
 }
 
-HullPointTracker::HullPointTracker(const StereoRig& rig, const HullTemplates& templates) : rig_(rig) {
+HullPointTracker::HullPointTracker(const StereoRig& rig, const HullTemplates& templates)
+    : rig_(rig) {
   Build(templates);
 }
 
 void HullPointTracker::Build(const HullTemplates& templates) {
   LOOKOUT_CHECK(templates.images.size() == rig_.hull_points.size())
-      << "hull point templates: " << templates.images.size() << " for "
-      << rig_.hull_points.size() << " points";
+      << "hull point templates: " << templates.images.size() << " for " << rig_.hull_points.size()
+      << " points";
   for (Side side : {Side::kLeft, Side::kRight}) {
     CameraState& state = cameras_[static_cast<int>(side)];
     const RigCamera& cam = rig_.camera(side);
@@ -137,7 +146,8 @@ void HullPointTracker::Build(const HullTemplates& templates) {
           names << (i ? ", " : "") << "'" << p.name << "'";
           for (size_t j = 0; j < i; ++j) {
             spread = std::max(spread, (ViewOf(p, side).pixel -
-                                       ViewOf(rig_.hull_points[state.views[j].point], side).pixel).norm());
+                                       ViewOf(rig_.hull_points[state.views[j].point], side).pixel)
+                                          .norm());
           }
         }
         throw Error(std::string(SideName(side)) + " camera: hull points " + names.str() +
@@ -212,14 +222,16 @@ CameraRotation HullPointTracker::UpdateCamera(Side side, const cv::Mat& image,
     return FitCameraRotation(cam, ship_m, pixels);
   };
   const auto worst = [](const RotationFit& f) {
-    return f.residual_px.empty() ? 0.0 : *std::max_element(f.residual_px.begin(), f.residual_px.end());
+    return f.residual_px.empty() ? 0.0
+                                 : *std::max_element(f.residual_px.begin(), f.residual_px.end());
   };
   const size_t min_points = static_cast<size_t>(options.min_points);
   std::vector<size_t> used = found;
   RotationFit fit;
   if (found.size() >= min_points) {
     fit = fit_of(found);
-    if (fit.ok && worst(fit) > options.outlier_px && found.size() >= std::max<size_t>(3, min_points + 1)) {
+    if (fit.ok && worst(fit) > options.outlier_px &&
+        found.size() >= std::max<size_t>(3, min_points + 1)) {
       // One outlier at most: the subset without it fits best.
       RotationFit best;
       std::vector<size_t> best_subset;

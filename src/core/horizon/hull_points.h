@@ -1,15 +1,15 @@
 #pragma once
 
+#include "core/geometry/rig.h"
+#include "core/io/stereo_frame.h"
+#include "core/util/parameters.h"
+
 #include <array>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
-
-#include "core/geometry/rig.h"
-#include "core/io/stereo_frame.h"
-#include "core/util/parameters.h"
 
 namespace lookout {
 
@@ -52,18 +52,18 @@ struct HullPointFix {
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // original image, sub-pixel
   double score = 0.0;                               // template match score
   double residual_px = 0.0;                         // against the re-estimated rotation
-  bool used = false;         // entered the rotation fit (found and not an outlier)
-  std::string failure;       // why it was not found or not used; empty otherwise
+  bool used = false;    // entered the rotation fit (found and not an outlier)
+  std::string failure;  // why it was not found or not used; empty otherwise
 };
 
 // One camera's rotation to the ship for one frame.
 struct CameraRotation {
-  bool measured = false;   // re-estimated from this frame's points
-  bool held = false;       // too few points: the last good rotation is kept
+  bool measured = false;  // re-estimated from this frame's points
+  bool held = false;      // too few points: the last good rotation is kept
   // phi_deg is this frame's rotation (measured or held); otherwise use the calibration's.
   bool has_phi() const { return measured || held; }
   Eigen::Vector3d phi_deg = Eigen::Vector3d::Zero();  // φx, φy, φz (Eq. 7-2)
-  double rms_px = 0.0;     // of the used points' residuals
+  double rms_px = 0.0;                                // of the used points' residuals
   std::vector<HullPointFix> points;  // the camera's hull points, in the rig's order
 };
 
@@ -98,10 +98,10 @@ class HullPointTracker {
 
  private:
   struct View {
-    size_t point = 0;                  // into rig_.hull_points
-    cv::Mat grey;                      // template, CV_32F
-    Eigen::Vector2d in_template;       // the point inside the template
-    Eigen::Vector2d last_px;           // last good position in the image
+    size_t point = 0;             // into rig_.hull_points
+    cv::Mat grey;                 // template, CV_32F
+    Eigen::Vector2d in_template;  // the point inside the template
+    Eigen::Vector2d last_px;      // last good position in the image
   };
   struct CameraState {
     std::vector<View> views;

@@ -1,11 +1,11 @@
 #include "core/horizon/hull_rotation.h"
 
+#include "core/util/check.h"
+
 #include <cmath>
 #include <limits>
 
 #include <Eigen/Dense>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
@@ -73,7 +73,8 @@ RotationFit FitCameraRotation(const RigCamera& camera, const std::vector<Eigen::
   LOOKOUT_CHECK(ship_m.size() >= 2) << "a camera's rotation needs at least two hull points";
   RotationFit fit;
   Eigen::VectorXd observed(static_cast<Eigen::Index>(2 * pixels.size()));
-  for (size_t i = 0; i < pixels.size(); ++i) observed.segment<2>(static_cast<Eigen::Index>(2 * i)) = pixels[i];
+  for (size_t i = 0; i < pixels.size(); ++i)
+    observed.segment<2>(static_cast<Eigen::Index>(2 * i)) = pixels[i];
   Eigen::Vector3d phi = camera.phi_deg;
   Eigen::VectorXd projected;
   if (!ProjectAll(camera, phi, ship_m, &projected)) return fit;

@@ -1,10 +1,10 @@
 #pragma once
 
+#include "core/geometry/rig.h"
+
 #include <vector>
 
 #include <Eigen/Core>
-
-#include "core/geometry/rig.h"
 
 namespace lookout {
 
@@ -12,10 +12,10 @@ namespace lookout {
 // centre T fixed, φx, φy, φz of Eq. (7-2) minimise the reprojection error of Eq. (7-1) over
 // the points (Gauss-Newton from the camera's own φ, numerical Jacobian).
 struct RotationFit {
-  bool ok = false;                      // converged with a well-conditioned system
+  bool ok = false;  // converged with a well-conditioned system
   Eigen::Vector3d phi_deg = Eigen::Vector3d::Zero();
-  std::vector<double> residual_px;      // per point, |projected - observed|
-  double rms_px = 0.0;                  // sqrt(mean of squared residuals)
+  std::vector<double> residual_px;          // per point, |projected - observed|
+  double rms_px = 0.0;                      // sqrt(mean of squared residuals)
   double min_sensitivity_px_per_deg = 0.0;  // sqrt of the smallest eigenvalue of J^T J
 };
 

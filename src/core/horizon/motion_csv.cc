@@ -30,11 +30,14 @@ void WriteMotionCsvRow(std::ostream& out, int64_t frame, double time_s, const Sh
   if (m.estimate.valid) out << m.estimate.residual_px;
   for (const SeaSkyLine& line : m.lines) {
     out << "," << (line.found ? 1 : 0) << ",";
-    if (line.found) out << line.theta_deg << "," << line.v_px << "," << line.confidence;
-    else out << ",,";
+    if (line.found)
+      out << line.theta_deg << "," << line.v_px << "," << line.confidence;
+    else
+      out << ",,";
   }
   for (const CameraRotation& c : m.cameras) {
-    const auto used = std::count_if(c.points.begin(), c.points.end(), [](const HullPointFix& p) { return p.used; });
+    const auto used = std::count_if(c.points.begin(), c.points.end(),
+                                    [](const HullPointFix& p) { return p.used; });
     out << "," << HullState(c) << ",";
     if (c.has_phi()) {
       out << c.phi_deg.x() << "," << c.phi_deg.y() << "," << c.phi_deg.z() << "," << c.rms_px;

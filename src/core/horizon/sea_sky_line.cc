@@ -1,12 +1,12 @@
 #include "core/horizon/sea_sky_line.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include "core/horizon/horizon_edges.h"
 #include "core/horizon/horizon_hough.h"
 #include "core/horizon/horizon_refine.h"
 #include "core/util/check.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace lookout {
 namespace {
@@ -15,12 +15,12 @@ constexpr double kRadToDeg = 180.0 / CV_PI;
 
 // Written so that NaN fails too.
 void CheckRange(double value, double lo, double hi, const char* field, const char* unit = "") {
-  LOOKOUT_CHECK(value >= lo && value <= hi)
-      << "sea_sky_line." << field << " must be in [" << lo << ", " << hi << "]" << unit << ", got " << value;
+  LOOKOUT_CHECK(value >= lo && value <= hi) << "sea_sky_line." << field << " must be in [" << lo
+                                            << ", " << hi << "]" << unit << ", got " << value;
 }
 void CheckOpenLow(double value, double lo, double hi, const char* field, const char* unit = "") {
-  LOOKOUT_CHECK(value > lo && value <= hi)
-      << "sea_sky_line." << field << " must be in (" << lo << ", " << hi << "]" << unit << ", got " << value;
+  LOOKOUT_CHECK(value > lo && value <= hi) << "sea_sky_line." << field << " must be in (" << lo
+                                           << ", " << hi << "]" << unit << ", got " << value;
 }
 
 SeaSkyLine NotFound(const std::string& reason) {
@@ -30,8 +30,8 @@ SeaSkyLine NotFound(const std::string& reason) {
 }
 
 // Refines `line` at full resolution and decides whether it is the sea-sky line.
-SeaSkyLine RefineLine(const cv::Mat& image, double u0, const ImageLine& start, double half_height_px,
-                      int hough_polarity, const SeaSkyLineOptions& options) {
+SeaSkyLine RefineLine(const cv::Mat& image, double u0, const ImageLine& start,
+                      double half_height_px, int hough_polarity, const SeaSkyLineOptions& options) {
   const int polarity = options.refine_either_sign ? 0 : hough_polarity;
   const ColumnScan wide = MeasureColumnEdges(image, u0, start, half_height_px, polarity, options);
   if (wide.columns_in_view < 16) return NotFound("the line leaves the image");
@@ -47,10 +47,13 @@ SeaSkyLine RefineLine(const cv::Mat& image, double u0, const ImageLine& start, d
   const ColumnScan narrow =
       MeasureColumnEdges(image, u0, first.line, options.final_half_height_px, polarity, options);
   const RobustLineFit fit = FitLineIrls(narrow.edges, u0, first.line, options);
-  if (!fit.ok || fit.inliers < 2) return NotFound("too few columns on the line (a ship, land or waves hide it)");
-  if (fit.rms_px > options.max_rms_px) return NotFound("edges not on a straight line (land or waves)");
+  if (!fit.ok || fit.inliers < 2)
+    return NotFound("too few columns on the line (a ship, land or waves hide it)");
+  if (fit.rms_px > options.max_rms_px)
+    return NotFound("edges not on a straight line (land or waves)");
   const double theta_deg = -std::atan(fit.line.slope) * kRadToDeg;
-  if (std::abs(theta_deg) > options.max_theta_deg + 1.0) return NotFound("line steeper than max_theta_deg");
+  if (std::abs(theta_deg) > options.max_theta_deg + 1.0)
+    return NotFound("line steeper than max_theta_deg");
   SeaSkyLine out;
   out.found = true;
   out.theta_deg = theta_deg;
@@ -59,11 +62,13 @@ SeaSkyLine RefineLine(const cv::Mat& image, double u0, const ImageLine& start, d
   out.rms_px = fit.rms_px;
   std::vector<const ColumnEdge*> on_fit;
   for (const ColumnEdge& e : narrow.edges) {
-    if (std::abs(e.v - fit.line.RowAt(e.u, u0)) <= options.inlier_threshold_px) on_fit.push_back(&e);
+    if (std::abs(e.v - fit.line.RowAt(e.u, u0)) <= options.inlier_threshold_px)
+      on_fit.push_back(&e);
   }
   constexpr size_t kMaxSupport = 48;
   const size_t step = std::max<size_t>(1, (on_fit.size() + kMaxSupport - 1) / kMaxSupport);
-  for (size_t i = 0; i < on_fit.size(); i += step) out.support.emplace_back(on_fit[i]->u, on_fit[i]->v);
+  for (size_t i = 0; i < on_fit.size(); i += step)
+    out.support.emplace_back(on_fit[i]->u, on_fit[i]->v);
   // Share of the columns on the line, lowered as the fit gets loose (halved at 1 px rms).
   const double on_line = std::min(1.0, double(fit.inliers) / std::max(1, narrow.columns_in_view));
   out.confidence = on_line / (1.0 + fit.rms_px * fit.rms_px);
@@ -105,7 +110,8 @@ void SeaSkyLineOptions::Check() const {
       << "sea_sky_line.ransac_iterations must be in [0, 10000], got " << ransac_iterations;
   CheckOpenLow(inlier_threshold_px, 0.0, 20.0, "inlier_threshold_px", " px");
   LOOKOUT_CHECK(robust_loss == RobustLoss::kTukey || robust_loss == RobustLoss::kHuber)
-      << "sea_sky_line.robust_loss must be tukey or huber (0, 1), got " << static_cast<int>(robust_loss);
+      << "sea_sky_line.robust_loss must be tukey or huber (0, 1), got "
+      << static_cast<int>(robust_loss);
   CheckOpenLow(min_scale_px, 0.0, 10.0, "min_scale_px", " px");
   CheckRange(min_inlier_share, 0.0, 1.0, "min_inlier_share");
   CheckOpenLow(max_rms_px, 0.0, 20.0, "max_rms_px", " px");
@@ -150,7 +156,8 @@ SeaSkyLine SeaSkyLineDetector::Detect(const cv::Mat& bgr, const SeaSkyLineOption
   return result;
 }
 
-SeaSkyLine SeaSkyLineDetector::SearchFullImage(const cv::Mat& image, const SeaSkyLineOptions& options) {
+SeaSkyLine SeaSkyLineDetector::SearchFullImage(const cv::Mat& image,
+                                               const SeaSkyLineOptions& options) {
   const CoarseImage coarse = MakeCoarseImage(image, options);
   const HorizonEdges edges = DetectHorizonEdges(coarse.gray, options);
   if (double(edges.pixels.size()) < options.min_edge_share * coarse.gray.cols) {
@@ -176,9 +183,10 @@ SeaSkyLine SeaSkyLineDetector::SearchFullImage(const cv::Mat& image, const SeaSk
   double best_score = -1.0;
   for (const HoughPeak& candidate : peaks) {
     if (candidate.coverage < options.min_hough_coverage) continue;
-    const double ratio = peaks.size() == 1 ? 1.0
-                                           : TextureRatioBelowAbove(image, u0_, full_resolution(candidate),
-                                                                    s + 1.0, texture_band);
+    const double ratio =
+        peaks.size() == 1
+            ? 1.0
+            : TextureRatioBelowAbove(image, u0_, full_resolution(candidate), s + 1.0, texture_band);
     const double score = candidate.coverage * ratio;
     if (score > best_score) {
       best_score = score;
@@ -199,10 +207,11 @@ SeaSkyLine SeaSkyLineDetector::SearchFullImage(const cv::Mat& image, const SeaSk
   }
   // The coarse cell's reach at full resolution: r to within a cell and a half, θH to half a
   // step over half the width.
-  const double half_height = options.search_half_height_px > 0.0
-                                 ? options.search_half_height_px
-                                 : s * (1.5 * options.rho_step_px + 1.0) +
-                                       0.5 * image.cols * std::tan(options.theta_step_deg * CV_PI / 180.0) + 2.0;
+  const double half_height =
+      options.search_half_height_px > 0.0
+          ? options.search_half_height_px
+          : s * (1.5 * options.rho_step_px + 1.0) +
+                0.5 * image.cols * std::tan(options.theta_step_deg * CV_PI / 180.0) + 2.0;
   SeaSkyLine out = RefineLine(image, u0_, line, half_height, peak.polarity, options);
   if (out.found) last_polarity_ = peak.polarity;
   return out;

@@ -1,12 +1,12 @@
 #include "core/horizon/ship_attitude.h"
 
+#include "core/geometry/earth.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include <Eigen/Dense>
-
-#include "core/geometry/earth.h"
 
 namespace lookout {
 namespace {
@@ -30,7 +30,8 @@ struct LinePoint {
 
 constexpr double kLineShares[] = {0.1, 0.3, 0.5, 0.7, 0.9};
 
-void AddLinePoints(const StereoRig& rig, Side side, const SeaSkyLine& line, std::vector<LinePoint>* out) {
+void AddLinePoints(const StereoRig& rig, Side side, const SeaSkyLine& line,
+                   std::vector<LinePoint>* out) {
   if (!line.found) return;
   std::vector<Eigen::Vector2d> pixels = line.support;
   if (pixels.empty()) {
@@ -69,8 +70,8 @@ Attitude AttitudeFromLineClosedForm(const RigCamera& camera, double height_m,
   // a starboard-down roll turns the horizon clockwise; ours turns it counter-clockwise.
   const double roll = std::atan(k.alpha_u * tan_h / denominator) + DegToRad(camera.phi_deg.z());
   // Eq. (7-14): pitch, with the dip: a level camera already sees the horizon below its centre.
-  const double pitch = std::atan((line.v_px - k.v0) / denominator) -
-                       HorizonDipRad(height_m) - DegToRad(camera.phi_deg.x());
+  const double pitch = std::atan((line.v_px - k.v0) / denominator) - HorizonDipRad(height_m) -
+                       DegToRad(camera.phi_deg.x());
   return Attitude{-RadToDeg(roll), RadToDeg(pitch)};
 }
 
@@ -101,7 +102,8 @@ AttitudeEstimate EstimateAttitude(const StereoRig& rig, const SeaSkyLine& left,
       step[j] += kStepDeg;
       jacobian.col(j) = (Residuals(rig, points, step) - r) / kStepDeg;
     }
-    const Eigen::Vector2d delta = (jacobian.transpose() * jacobian).ldlt().solve(-jacobian.transpose() * r);
+    const Eigen::Vector2d delta =
+        (jacobian.transpose() * jacobian).ldlt().solve(-jacobian.transpose() * r);
     if (!delta.allFinite()) return estimate;
     x += delta;
     if (delta.norm() < 1e-7) break;

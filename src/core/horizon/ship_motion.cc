@@ -3,21 +3,25 @@
 #include <chrono>
 #include <cmath>
 
-
 namespace lookout {
 
 const ParameterTable<MotionOptions>& MotionParameters() {
   using O = MotionOptions;
-  static const ParameterTable<O> table = ParameterTable<O>()
-      .Bool("horizon", "Roll and pitch from the sea-sky line when no IMU attitude is given (ch. 7.3)",
-            [](O& o) -> bool& { return o.horizon; })
-      .Bool("hull_points", "Each camera's rotation from the hull points, when the rig has them (ch. 7.2.2)",
-            [](O& o) -> bool& { return o.hull_points; })
-      .Double("max_residual_px", "Lines farther than this from the fitted attitude are not used", "px",
-              0.01, 50, [](O& o) -> double& { return o.max_residual_px; })
-      .Double("hold_s", "Without a usable line, keep the last attitude this long, then assume level", "s",
-              0, 60, [](O& o) -> double& { return o.hold_s; })
-      .Nest("hull.", HullPointParameters(), [](O& o) -> HullPointOptions& { return o.hull; });
+  static const ParameterTable<O> table =
+      ParameterTable<O>()
+          .Bool("horizon",
+                "Roll and pitch from the sea-sky line when no IMU attitude is given (ch. 7.3)",
+                [](O& o) -> bool& { return o.horizon; })
+          .Bool("hull_points",
+                "Each camera's rotation from the hull points, when the rig has them (ch. 7.2.2)",
+                [](O& o) -> bool& { return o.hull_points; })
+          .Double("max_residual_px",
+                  "Lines farther than this from the fitted attitude are not used", "px", 0.01, 50,
+                  [](O& o) -> double& { return o.max_residual_px; })
+          .Double("hold_s",
+                  "Without a usable line, keep the last attitude this long, then assume level", "s",
+                  0, 60, [](O& o) -> double& { return o.hold_s; })
+          .Nest("hull.", HullPointParameters(), [](O& o) -> HullPointOptions& { return o.hull; });
   return table;
 }
 
@@ -28,18 +32,24 @@ void MotionOptions::Check() const {
 
 const char* AttitudeSourceName(AttitudeSource source) {
   switch (source) {
-    case AttitudeSource::kGiven: return "given";
-    case AttitudeSource::kHorizon: return "horizon";
-    case AttitudeSource::kHeld: return "held";
-    case AttitudeSource::kLevel: return "level";
+    case AttitudeSource::kGiven:
+      return "given";
+    case AttitudeSource::kHorizon:
+      return "horizon";
+    case AttitudeSource::kHeld:
+      return "held";
+    case AttitudeSource::kLevel:
+      return "level";
   }
   return "?";
 }
 
-ShipMotionEstimator::ShipMotionEstimator(const StereoRig& rig, std::unique_ptr<HullPointTracker> hull)
+ShipMotionEstimator::ShipMotionEstimator(const StereoRig& rig,
+                                         std::unique_ptr<HullPointTracker> hull)
     : rig_(rig),
       hull_(std::move(hull)),
-      detectors_{SeaSkyLineDetector(rig.left.intrinsics.u0), SeaSkyLineDetector(rig.right.intrinsics.u0)} {}
+      detectors_{SeaSkyLineDetector(rig.left.intrinsics.u0),
+                 SeaSkyLineDetector(rig.right.intrinsics.u0)} {}
 
 ShipMotionEstimator::~ShipMotionEstimator() = default;
 
@@ -49,7 +59,8 @@ void ShipMotionEstimator::Reset() {
   last_good_.reset();
 }
 
-ShipMotion ShipMotionEstimator::Estimate(const StereoFrame& frame, const std::optional<Attitude>& given,
+ShipMotion ShipMotionEstimator::Estimate(const StereoFrame& frame,
+                                         const std::optional<Attitude>& given,
                                          const MotionOptions& options) {
   options.Check();
   const auto start = std::chrono::steady_clock::now();
@@ -82,7 +93,8 @@ ShipMotion ShipMotionEstimator::Estimate(const StereoFrame& frame, const std::op
       motion.source = AttitudeSource::kHeld;
     }
   }
-  motion.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  motion.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return motion;
 }
 

@@ -1,16 +1,16 @@
 #pragma once
 
-#include <array>
-#include <memory>
-#include <optional>
-#include <string>
-
 #include "core/geometry/rig.h"
 #include "core/horizon/hull_points.h"
 #include "core/horizon/sea_sky_line.h"
 #include "core/horizon/ship_attitude.h"
 #include "core/io/stereo_frame.h"
 #include "core/util/parameters.h"
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
 
 namespace lookout {
 
@@ -41,8 +41,8 @@ const char* AttitudeSourceName(AttitudeSource source);
 struct ShipMotion {
   Attitude attitude;  // used for this frame
   AttitudeSource source = AttitudeSource::kLevel;
-  SeaSkyLine lines[2];                 // per Side, in the original images
-  AttitudeEstimate estimate;           // from the lines (invalid when they were not used)
+  SeaSkyLine lines[2];                    // per Side, in the original images
+  AttitudeEstimate estimate;              // from the lines (invalid when they were not used)
   std::array<CameraRotation, 2> cameras;  // per Side; measured=false: as calibrated
   double time_ms = 0.0;
 };

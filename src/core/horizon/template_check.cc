@@ -52,9 +52,10 @@ TemplateDistinctiveness CheckTemplateDistinctiveness(const cv::Mat& image, const
   out.distinct = out.second_peak < options.max_second_peak;
   if (!out.distinct) {
     char text[160];
-    std::snprintf(text, sizeof text,
-                  "a place %.0f, %.0f px away correlates %.2f with it: the tracker could jump there",
-                  out.second_offset_px.x(), out.second_offset_px.y(), out.second_peak);
+    std::snprintf(
+        text, sizeof text,
+        "a place %.0f, %.0f px away correlates %.2f with it: the tracker could jump there",
+        out.second_offset_px.x(), out.second_offset_px.y(), out.second_peak);
     out.reason = text;
   }
   return out;

@@ -1,5 +1,7 @@
 #include "core/image/preprocess.h"
 
+#include "core/util/check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -8,8 +10,6 @@
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
@@ -229,7 +229,8 @@ cv::Mat Smooth(const cv::Mat& image, const SmoothingOptions& options) {
   return Smooth(image, options, cv::Range::all());
 }
 
-cv::Mat ColorAdjustmentTable(const cv::Scalar& left_mean, const cv::Scalar& right_mean, int channels) {
+cv::Mat ColorAdjustmentTable(const cv::Scalar& left_mean, const cv::Scalar& right_mean,
+                             int channels) {
   LOOKOUT_CHECK(channels >= 1 && channels <= 4)
       << "AdjustColors: the right image must have 1 to 4 channels, got " << channels;
   // One 256-entry table per channel, interleaved as cv::LUT wants for a multi-channel table.
@@ -278,18 +279,19 @@ namespace lookout {
 
 const ParameterTable<SmoothingOptions>& SmoothingParameters() {
   using O = SmoothingOptions;
-  static const ParameterTable<O> table = ParameterTable<O>()
-      .Choice("method", "Smoothing before detection (ch. 5)",
-              {"none", "gaussian3", "multiscale_gaussian", "median7", "bilateral"},
-              [](O& o) -> Smoothing& { return o.method; })
-      .Int("gaussian_passes", "Passes of Fig. 5-3 for the multi-scale Gaussian", "", 2, 8,
-           [](O& o) -> int& { return o.gaussian_passes; })
-      .Int("bilateral_diameter_px", "Bilateral window, Eq. (5-1) (odd)", "px", 3, 15,
-           [](O& o) -> int& { return o.bilateral_diameter_px; })
-      .Double("bilateral_sigma_color", "Bilateral range sigma, Eq. (5-3)", "grey", 0.01, 255,
-              [](O& o) -> double& { return o.bilateral_sigma_color; })
-      .Double("bilateral_sigma_space", "Bilateral space sigma, Eq. (5-2)", "px", 0.01, 50,
-              [](O& o) -> double& { return o.bilateral_sigma_space; });
+  static const ParameterTable<O> table =
+      ParameterTable<O>()
+          .Choice("method", "Smoothing before detection (ch. 5)",
+                  {"none", "gaussian3", "multiscale_gaussian", "median7", "bilateral"},
+                  [](O& o) -> Smoothing& { return o.method; })
+          .Int("gaussian_passes", "Passes of Fig. 5-3 for the multi-scale Gaussian", "", 2, 8,
+               [](O& o) -> int& { return o.gaussian_passes; })
+          .Int("bilateral_diameter_px", "Bilateral window, Eq. (5-1) (odd)", "px", 3, 15,
+               [](O& o) -> int& { return o.bilateral_diameter_px; })
+          .Double("bilateral_sigma_color", "Bilateral range sigma, Eq. (5-3)", "grey", 0.01, 255,
+                  [](O& o) -> double& { return o.bilateral_sigma_color; })
+          .Double("bilateral_sigma_space", "Bilateral space sigma, Eq. (5-2)", "px", 0.01, 50,
+                  [](O& o) -> double& { return o.bilateral_sigma_space; });
   return table;
 }
 

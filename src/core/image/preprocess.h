@@ -1,7 +1,8 @@
 #pragma once
 
-#include <opencv2/core.hpp>
 #include "core/util/parameters.h"
+
+#include <opencv2/core.hpp>
 
 namespace lookout {
 
@@ -79,7 +80,8 @@ cv::Mat AdjustColors(const cv::Mat& right, const cv::Scalar& left_mean,
                      const cv::Scalar& right_mean);
 // The tables AdjustColors applies: 1 x 256 with `channels` channels, as cv::LUT takes them
 // (for adjusting some rows of an image at a time, in place). Same checks as AdjustColors.
-cv::Mat ColorAdjustmentTable(const cv::Scalar& left_mean, const cv::Scalar& right_mean, int channels);
+cv::Mat ColorAdjustmentTable(const cv::Scalar& left_mean, const cv::Scalar& right_mean,
+                             int channels);
 // Mean of each channel over a band of rows (cv::Range::all() means every row), taken on every
 // `row_step`-th row of it from the first. Throws lookout::Error when the band is empty or
 // outside the image.

@@ -1,13 +1,13 @@
 #include "core/image/rectification.h"
 
+#include "core/geometry/triangulation.h"
+#include "core/util/check.h"
+
 #include <algorithm>
 
 #include <Eigen/Dense>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include "core/geometry/triangulation.h"
-#include "core/util/check.h"
 
 namespace lookout {
 
@@ -63,8 +63,8 @@ Eigen::Vector2d StereoRectification::ToOriginal(Side side, const Eigen::Vector2d
 
 Eigen::Vector2d StereoRectification::ToRectified(Side side, const Eigen::Vector2d& original) const {
   // Eq. (3-3) / (3-4) on the undistorted normalised point, then the shared K.
-  const Eigen::Vector2d n = NormalizePoint(rect_from_camera_[int(side)],
-                                           lens_[int(side)].PixelToNormalized(original));
+  const Eigen::Vector2d n =
+      NormalizePoint(rect_from_camera_[int(side)], lens_[int(side)].PixelToNormalized(original));
   return Eigen::Vector2d(intrinsics_.alpha_u * n.x() + intrinsics_.u0,
                          intrinsics_.alpha_v * n.y() + intrinsics_.v0);
 }

@@ -1,10 +1,10 @@
 #pragma once
 
-#include <opencv2/core.hpp>
-#include <Eigen/Core>
-
 #include "core/geometry/camera.h"
 #include "core/geometry/rig.h"
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
 
 namespace lookout {
 
@@ -50,7 +50,7 @@ class StereoRectification {
   Eigen::Matrix3d ship_from_rect_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d center_ship_m_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d rect_from_camera_[2];
-  Camera lens_[2];  // each camera's K and distortion, at the origin with no rotation
+  Camera lens_[2];               // each camera's K and distortion, at the origin with no rotation
   cv::Mat map_x_[2], map_y_[2];  // CV_32FC1: original pixel for each rectified pixel
 };
 

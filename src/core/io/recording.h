@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/io/stereo_frame.h"
+
 #include <cstdint>
 #include <fstream>
 #include <memory>
@@ -7,8 +9,6 @@
 #include <vector>
 
 #include <opencv2/videoio.hpp>
-
-#include "core/io/stereo_frame.h"
 
 namespace lookout {
 

@@ -141,7 +141,8 @@ class VideoStream {
     const bool opened = capture_.open(path_, cv::CAP_FFMPEG);
     LOOKOUT_CHECK(opened && capture_.isOpened())
         << "the " << side_ << " video '" << path_
-        << "' cannot be opened: it is not a Matroska video (FFV1, UT Video or H.264) or it is damaged";
+        << "' cannot be opened: it is not a Matroska video (FFV1, UT Video or H.264) or it is "
+           "damaged";
     next_index_ = 0;
   }
 

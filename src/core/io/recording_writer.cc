@@ -151,8 +151,8 @@ class MatroskaVideoWriter {
     const AVCodec* codec = codec_name_ == "ffv1"      ? avcodec_find_encoder(AV_CODEC_ID_FFV1)
                            : codec_name_ == "utvideo" ? avcodec_find_encoder(AV_CODEC_ID_UTVIDEO)
                                                       : avcodec_find_encoder_by_name("libx264");
-    LOOKOUT_CHECK(codec != nullptr) << "cannot write '" << path_ << "': this FFmpeg has no "
-                                    << codec_name_ << " encoder";
+    LOOKOUT_CHECK(codec != nullptr)
+        << "cannot write '" << path_ << "': this FFmpeg has no " << codec_name_ << " encoder";
     return codec;
   }
 
@@ -305,8 +305,10 @@ RecordingWriter::RecordingWriter(const std::string& dir, const RecordingInfo& in
   impl_->frames_csv.flush();
   LOOKOUT_CHECK(impl_->frames_csv.good()) << "cannot write '" << frames_path << "'";
 
-  impl_->left = std::make_unique<MatroskaVideoWriter>(JoinPath(dir_, recording_files::kLeftVideo), info_);
-  impl_->right = std::make_unique<MatroskaVideoWriter>(JoinPath(dir_, recording_files::kRightVideo), info_);
+  impl_->left =
+      std::make_unique<MatroskaVideoWriter>(JoinPath(dir_, recording_files::kLeftVideo), info_);
+  impl_->right =
+      std::make_unique<MatroskaVideoWriter>(JoinPath(dir_, recording_files::kRightVideo), info_);
 }
 
 RecordingWriter::~RecordingWriter() {

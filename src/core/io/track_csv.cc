@@ -1,14 +1,14 @@
 #include "core/io/track_csv.h"
 
+#include "core/util/check.h"
+#include "core/util/number_text.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <ostream>
 #include <string_view>
-
-#include "core/util/check.h"
-#include "core/util/number_text.h"
 
 namespace lookout {
 namespace {
@@ -21,11 +21,16 @@ struct NumberColumn {
   int decimals;
 };
 constexpr NumberColumn kNumberColumns[] = {
-    {"range_m", &TrackRow::range_m, 2},       {"bearing_deg", &TrackRow::bearing_deg, 3},
-    {"x_m", &TrackRow::x_m, 2},               {"z_m", &TrackRow::z_m, 2},
-    {"course_deg", &TrackRow::course_deg, 2}, {"speed_kn", &TrackRow::speed_kn, 3},
-    {"cpa_m", &TrackRow::cpa_m, 2},           {"tcpa_s", &TrackRow::tcpa_s, 2},
-    {"length_m", &TrackRow::length_m, 2},     {"confidence", &TrackRow::confidence, 3},
+    {"range_m", &TrackRow::range_m, 2},
+    {"bearing_deg", &TrackRow::bearing_deg, 3},
+    {"x_m", &TrackRow::x_m, 2},
+    {"z_m", &TrackRow::z_m, 2},
+    {"course_deg", &TrackRow::course_deg, 2},
+    {"speed_kn", &TrackRow::speed_kn, 3},
+    {"cpa_m", &TrackRow::cpa_m, 2},
+    {"tcpa_s", &TrackRow::tcpa_s, 2},
+    {"length_m", &TrackRow::length_m, 2},
+    {"confidence", &TrackRow::confidence, 3},
 };
 constexpr const char* kLeadingColumns[] = {"frame", "time_s", "id", "state"};
 constexpr size_t kLeading = std::size(kLeadingColumns);

@@ -1,13 +1,13 @@
 #include "core/io/truth_file.h"
 
+#include "core/util/check.h"
+
 #include <algorithm>
 #include <fstream>
 #include <functional>
 #include <iterator>
 
 #include <nlohmann/json.hpp>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/geometry/rotation.h"
+
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -7,8 +9,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-
-#include "core/geometry/rotation.h"
 
 namespace lookout {
 
@@ -45,7 +45,7 @@ struct TruthTarget {
 struct TruthFrame {
   int64_t frame = 0;
   double time_s = 0.0;
-  double own_speed_kn = 0.0;  // over ground, along +Z
+  double own_speed_kn = 0.0;         // over ground, along +Z
   std::vector<TruthTarget> targets;  // in the scenario's order, every frame
 };
 

@@ -11,10 +11,14 @@ namespace lookout {
 
 const char* CameraStateName(CameraState state) {
   switch (state) {
-    case CameraState::kConnecting: return "connecting";
-    case CameraState::kStreaming: return "streaming";
-    case CameraState::kLost: return "lost";
-    case CameraState::kStopped: return "stopped";
+    case CameraState::kConnecting:
+      return "connecting";
+    case CameraState::kStreaming:
+      return "streaming";
+    case CameraState::kLost:
+      return "lost";
+    case CameraState::kStopped:
+      return "stopped";
   }
   return "unknown";
 }
@@ -95,8 +99,9 @@ void CameraStream::Run() {
       grabber = opener_();
     } catch (const std::exception& e) {
       // After a loss, why it was lost stays first: the failed reopening comes second.
-      SetState(CameraState::kLost, lost_because.empty() ? std::string(e.what())
-                                                        : lost_because + "; reopening: " + e.what());
+      SetState(CameraState::kLost, lost_because.empty()
+                                       ? std::string(e.what())
+                                       : lost_because + "; reopening: " + e.what());
       if (!WaitRetry(retry_s)) break;
       retry_s = std::min(2.0 * retry_s, reconnect_.max_retry_s);
       continue;
@@ -122,7 +127,8 @@ void CameraStream::Run() {
         timed.sequence = status_.frames++;
         status_.last_frame_s = now;
         recent_frames_.push_back(now);
-        while (!recent_frames_.empty() && recent_frames_.front() < now - 2.0) recent_frames_.pop_front();
+        while (!recent_frames_.empty() && recent_frames_.front() < now - 2.0)
+          recent_frames_.pop_front();
       }
       timed.time_s = now;
       timed.image = std::move(image);

@@ -24,13 +24,13 @@ struct CameraStatus {
   std::string name;  // "left" / "right"
   std::string spec;  // as the user wrote it
   CameraState state = CameraState::kConnecting;
-  double since_s = 0.0;            // live-clock time of the last change of state
-  double last_frame_s = -1.0;      // live-clock time of the newest image, -1 before the first
-  double retry_in_s = 0.0;         // when lost: seconds until the next attempt to reopen
-  std::string error;               // why it was lost (or the last failed open)
-  int64_t frames = 0;              // images delivered since the start
-  int64_t reconnects = 0;          // successful reopenings after a loss
-  double fps = 0.0;                // measured over the last two seconds
+  double since_s = 0.0;        // live-clock time of the last change of state
+  double last_frame_s = -1.0;  // live-clock time of the newest image, -1 before the first
+  double retry_in_s = 0.0;     // when lost: seconds until the next attempt to reopen
+  std::string error;           // why it was lost (or the last failed open)
+  int64_t frames = 0;          // images delivered since the start
+  int64_t reconnects = 0;      // successful reopenings after a loss
+  double fps = 0.0;            // measured over the last two seconds
 };
 
 struct ReconnectOptions {

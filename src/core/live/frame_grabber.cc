@@ -1,7 +1,6 @@
 #include "core/live/frame_grabber.h"
 
 #include "core/live/gst_grabber.h"
-
 #include "core/util/check.h"
 
 #include <chrono>
@@ -74,10 +73,12 @@ class FileGrabber : public CaptureGrabber {
 
  private:
   Clock::time_point DueTime(int64_t index) const {
-    return epoch_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(index / fps_));
+    return epoch_ +
+           std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(index / fps_));
   }
   int64_t DueNow() const {
-    return static_cast<int64_t>(std::floor(std::chrono::duration<double>(Clock::now() - epoch_).count() * fps_));
+    return static_cast<int64_t>(
+        std::floor(std::chrono::duration<double>(Clock::now() - epoch_).count() * fps_));
   }
   // At the end of the file: it starts over, as a camera that goes on (the file loops).
   bool Rewind() {
@@ -128,7 +129,8 @@ cv::VideoCapture OpenV4l2(const SourceSpec& spec) {
 }  // namespace
 
 void GrabberOptions::Check() const {
-  LOOKOUT_CHECK(std::isfinite(rtsp_latency_ms) && rtsp_latency_ms >= 0.0 && rtsp_latency_ms <= 5000.0)
+  LOOKOUT_CHECK(std::isfinite(rtsp_latency_ms) && rtsp_latency_ms >= 0.0 &&
+                rtsp_latency_ms <= 5000.0)
       << "rtsp_latency_ms must be in [0, 5000], got " << rtsp_latency_ms;
   LOOKOUT_CHECK(std::isfinite(stall_timeout_s) && stall_timeout_s >= 0.2 && stall_timeout_s <= 60.0)
       << "stall_timeout_s must be in [0.2, 60], got " << stall_timeout_s;
@@ -141,9 +143,8 @@ std::string RtspPipeline(const std::string& url, const GrabberOptions& options) 
   std::ostringstream pipeline;
   pipeline << "rtspsrc location=" << Quoted(url)
            << " latency=" << std::lround(options.rtsp_latency_ms)
-           << " protocols=" << (options.rtsp_over_tcp ? "tcp" : "udp")
-           << " timeout=" << timeout_us << " tcp-timeout=" << timeout_us
-           << " ! decodebin" << kAppSinkTail;
+           << " protocols=" << (options.rtsp_over_tcp ? "tcp" : "udp") << " timeout=" << timeout_us
+           << " tcp-timeout=" << timeout_us << " ! decodebin" << kAppSinkTail;
   return pipeline.str();
 }
 
@@ -166,18 +167,19 @@ std::unique_ptr<FrameGrabber> OpenGrabber(const SourceSpec& spec, const GrabberO
       LOOKOUT_CHECK(std::filesystem::is_regular_file(spec.target, error))
           << "camera '" << spec.text << "': no such file " << spec.target;
       capture.open(spec.target, cv::CAP_FFMPEG);
-      LOOKOUT_CHECK(capture.isOpened()) << "camera '" << spec.text << "': " << spec.target
-                                        << " does not open as a video";
+      LOOKOUT_CHECK(capture.isOpened())
+          << "camera '" << spec.text << "': " << spec.target << " does not open as a video";
       const Clock::time_point epoch =
           options.file_epoch == Clock::time_point{} ? Clock::now() : options.file_epoch;
       return std::make_unique<FileGrabber>(std::move(capture), epoch);
     }
     case SourceKind::kFfmpeg:
-      capture.open(spec.target, cv::CAP_FFMPEG,
-                   {cv::CAP_PROP_OPEN_TIMEOUT_MSEC, static_cast<int>(options.stall_timeout_s * 1000),
-                    cv::CAP_PROP_READ_TIMEOUT_MSEC, static_cast<int>(options.stall_timeout_s * 1000)});
-      LOOKOUT_CHECK(capture.isOpened()) << "camera '" << spec.text
-                                        << "': FFmpeg cannot open the stream";
+      capture.open(
+          spec.target, cv::CAP_FFMPEG,
+          {cv::CAP_PROP_OPEN_TIMEOUT_MSEC, static_cast<int>(options.stall_timeout_s * 1000),
+           cv::CAP_PROP_READ_TIMEOUT_MSEC, static_cast<int>(options.stall_timeout_s * 1000)});
+      LOOKOUT_CHECK(capture.isOpened())
+          << "camera '" << spec.text << "': FFmpeg cannot open the stream";
       break;
   }
   return std::make_unique<CaptureGrabber>(std::move(capture));

@@ -29,10 +29,10 @@ class FrameGrabber {
 };
 
 struct GrabberOptions {
-  double rtsp_latency_ms = 100.0;   // rtspsrc jitter buffer: higher rides out network jitter
-  bool rtsp_over_tcp = true;        // interleaved RTP over the RTSP connection: no lost packets
-  double stall_timeout_s = 3.0;     // no image this long: the stream counts as failed
-  double open_timeout_s = 10.0;     // connecting, up to the first image
+  double rtsp_latency_ms = 100.0;  // rtspsrc jitter buffer: higher rides out network jitter
+  bool rtsp_over_tcp = true;       // interleaved RTP over the RTSP connection: no lost packets
+  double stall_timeout_s = 3.0;    // no image this long: the stream counts as failed
+  double open_timeout_s = 10.0;    // connecting, up to the first image
   // A file: camera plays as if it had been recording since this instant: frame k is due at
   // epoch + k / fps, from wherever the file is opened (or reopened at its end: it loops), so
   // two files of one recording stay in step as two real cameras would. Default: at opening.
@@ -41,8 +41,9 @@ struct GrabberOptions {
 };
 
 // Opens `spec`: rtsp:// and gst: through GStreamer's appsink (gst_grabber.h), V4L2 and
-// FFmpeg (files, other URLs) through OpenCV. Throws lookout::Error naming the spec and what is wrong: a device that does not
-// exist or cannot be opened, a stream that does not answer, a file that is not a video.
+// FFmpeg (files, other URLs) through OpenCV. Throws lookout::Error naming the spec and what is
+// wrong: a device that does not exist or cannot be opened, a stream that does not answer, a file
+// that is not a video.
 std::unique_ptr<FrameGrabber> OpenGrabber(const SourceSpec& spec, const GrabberOptions& options);
 
 // The GStreamer pipeline OpenGrabber uses for an rtsp:// spec (exposed for messages and tests).

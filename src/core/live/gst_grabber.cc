@@ -40,7 +40,8 @@ GstElement* FindAppSink(GstElement* pipeline) {
 
 class GstGrabber : public FrameGrabber {
  public:
-  GstGrabber(const std::string& pipeline_text, const std::string& spec, const GrabberOptions& options)
+  GstGrabber(const std::string& pipeline_text, const std::string& spec,
+             const GrabberOptions& options)
       : spec_(spec), stall_timeout_s_(options.stall_timeout_s) {
     InitGstreamerOnce();
     GError* error = nullptr;
@@ -91,8 +92,8 @@ class GstGrabber : public FrameGrabber {
   // The next image, or null with last_error_ set: an error or end-of-stream on the bus, or
   // no image for `timeout_s`.
   GstSample* PullSample(double timeout_s) {
-    const Clock::time_point deadline =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+    const Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                          std::chrono::duration<double>(timeout_s));
     while (true) {
       GstSample* sample = gst_app_sink_try_pull_sample(GST_APP_SINK(sink_), kPollNs);
       if (sample != nullptr) return sample;
@@ -106,7 +107,8 @@ class GstGrabber : public FrameGrabber {
         return nullptr;
       }
       if (Clock::now() > deadline) {
-        last_error_ = "no image for " + std::to_string(static_cast<int>(std::lround(timeout_s))) + " s";
+        last_error_ =
+            "no image for " + std::to_string(static_cast<int>(std::lround(timeout_s))) + " s";
         return nullptr;
       }
     }
@@ -137,14 +139,16 @@ class GstGrabber : public FrameGrabber {
   std::optional<Clock::time_point> SampleClockTime(GstSample* sample) const {
     GstBuffer* buffer = gst_sample_get_buffer(sample);
     const GstSegment* segment = gst_sample_get_segment(sample);
-    if (buffer == nullptr || segment == nullptr || !GST_BUFFER_PTS_IS_VALID(buffer)) return std::nullopt;
+    if (buffer == nullptr || segment == nullptr || !GST_BUFFER_PTS_IS_VALID(buffer))
+      return std::nullopt;
     GstClock* clock = gst_element_get_clock(pipeline_);
     if (clock == nullptr) return std::nullopt;
     GstClockType type = GST_CLOCK_TYPE_REALTIME;
     if (GST_IS_SYSTEM_CLOCK(clock)) g_object_get(clock, "clock-type", &type, nullptr);
     gst_object_unref(clock);
     if (type != GST_CLOCK_TYPE_MONOTONIC) return std::nullopt;
-    const guint64 running = gst_segment_to_running_time(segment, GST_FORMAT_TIME, GST_BUFFER_PTS(buffer));
+    const guint64 running =
+        gst_segment_to_running_time(segment, GST_FORMAT_TIME, GST_BUFFER_PTS(buffer));
     if (running == GST_CLOCK_TIME_NONE) return std::nullopt;
     const Clock::time_point at(std::chrono::duration_cast<Clock::duration>(
         std::chrono::nanoseconds(gst_element_get_base_time(pipeline_) + running)));
@@ -167,8 +171,8 @@ class GstGrabber : public FrameGrabber {
       last_error_ = "an image buffer could not be read";
       return false;
     }
-    const cv::Mat view(GST_VIDEO_INFO_HEIGHT(&info), GST_VIDEO_INFO_WIDTH(&info), CV_8UC3,
-                       map.data, static_cast<size_t>(GST_VIDEO_INFO_PLANE_STRIDE(&info, 0)));
+    const cv::Mat view(GST_VIDEO_INFO_HEIGHT(&info), GST_VIDEO_INFO_WIDTH(&info), CV_8UC3, map.data,
+                       static_cast<size_t>(GST_VIDEO_INFO_PLANE_STRIDE(&info, 0)));
     view.copyTo(*bgr);
     gst_buffer_unmap(buffer, &map);
     return true;

@@ -53,8 +53,8 @@ void CopyHullTemplates(const std::string& rig_path, const std::string& dir) {
 
 std::unique_ptr<LiveRecorder> StartLiveRecording(const LiveRecordingSpec& spec,
                                                  const std::string& left_spec,
-                                                 const std::string& right_spec,
-                                                 cv::Size image_size, double fps) {
+                                                 const std::string& right_spec, cv::Size image_size,
+                                                 double fps) {
   RecordingInfo info;
   info.source = "live:" + left_spec + " | " + right_spec;
   info.fps = fps;
@@ -65,7 +65,8 @@ std::unique_ptr<LiveRecorder> StartLiveRecording(const LiveRecordingSpec& spec,
   const std::string calibration =
       spec.rig_path.empty()
           ? "# Recorded without a rig file. Calibrate the pair and write the rig here\n"
-            "# (lookout calibrate ... -o " + spec.dir + "/calibration.yaml) to process it.\n"
+            "# (lookout calibrate ... -o " +
+                spec.dir + "/calibration.yaml) to process it.\n"
           : ReadRigFile(spec.rig_path);
   auto recorder = std::make_unique<LiveRecorder>(spec.dir, info, calibration, spec.recorder);
   if (!spec.rig_path.empty()) CopyHullTemplates(spec.rig_path, spec.dir);

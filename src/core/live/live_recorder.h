@@ -27,14 +27,14 @@ struct RecorderOptions {
 
 struct RecorderStatus {
   std::string dir;
-  bool recording = false;      // false once stopped, by Stop() or by a failure
+  bool recording = false;  // false once stopped, by Stop() or by a failure
   int64_t frames_written = 0;
-  int64_t frames_dropped = 0;  // the writer was more than max_backlog_s behind
-  int64_t single_frames = 0;   // left out: one camera was lost (a recording holds pairs only)
-  int backlog = 0;             // pairs waiting to be written
-  double elapsed_s = 0.0;      // recorded time, from the first pair
-  uint64_t free_bytes = 0;     // on the recording's disk, at the last check
-  std::string stopped_because; // empty while recording and after Stop(); else the failure
+  int64_t frames_dropped = 0;   // the writer was more than max_backlog_s behind
+  int64_t single_frames = 0;    // left out: one camera was lost (a recording holds pairs only)
+  int backlog = 0;              // pairs waiting to be written
+  double elapsed_s = 0.0;       // recorded time, from the first pair
+  uint64_t free_bytes = 0;      // on the recording's disk, at the last check
+  std::string stopped_because;  // empty while recording and after Stop(); else the failure
 };
 
 // Records live pairs in the recording format (core/io/recording.h) on a writer thread of its
@@ -92,7 +92,7 @@ struct LiveRecordingSpec {
 // lookout::Error naming the directory or the rig file.
 std::unique_ptr<LiveRecorder> StartLiveRecording(const LiveRecordingSpec& spec,
                                                  const std::string& left_spec,
-                                                 const std::string& right_spec,
-                                                 cv::Size image_size, double fps);
+                                                 const std::string& right_spec, cv::Size image_size,
+                                                 double fps);
 
 }  // namespace lookout

@@ -20,7 +20,8 @@ CameraStream::Opener OpenerFor(const std::string& spec_text, const GrabberOption
 void LiveOptions::Check() const {
   LOOKOUT_CHECK(!left.empty()) << "left: no camera source given";
   LOOKOUT_CHECK(!right.empty()) << "right: no camera source given";
-  LOOKOUT_CHECK(std::isfinite(pair_tolerance_s) && pair_tolerance_s >= 0.0 && pair_tolerance_s <= 1.0)
+  LOOKOUT_CHECK(std::isfinite(pair_tolerance_s) && pair_tolerance_s >= 0.0 &&
+                pair_tolerance_s <= 1.0)
       << "pair_tolerance_s must be in [0, 1] (0: half a frame period), got " << pair_tolerance_s;
   LOOKOUT_CHECK(std::isfinite(right_delay_s) && std::abs(right_delay_s) <= 5.0)
       << "right_delay_s must be within +-5 s, got " << right_delay_s;
@@ -35,9 +36,7 @@ LiveStereoSource::LiveStereoSource(const LiveOptions& options)
 
 LiveStereoSource::LiveStereoSource(const LiveOptions& options, CameraStream::Opener left,
                                    CameraStream::Opener right)
-    : options_(options),
-      epoch_(CameraStream::Clock::now()),
-      pairer_(options.pair_tolerance_s) {
+    : options_(options), epoch_(CameraStream::Clock::now()), pairer_(options.pair_tolerance_s) {
   options_.Check();
   // Video files played as cameras run on the live clock, so both stay in step.
   if (options_.grabber.file_epoch == CameraStream::Clock::time_point{}) {
@@ -81,9 +80,9 @@ void LiveStereoSource::OnImage(Side side, TimedImage&& image) {
   const CameraStream* other_camera = running_[other].load();
   const bool other_down = other_camera != nullptr && other_camera->state() == CameraState::kLost;
   const bool other_lost =
-      other_down || (last_image_s_[other] < 0.0
-                         ? image.time_s > options_.lost_after_s
-                         : image.time_s - last_image_s_[other] > options_.lost_after_s);
+      other_down ||
+      (last_image_s_[other] < 0.0 ? image.time_s > options_.lost_after_s
+                                  : image.time_s - last_image_s_[other] > options_.lost_after_s);
   if (other_lost) {
     // Shown alone; what the pairer holds of either side is stale by now.
     pairer_.Clear(Side::kLeft);

@@ -15,7 +15,7 @@
 namespace lookout {
 
 struct LiveOptions {
-  std::string left;   // source specs (core/live/source_spec.h)
+  std::string left;  // source specs (core/live/source_spec.h)
   std::string right;
   // Pairing tolerance; 0: half the measured frame period (issue 8's default).
   double pair_tolerance_s = 0.0;

@@ -76,11 +76,16 @@ SourceSpec ParseSourceSpec(const std::string& text) {
 
 const char* SourceKindName(SourceKind kind) {
   switch (kind) {
-    case SourceKind::kV4l2: return "V4L2 camera";
-    case SourceKind::kRtsp: return "RTSP stream";
-    case SourceKind::kGstreamer: return "GStreamer pipeline";
-    case SourceKind::kFile: return "video file";
-    case SourceKind::kFfmpeg: return "FFmpeg stream";
+    case SourceKind::kV4l2:
+      return "V4L2 camera";
+    case SourceKind::kRtsp:
+      return "RTSP stream";
+    case SourceKind::kGstreamer:
+      return "GStreamer pipeline";
+    case SourceKind::kFile:
+      return "video file";
+    case SourceKind::kFfmpeg:
+      return "FFmpeg stream";
   }
   return "source";
 }

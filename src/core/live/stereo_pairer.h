@@ -12,11 +12,11 @@ namespace lookout {
 
 struct PairingStats {
   int64_t pairs = 0;
-  int64_t unpaired[2] = {0, 0};  // dropped images, by Side: no partner within the tolerance
-  double offset_s = 0.0;         // median of right - left capture time over recent pairs
-  double offset_spread_s = 0.0;  // median absolute deviation of that offset (jitter)
+  int64_t unpaired[2] = {0, 0};     // dropped images, by Side: no partner within the tolerance
+  double offset_s = 0.0;            // median of right - left capture time over recent pairs
+  double offset_spread_s = 0.0;     // median absolute deviation of that offset (jitter)
   double period_s[2] = {0.0, 0.0};  // median frame period of each stream, 0 until measured
-  double tolerance_s = 0.0;      // the tolerance in use
+  double tolerance_s = 0.0;         // the tolerance in use
 };
 
 // Pairs left and right images by capture time (issue 8): the oldest image of each stream is

@@ -3,11 +3,11 @@
 #include "core/io/stereo_frame.h"
 #include "core/pipeline/frame_result.h"
 
-#include <Eigen/Core>
-
 #include <memory>
 #include <mutex>
 #include <utility>
+
+#include <Eigen/Core>
 
 namespace lookout {
 

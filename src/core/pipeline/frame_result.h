@@ -1,31 +1,31 @@
 #pragma once
 
-#include <cstdint>
-#include <vector>
-
-#include <Eigen/Core>
-
 #include "core/detect/salient_points.h"
 #include "core/geometry/rotation.h"
 #include "core/horizon/ship_motion.h"
 #include "core/stereo/ssd_matcher.h"
 #include "core/track/target.h"
 
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
 namespace lookout {
 
 // A verified point measured in 3D.
 struct MeasuredPoint {
-  StereoMatch match;                  // in rectified image coordinates
-  Eigen::Vector2d left_px;            // the same point in the original left image
-  Eigen::Vector3d world_m;            // world frame (ch. 7): X starboard, Y up, Z ahead
-  double range_m = 0.0;               // horizontal distance from own ship
-  double height_m = 0.0;              // above the sea surface
-  double bearing_deg = 0.0;           // clockwise from ahead, [0, 360)
+  StereoMatch match;         // in rectified image coordinates
+  Eigen::Vector2d left_px;   // the same point in the original left image
+  Eigen::Vector3d world_m;   // world frame (ch. 7): X starboard, Y up, Z ahead
+  double range_m = 0.0;      // horizontal distance from own ship
+  double height_m = 0.0;     // above the sea surface
+  double bearing_deg = 0.0;  // clockwise from ahead, [0, 360)
 };
 
 // Wall-clock time of each stage of one frame, in milliseconds.
 struct StageTimes {
-  double motion_ms = 0.0;      // hull points, sea-sky lines, attitude (ch. 7)
+  double motion_ms = 0.0;  // hull points, sea-sky lines, attitude (ch. 7)
   double rectify_ms = 0.0;
   double preprocess_ms = 0.0;  // channel, smoothing, colour adjustment
   double detect_ms = 0.0;
@@ -39,15 +39,15 @@ struct StageTimes {
 struct FrameResult {
   int64_t frame_index = -1;
   double time_s = 0.0;
-  Attitude attitude;                   // own-ship attitude used for the world frame
-  ShipMotion motion;                   // how it was found (set by Pipeline)
+  Attitude attitude;                        // own-ship attitude used for the world frame
+  ShipMotion motion;                        // how it was found (set by Pipeline)
   int band_top_px = 0, band_bottom_px = 0;  // rectified rows searched
-  std::vector<SalientPoint> salient;   // rectified left image coordinates
+  std::vector<SalientPoint> salient;        // rectified left image coordinates
   MatchStats match_stats;
-  int sea_surface_points = 0;          // verified, but lying on the sea: dropped
+  int sea_surface_points = 0;  // verified, but lying on the sea: dropped
   std::vector<MeasuredPoint> points;
-  std::vector<Cluster> clusters;       // this frame's clusters (ch. 6.2)
-  std::vector<Target> targets;         // tracked targets after this frame, by id
+  std::vector<Cluster> clusters;  // this frame's clusters (ch. 6.2)
+  std::vector<Target> targets;    // tracked targets after this frame, by id
   StageTimes times;
 };
 

@@ -1,16 +1,16 @@
 #include "core/pipeline/measurement.h"
 
-#include <chrono>
-#include <algorithm>
-#include <cmath>
-#include <optional>
-
-#include <Eigen/Dense>
-
 #include "core/geometry/earth.h"
 #include "core/geometry/horizon_geometry.h"
 #include "core/util/check.h"
 #include "core/util/frame_memory.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include <Eigen/Dense>
 
 namespace lookout {
 namespace {
@@ -56,7 +56,8 @@ double StereoMeasurement::SeaDisparity(const SeaView& sea, double u, double v) c
   const Eigen::Vector3d dir = sea.left.Unproject(Eigen::Vector2d(u, v));
   const std::optional<double> t = IntersectSea(eye, dir);
   if (!t) return 0.0;
-  const Eigen::Vector3d in_rect = sea.left.camera_from_world() * (eye + *t * dir - sea.center_world);
+  const Eigen::Vector3d in_rect =
+      sea.left.camera_from_world() * (eye + *t * dir - sea.center_world);
   return rectification_.focal_px() * rectification_.baseline_m() / in_rect.z();
 }
 
@@ -67,12 +68,13 @@ int StereoMeasurement::SearchBottom(const SeaView& sea, const MeasurementOptions
   if (!options.bound_by_sea) return bottom;
   // Up from the bottom, drop rows whose sea is nearer than min_range_m at both ends and the
   // middle (the row's sea distance varies monotonically across it).
-  const double nearest = rectification_.focal_px() * rectification_.baseline_m() / options.match.min_range_m;
+  const double nearest =
+      rectification_.focal_px() * rectification_.baseline_m() / options.match.min_range_m;
   const double w = rectification_.intrinsics().width_px - 1.0;
   while (bottom > top) {
     const double v = bottom - 1.0;
-    if (std::min({SeaDisparity(sea, 0.0, v), SeaDisparity(sea, 0.5 * w, v), SeaDisparity(sea, w, v)}) <=
-        nearest) {
+    if (std::min({SeaDisparity(sea, 0.0, v), SeaDisparity(sea, 0.5 * w, v),
+                  SeaDisparity(sea, w, v)}) <= nearest) {
       break;
     }
     --bottom;
@@ -85,7 +87,8 @@ cv::Range StereoMeasurement::SmoothingRows(const SeaView& sea, const Measurement
   if (options.smooth_within_deg <= 0.0) return cv::Range::all();
   // The sea-sky line at both ends of the rows (no horizon in view: nothing to smooth for).
   const std::optional<double> a = HorizonRowAt(sea.left, 0.0);
-  const std::optional<double> b = HorizonRowAt(sea.left, rectification_.intrinsics().width_px - 1.0);
+  const std::optional<double> b =
+      HorizonRowAt(sea.left, rectification_.intrinsics().width_px - 1.0);
   if (!a || !b) return cv::Range(0, 0);
   const double margin = rectification_.focal_px() * std::tan(DegToRad(options.smooth_within_deg));
   const auto in_band = [&rows](double row) {
@@ -129,13 +132,14 @@ void StereoMeasurement::RectifyRows(Side side, const cv::Range& image_rows) {
 }
 
 void StereoMeasurement::RectifySearchedRows(const std::vector<PointSearch>& plans,
-                                             const std::vector<SalientPoint>& points, int half) {
+                                            const std::vector<SalientPoint>& points, int half) {
   // Marked first, then rectified in runs, so that each run is one remap.
   std::vector<char> needed(last_rows_.size(), 0);
   for (size_t k = 0; k < plans.size(); ++k) {
     if (plans[k].decision != SearchDecision::kSearch) continue;
     const int v = points[k].v;  // in the rows read
-    std::fill(needed.begin() + std::max(0, v - half), needed.begin() + std::min(last_rows_.size(), v + half + 1), 1);
+    std::fill(needed.begin() + std::max(0, v - half),
+              needed.begin() + std::min(last_rows_.size(), v + half + 1), 1);
   }
   for (int v = 0; v < last_rows_.size();) {
     int end = v;
@@ -190,8 +194,9 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const RigP
   for (Side side : {Side::kLeft, Side::kRight}) {
     const int s = static_cast<int>(side);
     const std::optional<Eigen::Vector3d>& phi = pose.phi_deg[s];
-    turn[s] = phi ? Eigen::Matrix3d(CameraFromShip(*phi) * calibrated_camera_from_ship_[s].transpose())
-                  : Eigen::Matrix3d::Identity();
+    turn[s] =
+        phi ? Eigen::Matrix3d(CameraFromShip(*phi) * calibrated_camera_from_ship_[s].transpose())
+            : Eigen::Matrix3d::Identity();
   }
   last_rows_ = rows;
   for (Side side : {Side::kLeft, Side::kRight}) {
@@ -199,13 +204,14 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const RigP
     view.original = side == Side::kLeft ? frame.left : frame.right;
     view.turn = turn[static_cast<int>(side)];
     view.done.assign(height, 0);
-    rectification_.Rectify(side, view.original, cv::Range(0, 0), view.turn, &view.rectified);  // checks, allocates
+    rectification_.Rectify(side, view.original, cv::Range(0, 0), view.turn,
+                           &view.rectified);  // checks, allocates
   }
   // Eq. (3-1)'s means over the rows read, from the original images (both alike, before any
   // warp), on every 4th row: a band of sea and sky has hundreds.
-  view_[1].table = options.adjust_colors
-                       ? ColorAdjustmentTable(BandMean(frame.left, rows, 4), BandMean(frame.right, rows, 4), 3)
-                       : cv::Mat();
+  view_[1].table = options.adjust_colors ? ColorAdjustmentTable(BandMean(frame.left, rows, 4),
+                                                                BandMean(frame.right, rows, 4), 3)
+                                         : cv::Mat();
   // The left image on every row read (detection scans them all); the right one as matching
   // needs its rows.
   RectifyRows(Side::kLeft, rows);
@@ -218,11 +224,13 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const RigP
   const cv::Range smooth_rows = SmoothingRows(sea, options, rows);
   const cv::Mat detect_on =
       Smooth(ExtractChannel(left_band, options.channel), options.smoothing, smooth_rows);
-  const cv::Mat left_for_match =
-      options.strategy == MatchStrategy::kRawToRaw ? left_band : Smooth(left_band, options.smoothing);
+  const cv::Mat left_for_match = options.strategy == MatchStrategy::kRawToRaw
+                                     ? left_band
+                                     : Smooth(left_band, options.smoothing);
   // A filtered right image has all its rows: the filter reads around each.
   const cv::Mat right_for_match = options.strategy == MatchStrategy::kFilteredToFiltered
-                                      ? Smooth(right_band, options.smoothing) : right_band;
+                                      ? Smooth(right_band, options.smoothing)
+                                      : right_band;
   result.times.preprocess_ms = clock.Lap();
 
   result.salient = DetectSalientPoints(detect_on, options.salient,
@@ -234,7 +242,8 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const RigP
     // A point at least min_height_m above the sea stands nearer than the sea behind it by the
     // factor h / (h - min_height_m) (small angles); half a pixel of slack for matching error.
     const double raise = options.min_height_m > 0.0 && options.min_height_m < height_m_
-                             ? height_m_ / (height_m_ - options.min_height_m) : 1.0;
+                             ? height_m_ / (height_m_ - options.min_height_m)
+                             : 1.0;
     lowest.reserve(result.salient.size());
     for (const SalientPoint& p : result.salient) {
       const double behind = SeaDisparity(sea, std::round(p.u), p.v + rows.start);
@@ -245,7 +254,8 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const RigP
       PlanSearches(left_for_match, result.salient, options.match, rectification_.focal_px(),
                    rectification_.baseline_m(), options.bound_by_sea ? &lowest : nullptr);
   RectifySearchedRows(plans, result.salient, options.match.window_px / 2);
-  MatchResult matched = MatchPlanned(left_for_match, right_for_match, result.salient, plans, options.match);
+  MatchResult matched =
+      MatchPlanned(left_for_match, right_for_match, result.salient, plans, options.match);
   // Back to whole-image rows.
   for (SalientPoint& p : result.salient) p.v += rows.start;
   for (StereoMatch& m : matched.matches) m.v += rows.start;
@@ -267,7 +277,8 @@ FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const RigP
   last_world_from_ship_ = world_from_ship;
   result.times.triangulate_ms = clock.Lap();
   result.times.total_ms = result.times.rectify_ms + result.times.preprocess_ms +
-                          result.times.detect_ms + result.times.match_ms + result.times.triangulate_ms;
+                          result.times.detect_ms + result.times.match_ms +
+                          result.times.triangulate_ms;
   return result;
 }
 

@@ -1,9 +1,5 @@
 #pragma once
 
-#include <optional>
-
-#include <opencv2/core.hpp>
-
 #include "core/detect/salient_points.h"
 #include "core/geometry/rig.h"
 #include "core/image/preprocess.h"
@@ -11,6 +7,10 @@
 #include "core/io/stereo_frame.h"
 #include "core/pipeline/frame_result.h"
 #include "core/stereo/ssd_matcher.h"
+
+#include <optional>
+
+#include <opencv2/core.hpp>
 
 namespace lookout {
 
@@ -25,9 +25,9 @@ struct MeasurementOptions {
   DetectionChannel channel = DetectionChannel::kRed;  // ch. 3.2
   SmoothingOptions smoothing;                         // ch. 5, before detection
   MatchStrategy strategy = MatchStrategy::kRawToRaw;
-  bool adjust_colors = true;                          // Eq. (3-1) on the right image
-  int band_top_px = 0;                                // rectified rows searched: [top, bottom)
-  int band_bottom_px = -1;                            // -1: to the bottom of the image
+  bool adjust_colors = true;  // Eq. (3-1) on the right image
+  int band_top_px = 0;        // rectified rows searched: [top, bottom)
+  int band_bottom_px = -1;    // -1: to the bottom of the image
   SalientOptions salient;
   MatchOptions match;
   // Points lower than this above the sea are dropped as sea clutter: swell and wave texture
@@ -121,11 +121,11 @@ class StereoMeasurement {
   double height_m_ = 0.0;
   // One camera's colour image of the last frame, rectified row by row as the stages need it.
   struct LazyView {
-    cv::Mat original;     // the frame's image (shared)
+    cv::Mat original;  // the frame's image (shared)
     Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
-    cv::Mat rectified;    // full size, reused from frame to frame; rows not done are stale
+    cv::Mat rectified;  // full size, reused from frame to frame; rows not done are stale
     std::vector<char> done;
-    cv::Mat table;        // Eq. (3-1)'s tables (right camera; empty: no adjustment)
+    cv::Mat table;  // Eq. (3-1)'s tables (right camera; empty: no adjustment)
   };
   LazyView view_[2];
   // The last frame, for MeasurePoint: the images matched (views of the rows read) and pose.

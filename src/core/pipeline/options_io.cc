@@ -1,9 +1,8 @@
 #include "core/pipeline/options_io.h"
 
-
 #include "core/util/check.h"
-#include "core/util/yaml_fields.h"
 #include "core/util/parameters.h"
+#include "core/util/yaml_fields.h"
 
 namespace lookout {
 

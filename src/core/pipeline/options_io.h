@@ -1,9 +1,9 @@
 #pragma once
 
-#include <string>
-
 #include "core/pipeline/measurement.h"
 #include "core/pipeline/pipeline.h"
+
+#include <string>
 
 namespace lookout {
 

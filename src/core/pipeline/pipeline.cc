@@ -1,9 +1,9 @@
 #include "core/pipeline/pipeline.h"
 
+#include "core/track/template_follower.h"
+
 #include <chrono>
 #include <map>
-
-#include "core/track/template_follower.h"
 
 namespace lookout {
 
@@ -52,7 +52,9 @@ Pipeline::Pipeline(const StereoRig& rig, std::unique_ptr<HullPointTracker> hull)
     : state_(std::make_unique<State>(rig, std::move(hull))) {}
 Pipeline::~Pipeline() = default;
 
-const StereoRectification& Pipeline::rectification() const { return state_->measurement.rectification(); }
+const StereoRectification& Pipeline::rectification() const {
+  return state_->measurement.rectification();
+}
 
 FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipState& own_ship,
                                    const PipelineOptions& options) {
@@ -142,11 +144,12 @@ int Pipeline::AcquireManualTarget(const Eigen::Vector2d& left_px) {
       for (int sign : {-1, 1}) {
         const Eigen::Vector2d at = rect + Eigen::Vector2d(sign * (distance - std::abs(dv)), dv);
         TemplateFollower follower;
-        if (!follower.Start(s.measurement.left_rectified(), s.measurement.rectified_rows(), at)) continue;
+        if (!follower.Start(s.measurement.left_rectified(), s.measurement.rectified_rows(), at))
+          continue;
         const auto point = s.measurement.MeasurePoint(at, s.last_options);
         if (!point) continue;
-        const int id =
-            s.tracker.StartManualTarget(s.last_time_s, Eigen::Vector2d(point->world_m.x(), point->world_m.z()));
+        const int id = s.tracker.StartManualTarget(
+            s.last_time_s, Eigen::Vector2d(point->world_m.x(), point->world_m.z()));
         if (id != 0) s.manual.insert_or_assign(id, follower);
         return id;
       }

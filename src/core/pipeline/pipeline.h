@@ -1,13 +1,13 @@
 #pragma once
 
+#include "core/horizon/ship_motion.h"
+#include "core/pipeline/measurement.h"
+#include "core/track/tracker.h"
+
 #include <memory>
 #include <optional>
 
 #include <Eigen/Core>
-
-#include "core/horizon/ship_motion.h"
-#include "core/pipeline/measurement.h"
-#include "core/track/tracker.h"
 
 namespace lookout {
 
@@ -25,7 +25,7 @@ struct OwnShipState {
   // Roll and pitch from an IMU (or the simulator's truth); without it they are measured from
   // the sea-sky line (MotionOptions).
   std::optional<Attitude> attitude;
-  double speed_kn = 0.0;      // over ground, for true course and speed of targets
+  double speed_kn = 0.0;  // over ground, for true course and speed of targets
 };
 
 // The whole chain for one rig: measurement, then tracking; FrameResult carries everything the

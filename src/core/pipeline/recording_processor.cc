@@ -19,8 +19,7 @@ namespace {
 class PipelineProcessor : public FrameProcessor {
  public:
   PipelineProcessor(const StereoRig& rig, std::unique_ptr<HullPointTracker> hull,
-                    std::vector<OwnShipState> own_ship, OwnShipState fallback,
-                    std::string rig_path)
+                    std::vector<OwnShipState> own_ship, OwnShipState fallback, std::string rig_path)
       : pipeline_(rig, std::move(hull)),
         own_ship_(std::move(own_ship)),
         fallback_(fallback),
@@ -92,8 +91,8 @@ std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& re
     const Intrinsics& k = rig.camera(side).intrinsics;
     LOOKOUT_CHECK(k.width_px == info.width_px && k.height_px == info.height_px)
         << rig_path << ": the " << SideName(side) << " camera is calibrated for " << k.width_px
-        << "x" << k.height_px << " px, but " << recording.dir() << " has " << info.width_px
-        << "x" << info.height_px << " px images";
+        << "x" << k.height_px << " px, but " << recording.dir() << " has " << info.width_px << "x"
+        << info.height_px << " px images";
   }
   std::vector<OwnShipState> own_ship = TruthOwnShip(recording);
   for (OwnShipState& s : own_ship) {
@@ -115,9 +114,11 @@ std::unique_ptr<FrameProcessor> MakeLiveProcessor(const std::string& rig_path,
                                              std::vector<OwnShipState>{}, stopped, rig_path);
 }
 
-std::unique_ptr<HullPointTracker> MakeHullPointTracker(const StereoRig& rig, const std::string& rig_path) {
+std::unique_ptr<HullPointTracker> MakeHullPointTracker(const StereoRig& rig,
+                                                       const std::string& rig_path) {
   if (rig.hull_points.empty()) return nullptr;
-  return std::make_unique<HullPointTracker>(rig, std::filesystem::path(rig_path).parent_path().string());
+  return std::make_unique<HullPointTracker>(rig,
+                                            std::filesystem::path(rig_path).parent_path().string());
 }
 
 }  // namespace lookout

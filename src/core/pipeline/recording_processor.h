@@ -18,8 +18,8 @@ enum class AttitudeFrom { kImages, kTruth, kLevel };
 // speed from truth.jsonl when present (simulations), else stopped; attitude as `attitude`
 // says (kTruth without a truth file: measured from the images). Throws lookout::Error naming
 // the file when the calibration, a hull-point template or the truth does not load.
-std::unique_ptr<FrameProcessor> MakeRecordingProcessor(const RecordingReader& recording,
-                                                       AttitudeFrom attitude = AttitudeFrom::kImages);
+std::unique_ptr<FrameProcessor> MakeRecordingProcessor(
+    const RecordingReader& recording, AttitudeFrom attitude = AttitudeFrom::kImages);
 // The same with another rig file than the recording's own (a new calibration; hull-point
 // templates read beside it). Throws lookout::Error naming the file when it does not load or
 // its cameras' image size differs from the recording's.
@@ -36,7 +36,8 @@ std::unique_ptr<FrameProcessor> MakeLiveProcessor(const std::string& rig_path,
 
 // The tracker of a rig's hull points, templates read beside the rig file; null when the rig
 // has none.
-std::unique_ptr<HullPointTracker> MakeHullPointTracker(const StereoRig& rig, const std::string& rig_path);
+std::unique_ptr<HullPointTracker> MakeHullPointTracker(const StereoRig& rig,
+                                                       const std::string& rig_path);
 
 // Own ship per frame from a recording's truth.jsonl (attitude as the left camera saw it, speed
 // over ground); empty when it has none. Throws lookout::Error naming the file when it is bad.

@@ -1,12 +1,12 @@
 #include "core/sim/frame_renderer.h"
 
+#include "core/geometry/earth.h"
+#include "core/geometry/horizon_geometry.h"
+
 #include <cmath>
 
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
-
-#include "core/geometry/earth.h"
-#include "core/geometry/horizon_geometry.h"
 
 namespace lookout {
 namespace {
@@ -30,8 +30,11 @@ json HorizonJson(const Camera& camera) {
     const double u = (w - 1) * k / 8.0;
     if (const std::optional<double> v = HorizonRowAt(camera, u)) points.push_back({u, *v});
   }
-  return {{"in_view", line.in_view}, {"theta_deg", line.theta_deg}, {"v_px", line.v_px},
-          {"slope", line.slope}, {"points_px", points}};
+  return {{"in_view", line.in_view},
+          {"theta_deg", line.theta_deg},
+          {"v_px", line.v_px},
+          {"slope", line.slope},
+          {"points_px", points}};
 }
 
 json PixelJson(const Camera& camera, const Eigen::Vector3d& world) {
@@ -52,8 +55,8 @@ Eigen::Vector3f SensorGain(const Scenario& scenario, Side side) {
   const unsigned c = static_cast<unsigned>(side);
   Eigen::Vector3f gain;
   for (int k = 0; k < 3; ++k) {
-    gain[k] = static_cast<float>(
-        1.0 + scenario.rig.gain_spread * HashNormal(scenario.seed, 31u + c, k, 9u));
+    gain[k] = static_cast<float>(1.0 + scenario.rig.gain_spread *
+                                           HashNormal(scenario.seed, 31u + c, k, 9u));
   }
   return gain;
 }
@@ -78,7 +81,8 @@ SimulatedFrame StereoSimulator::Render(int frame) const {
   for (Side side : {Side::kLeft, Side::kRight}) {
     const int c = static_cast<int>(side);
     const double t = scene_.CaptureTime(side, frame);
-    for (size_t i = 0; i < scene_.vessels().size(); ++i) poses_at[c].push_back(scene_.VesselAt(i, t));
+    for (size_t i = 0; i < scene_.vessels().size(); ++i)
+      poses_at[c].push_back(scene_.VesselAt(i, t));
     cams[c] = scene_.CameraAt(side, frame, t);
     const SeaSkyShader shader(sc.environment, sc.seed, frame, c, t);
     const ViewRenderer& renderer = side == Side::kLeft ? left_ : right_;
@@ -122,7 +126,8 @@ SimulatedFrame StereoSimulator::Render(int frame) const {
       json entry = {{"world_m", Vec(pose.position_world + pose.world_from_local * p.local_m)}};
       for (int c = 0; c < 2; ++c) {
         // Each camera saw the vessel at its own capture time.
-        const Eigen::Vector3d world = poses_at[c][i].position_world + poses_at[c][i].world_from_local * p.local_m;
+        const Eigen::Vector3d world =
+            poses_at[c][i].position_world + poses_at[c][i].world_from_local * p.local_m;
         entry[std::string(SideName(static_cast<Side>(c))) + "_px"] = PixelJson(cams[c], world);
       }
       points[p.name] = entry;
@@ -137,23 +142,27 @@ SimulatedFrame StereoSimulator::Render(int frame) const {
       }
       boxes[SideName(static_cast<Side>(c))] = box;
     }
-    targets.push_back({{"name", spec.name},
-                       {"type", VesselTypeName(spec.type)},
-                       {"length_m", spec.length_m},
-                       {"position_m", Vec(pose.position_world)},
-                       {"range_m", range},
-                       {"bearing_deg", std::fmod(RadToDeg(std::atan2(pose.position_world.x(), pose.position_world.z())) + 360.0, 360.0)},
-                       {"course_deg", pose.course_deg},
-                       {"speed_kn", pose.speed_kn},
-                       {"hidden_height_m", hidden},
-                       {"points", points},
-                       {"views", boxes}});
+    targets.push_back(
+        {{"name", spec.name},
+         {"type", VesselTypeName(spec.type)},
+         {"length_m", spec.length_m},
+         {"position_m", Vec(pose.position_world)},
+         {"range_m", range},
+         {"bearing_deg",
+          std::fmod(RadToDeg(std::atan2(pose.position_world.x(), pose.position_world.z())) + 360.0,
+                    360.0)},
+         {"course_deg", pose.course_deg},
+         {"speed_kn", pose.speed_kn},
+         {"hidden_height_m", hidden},
+         {"points", points},
+         {"views", boxes}});
   }
   const json truth = {{"frame", frame},
                       {"time_s", time_s},
-                      {"own_ship", {{"roll_deg", att.roll_deg},
-                                    {"pitch_deg", att.pitch_deg},
-                                    {"speed_kn", sc.own_ship.speed_kn}}},
+                      {"own_ship",
+                       {{"roll_deg", att.roll_deg},
+                        {"pitch_deg", att.pitch_deg},
+                        {"speed_kn", sc.own_ship.speed_kn}}},
                       {"cameras", cameras},
                       {"targets", targets}};
   out.truth_json = truth.dump();
@@ -176,8 +185,10 @@ std::vector<std::array<cv::Mat, 2>> StereoSimulator::RenderHullTemplates() const
     const SeaSkyShader shader(sc.environment, sc.seed, 0, c, 0.0);
     const ViewRenderer& renderer = side == Side::kLeft ? left_ : right_;
     RenderScratch scratch;
-    const cv::Mat image = renderer.Render(scene_, poses, camera, shader, gain_[c],
-                                          sc.rig.camera.blur_px, 0.0, 0, boards, &scratch).image;
+    const cv::Mat image = renderer
+                              .Render(scene_, poses, camera, shader, gain_[c],
+                                      sc.rig.camera.blur_px, 0.0, 0, boards, &scratch)
+                              .image;
     for (size_t k = 0; k < rig.hull_points.size(); ++k) {
       const HullPoint& point = rig.hull_points[k];
       const HullPoint::View& view = side == Side::kLeft ? point.left : point.right;

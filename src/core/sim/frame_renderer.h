@@ -1,12 +1,12 @@
 #pragma once
 
-#include <array>
-#include <string>
-#include <vector>
-
 #include "core/io/stereo_frame.h"
 #include "core/sim/renderer.h"
 #include "core/sim/scene.h"
+
+#include <array>
+#include <string>
+#include <vector>
 
 namespace lookout {
 

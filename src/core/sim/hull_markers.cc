@@ -1,11 +1,11 @@
 #include "core/sim/hull_markers.h"
 
+#include "core/util/check.h"
+
 #include <cctype>
 #include <cmath>
 
 #include <Eigen/Dense>
-
-#include "core/util/check.h"
 
 namespace lookout {
 

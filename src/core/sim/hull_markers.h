@@ -1,16 +1,16 @@
 #pragma once
 
+#include "core/geometry/rig.h"
+#include "core/geometry/rotation.h"
+#include "core/sim/chessboard.h"
+#include "core/sim/scenario.h"
+
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
-
-#include "core/geometry/rig.h"
-#include "core/geometry/rotation.h"
-#include "core/sim/chessboard.h"
-#include "core/sim/scenario.h"
 
 namespace lookout {
 
@@ -22,9 +22,9 @@ namespace lookout {
 // A board placed in the world for one capture (the own ship's attitude at that instant).
 struct PlacedBoard {
   Eigen::Vector3d center_world = Eigen::Vector3d::Zero();
-  Eigen::Vector3d right_world = Eigen::Vector3d::UnitX();   // along its bottom edge: ship +X
-  Eigen::Vector3d up_world = Eigen::Vector3d::UnitY();      // along its side edge: ship +Y
-  Eigen::Vector3d normal_world = -Eigen::Vector3d::UnitZ(); // out of its face: aft (ship -Z)
+  Eigen::Vector3d right_world = Eigen::Vector3d::UnitX();    // along its bottom edge: ship +X
+  Eigen::Vector3d up_world = Eigen::Vector3d::UnitY();       // along its side edge: ship +Y
+  Eigen::Vector3d normal_world = -Eigen::Vector3d::UnitZ();  // out of its face: aft (ship -Z)
   double half_size_m = 0.75;
   double turn_rad = 0.0;  // of the checker on the board
   // A calibration chessboard in place of the 2x2 checker (simulated calibration sessions):

@@ -1,13 +1,13 @@
 #include "core/sim/renderer.h"
 
+#include "core/geometry/earth.h"
+
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include "core/geometry/earth.h"
 
 namespace lookout {
 
@@ -40,12 +40,10 @@ ViewRenderer::ViewRenderer(const RigCamera& rig_camera, int supersampling)
     for (int v = rows.start; v < rows.end; ++v) {
       for (int u = 0; u < w; ++u) {
         const Eigen::Vector2d c = camera.PixelToNormalized(Eigen::Vector2d(u, v));
-        const Eigen::Vector2d du =
-            camera.PixelToNormalized(Eigen::Vector2d(u + 0.5, v)) -
-            camera.PixelToNormalized(Eigen::Vector2d(u - 0.5, v));
-        const Eigen::Vector2d dv =
-            camera.PixelToNormalized(Eigen::Vector2d(u, v + 0.5)) -
-            camera.PixelToNormalized(Eigen::Vector2d(u, v - 0.5));
+        const Eigen::Vector2d du = camera.PixelToNormalized(Eigen::Vector2d(u + 0.5, v)) -
+                                   camera.PixelToNormalized(Eigen::Vector2d(u - 0.5, v));
+        const Eigen::Vector2d dv = camera.PixelToNormalized(Eigen::Vector2d(u, v + 0.5)) -
+                                   camera.PixelToNormalized(Eigen::Vector2d(u, v - 0.5));
         float* t = &table_[(static_cast<size_t>(v) * w + u) * 6];
         t[0] = static_cast<float>(c.x());
         t[1] = static_cast<float>(c.y());
@@ -105,9 +103,8 @@ struct RowStat {
 
 RenderedView ViewRenderer::Render(const SceneModel& scene, const std::vector<VesselPose>& poses,
                                   const Camera& camera, const SeaSkyShader& shader,
-                                  const Eigen::Vector3f& gain, double blur_px,
-                                  double noise_sigma, uint64_t noise_seed,
-                                  const std::vector<PlacedBoard>& boards,
+                                  const Eigen::Vector3f& gain, double blur_px, double noise_sigma,
+                                  uint64_t noise_seed, const std::vector<PlacedBoard>& boards,
                                   RenderScratch* scratch) const {
   const int w = intrinsics_.width_px, h = intrinsics_.height_px;
   const Eigen::Matrix3d world_from_camera = camera.camera_from_world().transpose();
@@ -131,7 +128,8 @@ RenderedView ViewRenderer::Render(const SceneModel& scene, const std::vector<Ves
         if (std::abs(dir.dot(center_dir) - cos_tangent) < 2.5 * pixel_angle) {
           rgb.setZero();
           for (const Eigen::Vector2f& o : offsets_) {
-            const Eigen::Vector3d d = (world_from_camera * CameraRay(u, v, o.x(), o.y())).normalized();
+            const Eigen::Vector3d d =
+                (world_from_camera * CameraRay(u, v, o.x(), o.y())).normalized();
             rgb += shader.Shade(eye, d, pixel_angle);
           }
           rgb /= static_cast<float>(nn);
@@ -170,7 +168,8 @@ RenderedView ViewRenderer::Render(const SceneModel& scene, const std::vector<Ves
         int covered = 0;
         std::fill(samples_on.begin(), samples_on.end(), 0);
         for (const Eigen::Vector2f& o : offsets_) {
-          const Eigen::Vector3d d = (world_from_camera * CameraRay(u, v, o.x(), o.y())).normalized();
+          const Eigen::Vector3d d =
+              (world_from_camera * CameraRay(u, v, o.x(), o.y())).normalized();
           const std::optional<VesselHit> hit = scene.NearestVesselHit(here, eye, d);
           if (!hit) continue;
           const Eigen::Vector3d normal_world =
@@ -183,8 +182,8 @@ RenderedView ViewRenderer::Render(const SceneModel& scene, const std::vector<Ves
         if (covered == 0) continue;
         const float bg_share = static_cast<float>((nn - covered) / nn);
         const cv::Vec3f bg = out[u];
-        const Eigen::Vector3f mixed = on_vessels / static_cast<float>(nn) +
-                                      Eigen::Vector3f(bg[0], bg[1], bg[2]) * bg_share;
+        const Eigen::Vector3f mixed =
+            on_vessels / static_cast<float>(nn) + Eigen::Vector3f(bg[0], bg[1], bg[2]) * bg_share;
         out[u] = cv::Vec3f(mixed.x(), mixed.y(), mixed.z());
         for (const PlacedVessel* p : here) {
           if (samples_on[p->index] == 0) continue;
@@ -266,8 +265,8 @@ std::optional<Eigen::Vector2d> OnBoardPlane(const PlacedBoard& b, const Eigen::V
 // chessboard's square) above them.
 int LineSides(const PlacedBoard& b, const Eigen::Vector2d& p) {
   const Eigen::Vector2d h = b.HalfExtentM();
-  const int edges = (p.x() > -h.x()) | (p.x() > h.x()) << 1 | (p.y() > -h.y()) << 2 |
-                    (p.y() > h.y()) << 3;
+  const int edges =
+      (p.x() > -h.x()) | (p.x() > h.x()) << 1 | (p.y() > -h.y()) << 2 | (p.y() > h.y()) << 3;
   if (b.chessboard) return edges | b.chessboard->Region(p) << 4;
   const Eigen::Vector2d q = CheckerCoordinates(b, p);
   return edges | (q.x() > 0.0) << 4 | (q.y() > 0.0) << 5;
@@ -287,10 +286,10 @@ void ViewRenderer::DrawBoard(const PlacedBoard& board, const Camera& camera,
     u1 = std::max(u1, px->x());
     v1 = std::max(v1, px->y());
   }
-  const cv::Rect rect = cv::Rect(static_cast<int>(std::floor(u0)) - 2, static_cast<int>(std::floor(v0)) - 2,
-                                 static_cast<int>(std::ceil(u1 - u0)) + 5,
-                                 static_cast<int>(std::ceil(v1 - v0)) + 5) &
-                        cv::Rect(0, 0, intrinsics_.width_px, intrinsics_.height_px);
+  const cv::Rect rect =
+      cv::Rect(static_cast<int>(std::floor(u0)) - 2, static_cast<int>(std::floor(v0)) - 2,
+               static_cast<int>(std::ceil(u1 - u0)) + 5, static_cast<int>(std::ceil(v1 - v0)) + 5) &
+      cv::Rect(0, 0, intrinsics_.width_px, intrinsics_.height_px);
   if (rect.empty()) return;
   const Eigen::Matrix3d world_from_camera = camera.camera_from_world().transpose();
   const Eigen::Vector3d eye = camera.center_world();
@@ -312,7 +311,8 @@ void ViewRenderer::DrawBoard(const PlacedBoard& board, const Camera& camera,
         bool uniform = true;
         int sides = -1;
         for (int c = 0; c < 4 && uniform; ++c) {
-          const Eigen::Vector3d d = world_from_camera * CameraRay(u, v, (c & 1) ? 0.5f : -0.5f, (c & 2) ? 0.5f : -0.5f);
+          const Eigen::Vector3d d =
+              world_from_camera * CameraRay(u, v, (c & 1) ? 0.5f : -0.5f, (c & 2) ? 0.5f : -0.5f);
           const std::optional<Eigen::Vector2d> p = OnBoardPlane(board, eye, d, nullptr);
           const int bits = p ? LineSides(board, *p) : -2;
           uniform = bits != -2 && (sides == -1 || bits == sides);

@@ -1,14 +1,14 @@
 #pragma once
 
-#include <vector>
-
-#include <opencv2/core.hpp>
-
 #include "core/geometry/camera.h"
 #include "core/geometry/rig.h"
 #include "core/sim/hull_markers.h"
 #include "core/sim/scene.h"
 #include "core/sim/sea_sky.h"
+
+#include <vector>
+
+#include <opencv2/core.hpp>
 
 namespace lookout {
 
@@ -46,10 +46,9 @@ class ViewRenderer {
   // session's boards); they are drawn over everything else, each over the ones before it, so
   // they come far to near.
   RenderedView Render(const SceneModel& scene, const std::vector<VesselPose>& poses,
-                      const Camera& camera, const SeaSkyShader& shader,
-                      const Eigen::Vector3f& gain, double blur_px, double noise_sigma,
-                      uint64_t noise_seed, const std::vector<PlacedBoard>& boards,
-                      RenderScratch* scratch) const;
+                      const Camera& camera, const SeaSkyShader& shader, const Eigen::Vector3f& gain,
+                      double blur_px, double noise_sigma, uint64_t noise_seed,
+                      const std::vector<PlacedBoard>& boards, RenderScratch* scratch) const;
 
  private:
   // Paints one hull marker into `radiance` over what is behind it. Pixels that no edge of the
@@ -62,10 +61,10 @@ class ViewRenderer {
   Eigen::Vector3d CameraRay(int u, int v, float du, float dv) const;
 
   Intrinsics intrinsics_;
-  int n_;                        // samples per side
-  std::vector<Eigen::Vector2f> offsets_;  // n*n sub-pixel offsets in [-0.5, 0.5)
+  int n_;                                       // samples per side
+  std::vector<Eigen::Vector2f> offsets_;        // n*n sub-pixel offsets in [-0.5, 0.5)
   std::vector<Eigen::Vector2f> board_offsets_;  // the same pattern for hull markers
-  std::vector<float> table_;     // per pixel: x, y, dx/du, dy/du, dx/dv, dy/dv
+  std::vector<float> table_;                    // per pixel: x, y, dx/du, dy/du, dx/dv, dy/dv
 };
 
 }  // namespace lookout

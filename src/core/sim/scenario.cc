@@ -1,11 +1,11 @@
 #include "core/sim/scenario.h"
 
-#include <cmath>
-#include <random>
-
 #include "core/sim/hull_markers.h"
 #include "core/util/check.h"
 #include "core/util/yaml_fields.h"
+
+#include <cmath>
+#include <random>
 
 namespace lookout {
 namespace {
@@ -15,8 +15,8 @@ struct TypeInfo {
   const char* name;
 };
 constexpr TypeInfo kTypes[] = {
-    {VesselType::kCargo, "cargo"},       {VesselType::kTanker, "tanker"},
-    {VesselType::kFerry, "ferry"},       {VesselType::kFishing, "fishing"},
+    {VesselType::kCargo, "cargo"},         {VesselType::kTanker, "tanker"},
+    {VesselType::kFerry, "ferry"},         {VesselType::kFishing, "fishing"},
     {VesselType::kSpeedboat, "speedboat"}, {VesselType::kBuoy, "buoy"},
     {VesselType::kPier, "pier"},
 };
@@ -49,8 +49,11 @@ SinusoidSpec ReadSinusoid(const YamlFields& f, SinusoidSpec s) {
 }
 
 void DefaultColors(TargetSpec* t, size_t index) {
-  static const double kHulls[][3] = {{0.35, 0.08, 0.07}, {0.08, 0.1, 0.12}, {0.1, 0.16, 0.32},
-                                     {0.85, 0.85, 0.82}, {0.2, 0.3, 0.2}};
+  static const double kHulls[][3] = {{0.35, 0.08, 0.07},
+                                     {0.08, 0.1, 0.12},
+                                     {0.1, 0.16, 0.32},
+                                     {0.85, 0.85, 0.82},
+                                     {0.2, 0.3, 0.2}};
   const double* hull = kHulls[index % 5];
   if (t->type == VesselType::kFerry || t->type == VesselType::kSpeedboat) hull = kHulls[3];
   if (t->type == VesselType::kBuoy) {
@@ -91,7 +94,8 @@ TargetSpec ReadTarget(const YamlFields& f, size_t index) {
   return t;
 }
 
-HullMarkerSpec ReadHullMarker(const YamlFields& f, size_t index, const std::vector<HullMarkerSpec>& before) {
+HullMarkerSpec ReadHullMarker(const YamlFields& f, size_t index,
+                              const std::vector<HullMarkerSpec>& before) {
   f.RejectUnknown({"name", "position_ship_m", "size_m", "turn_deg"});
   HullMarkerSpec m;
   m.name = f.String("name", "marker" + std::to_string(index + 1));
@@ -118,14 +122,16 @@ const char* VesselTypeName(VesselType type) {
   return "cargo";
 }
 
-int Scenario::FrameCount() const { return std::max(1, static_cast<int>(std::lround(duration_s * fps))); }
+int Scenario::FrameCount() const {
+  return std::max(1, static_cast<int>(std::lround(duration_s * fps)));
+}
 
 Scenario ParseScenario(const std::string& yaml_text, const std::string& file_label) {
   const YAML::Node root = ParseYamlText(yaml_text, file_label);
   if (!root.IsMap()) throw Error(file_label + ": a scenario must be a map of key: value");
   const YamlFields top(root, file_label, "");
-  top.RejectUnknown({"duration_s", "fps", "seed", "supersampling", "rig", "own_ship",
-                     "environment", "targets"});
+  top.RejectUnknown(
+      {"duration_s", "fps", "seed", "supersampling", "rig", "own_ship", "environment", "targets"});
   Scenario s;
   s.source_file = file_label;
   s.yaml_text = yaml_text;
@@ -146,8 +152,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file_lab
   r.timestamp_jitter_ms = rig.DoubleIn("timestamp_jitter_ms", r.timestamp_jitter_ms, 0.0, 500.0);
   r.gain_spread = rig.DoubleIn("gain_spread", r.gain_spread, 0.0, 0.3);
   const YamlFields cam = rig.MapOrEmpty("camera");
-  cam.RejectUnknown({"width_px", "height_px", "hfov_deg", "blur_px", "distortion_model", "k1",
-                     "k2", "p1", "p2", "k3"});
+  cam.RejectUnknown({"width_px", "height_px", "hfov_deg", "blur_px", "distortion_model", "k1", "k2",
+                     "p1", "p2", "k3"});
   r.camera.width_px = cam.Int("width_px", r.camera.width_px, 16, 8192);
   r.camera.height_px = cam.Int("height_px", r.camera.height_px, 16, 8192);
   r.camera.hfov_deg = cam.DoubleIn("hfov_deg", r.camera.hfov_deg, 1.0, 120.0);

@@ -1,10 +1,10 @@
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include "core/geometry/camera.h"
 #include "core/geometry/rig.h"
+
+#include <string>
+#include <vector>
 
 namespace lookout {
 
@@ -16,7 +16,7 @@ struct SimCameraSpec {
   int width_px = 720;
   int height_px = 480;
   double hfov_deg = 43.0;
-  double blur_px = 0.7;   // lens and sensor spread: s.d. of a Gaussian, pixels (0: none)
+  double blur_px = 0.7;  // lens and sensor spread: s.d. of a Gaussian, pixels (0: none)
   // The lens, both cameras: k1, k2, p1, p2, k3 with distortion_model opencv (the default) or
   // radial_corrective (the dissertation's, k1 and k2 only); none when all are 0.
   Distortion distortion;
@@ -28,7 +28,7 @@ struct SimCameraSpec {
 struct HullMarkerSpec {
   std::string name;
   Eigen::Vector3d position_ship_m = Eigen::Vector3d::Zero();  // checker centre, ship frame
-  double size_m = 1.5;                                         // side of the board
+  double size_m = 1.5;                                        // side of the board
   // The checker is turned on the board by this much (counter-clockwise as seen from aft), so
   // that its edges cross the pixel grid at every phase and the sub-pixel error of locating
   // it averages out along them (the slanted-edge principle); 0 keeps it square to the board.
@@ -36,14 +36,14 @@ struct HullMarkerSpec {
 };
 
 struct SimRigSpec {
-  double baseline_m = 8.14;   // the dissertation's rig
-  double height_m = 20.0;     // cameras above the sea
-  double tilt_deg = 0.0;      // both cameras pitched down by this much (bow-up positive: -)
+  double baseline_m = 8.14;  // the dissertation's rig
+  double height_m = 20.0;    // cameras above the sea
+  double tilt_deg = 0.0;     // both cameras pitched down by this much (bow-up positive: -)
   SimCameraSpec camera;
-  double misalignment_deg = 0.0;  // s.d. of each camera's fixed φx, φy, φz (drawn from seed)
-  double vibration_deg = 0.0;     // s.d. of each camera's per-frame rotation jitter
+  double misalignment_deg = 0.0;     // s.d. of each camera's fixed φx, φy, φz (drawn from seed)
+  double vibration_deg = 0.0;        // s.d. of each camera's per-frame rotation jitter
   double timestamp_jitter_ms = 0.0;  // s.d. of each camera's capture time jitter
-  double gain_spread = 0.03;      // s.d. of each camera's per-channel gain (colour mismatch)
+  double gain_spread = 0.03;         // s.d. of each camera's per-channel gain (colour mismatch)
   std::vector<HullMarkerSpec> hull_markers;  // none by default
 };
 
@@ -61,13 +61,13 @@ struct OwnShipSpec {
 
 struct EnvironmentSpec {
   double sun_elevation_deg = 30.0;
-  double sun_azimuth_deg = 20.0;  // relative to own heading, clockwise
-  int sea_state = 3;              // Douglas sea state 0-9: wave slope spread and swell
-  double glitter = 0.5;           // 0 none .. 1 strong sun glitter
+  double sun_azimuth_deg = 20.0;     // relative to own heading, clockwise
+  int sea_state = 3;                 // Douglas sea state 0-9: wave slope spread and swell
+  double glitter = 0.5;              // 0 none .. 1 strong sun glitter
   double haze_visibility_km = 15.0;  // meteorological visibility (Koschmieder)
-  double clouds = 0.3;            // cloud cover 0..1
-  double noise_sigma = 1.5;       // sensor noise, grey levels (s.d.)
-  double sea_reflection = 1.0;    // share of the Fresnel sky reflection (0: a matte sea)
+  double clouds = 0.3;               // cloud cover 0..1
+  double noise_sigma = 1.5;          // sensor noise, grey levels (s.d.)
+  double sea_reflection = 1.0;       // share of the Fresnel sky reflection (0: a matte sea)
 };
 
 enum class VesselType { kCargo, kTanker, kFerry, kFishing, kSpeedboat, kBuoy, kPier };
@@ -77,13 +77,13 @@ struct TargetSpec {
   std::string name;
   VesselType type = VesselType::kCargo;
   double length_m = 100.0;
-  double beam_m = 0.0;      // 0: from the type's proportions
-  double height_m = 0.0;    // 0: from the type's proportions (top of the superstructure)
-  double start_x_m = 0.0;   // position at t = 0, world frame
+  double beam_m = 0.0;     // 0: from the type's proportions
+  double height_m = 0.0;   // 0: from the type's proportions (top of the superstructure)
+  double start_x_m = 0.0;  // position at t = 0, world frame
   double start_z_m = 1000.0;
-  double course_deg = 0.0;  // over ground, relative to own heading, clockwise
-  double speed_kn = 0.0;    // over ground; buoys and piers are fixed (speed 0)
-  double turn_rate_deg_s = 0.0;  // positive turns to starboard
+  double course_deg = 0.0;                   // over ground, relative to own heading, clockwise
+  double speed_kn = 0.0;                     // over ground; buoys and piers are fixed (speed 0)
+  double turn_rate_deg_s = 0.0;              // positive turns to starboard
   double hull_color[3] = {0.25, 0.22, 0.2};  // RGB 0..1; defaults depend on the type
   double super_color[3] = {0.9, 0.9, 0.88};
   bool fixed() const { return type == VesselType::kBuoy || type == VesselType::kPier; }
@@ -95,7 +95,7 @@ struct Scenario {
   double duration_s = 20.0;
   double fps = 10.0;
   unsigned seed = 1;
-  int supersampling = 4;    // samples per pixel side on edges (4 -> 16 samples)
+  int supersampling = 4;  // samples per pixel side on edges (4 -> 16 samples)
   SimRigSpec rig;
   OwnShipSpec own_ship;
   EnvironmentSpec environment;

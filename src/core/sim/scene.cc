@@ -1,11 +1,11 @@
 #include "core/sim/scene.h"
 
+#include "core/geometry/earth.h"
+
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
-
-#include "core/geometry/earth.h"
 
 namespace lookout {
 
@@ -81,7 +81,8 @@ Eigen::Vector3d SceneModel::VibrationDeg(Side side, int frame) const {
   if (sd <= 0.0) return Eigen::Vector3d::Zero();
   const unsigned s = scenario_.seed, c = static_cast<unsigned>(side) + 11u;
   const unsigned f = static_cast<unsigned>(frame);
-  return sd * Eigen::Vector3d(HashNormal(s, c, f, 1), HashNormal(s, c, f, 2), HashNormal(s, c, f, 3));
+  return sd *
+         Eigen::Vector3d(HashNormal(s, c, f, 1), HashNormal(s, c, f, 2), HashNormal(s, c, f, 3));
 }
 
 double SceneModel::CaptureTime(Side side, int frame) const {
@@ -90,7 +91,8 @@ double SceneModel::CaptureTime(Side side, int frame) const {
   if (sd <= 0.0) return nominal;
   const unsigned c = static_cast<unsigned>(side) + 21u;
   // Never before the recording starts.
-  return std::max(0.0, nominal + sd * HashNormal(scenario_.seed, c, static_cast<unsigned>(frame), 4));
+  return std::max(0.0,
+                  nominal + sd * HashNormal(scenario_.seed, c, static_cast<unsigned>(frame), 4));
 }
 
 PlacedVessel PlaceVessel(size_t index, const VesselPose& pose, const Eigen::Vector3d& eye_world) {
@@ -98,19 +100,22 @@ PlacedVessel PlaceVessel(size_t index, const VesselPose& pose, const Eigen::Vect
   return {index, local_from_world, local_from_world * (eye_world - pose.position_world)};
 }
 
-std::vector<PlacedVessel> SceneModel::PlaceVessels(double time_s, const Eigen::Vector3d& eye_world) const {
+std::vector<PlacedVessel> SceneModel::PlaceVessels(double time_s,
+                                                   const Eigen::Vector3d& eye_world) const {
   std::vector<PlacedVessel> placed;
-  for (size_t i = 0; i < vessels_.size(); ++i) placed.push_back(PlaceVessel(i, VesselAt(i, time_s), eye_world));
+  for (size_t i = 0; i < vessels_.size(); ++i)
+    placed.push_back(PlaceVessel(i, VesselAt(i, time_s), eye_world));
   return placed;
 }
 
-std::optional<VesselHit> SceneModel::NearestVesselHit(const std::vector<const PlacedVessel*>& candidates,
-                                                      const Eigen::Vector3d& eye_world,
-                                                      const Eigen::Vector3d& dir) const {
+std::optional<VesselHit> SceneModel::NearestVesselHit(
+    const std::vector<const PlacedVessel*>& candidates, const Eigen::Vector3d& eye_world,
+    const Eigen::Vector3d& dir) const {
   double nearest = IntersectSea(eye_world, dir).value_or(1e12);
   std::optional<VesselHit> best;
   for (const PlacedVessel* p : candidates) {
-    const std::optional<RayHit> hit = IntersectVessel(vessels_[p->index], p->eye_local, p->local_from_world * dir);
+    const std::optional<RayHit> hit =
+        IntersectVessel(vessels_[p->index], p->eye_local, p->local_from_world * dir);
     if (hit && hit->t < nearest) {
       nearest = hit->t;
       best = VesselHit{p->index, *hit};

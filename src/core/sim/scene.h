@@ -1,10 +1,5 @@
 #pragma once
 
-#include <optional>
-#include <vector>
-
-#include <Eigen/Core>
-
 #include "core/geometry/camera.h"
 #include "core/geometry/rig.h"
 #include "core/geometry/rotation.h"
@@ -12,21 +7,26 @@
 #include "core/sim/vessel_model.h"
 #include "core/util/units.h"
 
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
 namespace lookout {
 
 // Where a vessel is at one instant, in the world frame (relative to own ship).
 struct VesselPose {
-  Eigen::Vector3d position_world;     // waterline amidships, on the sea sphere
-  Eigen::Matrix3d world_from_local;   // columns: its starboard, up, bow directions
-  double course_deg = 0.0;            // over ground, relative to own heading, clockwise
-  double speed_kn = 0.0;              // over ground
+  Eigen::Vector3d position_world;    // waterline amidships, on the sea sphere
+  Eigen::Matrix3d world_from_local;  // columns: its starboard, up, bow directions
+  double course_deg = 0.0;           // over ground, relative to own heading, clockwise
+  double speed_kn = 0.0;             // over ground
 };
 
 // A vessel as seen from one eye: its frame relative to that eye, ready for casting rays.
 struct PlacedVessel {
-  size_t index = 0;                  // into the scenario's targets
+  size_t index = 0;  // into the scenario's targets
   Eigen::Matrix3d local_from_world;
-  Eigen::Vector3d eye_local;         // the eye in the vessel's frame
+  Eigen::Vector3d eye_local;  // the eye in the vessel's frame
 };
 
 struct VesselHit {

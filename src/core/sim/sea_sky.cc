@@ -1,13 +1,13 @@
 #include "core/sim/sea_sky.h"
 
+#include "core/geometry/earth.h"
+#include "core/geometry/rotation.h"
+#include "core/sim/scene.h"
+
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
-
-#include "core/geometry/earth.h"
-#include "core/geometry/rotation.h"
-#include "core/sim/scene.h"
 
 namespace lookout {
 namespace {
@@ -54,7 +54,8 @@ SeaSkyShader::SeaSkyShader(const EnvironmentSpec& env, unsigned seed, int frame,
                            double time_s)
     : env_(env), seed_(seed), frame_(frame), camera_index_(camera_index), time_s_(time_s) {
   const double el = DegToRad(env.sun_elevation_deg), az = DegToRad(env.sun_azimuth_deg);
-  sun_dir_ = Eigen::Vector3d(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+  sun_dir_ =
+      Eigen::Vector3d(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
   const double wind = kWindForSeaState[std::clamp(env.sea_state, 0, 9)];
   slope_variance_ = 0.003 + 0.00512 * wind;
   swell_slope_ = 0.012 * env.sea_state;
@@ -70,8 +71,10 @@ SeaSkyShader::SeaSkyShader(const EnvironmentSpec& env, unsigned seed, int frame,
   // Haze whitens the horizon; a low sun warms it.
   const float haze = static_cast<float>(std::clamp(8.0 / env.haze_visibility_km, 0.0, 1.0));
   const float warm = static_cast<float>(std::clamp(1.0 - env.sun_elevation_deg / 25.0, 0.0, 1.0));
-  horizon_color_ = Eigen::Vector3f(0.74f + 0.1f * warm, 0.8f, 0.86f - 0.1f * warm) * (0.95f + 0.05f * haze);
-  zenith_color_ = Eigen::Vector3f(0.22f, 0.42f, 0.78f) * (1.0f - haze) + horizon_color_ * haze * 0.9f;
+  horizon_color_ =
+      Eigen::Vector3f(0.74f + 0.1f * warm, 0.8f, 0.86f - 0.1f * warm) * (0.95f + 0.05f * haze);
+  zenith_color_ =
+      Eigen::Vector3f(0.22f, 0.42f, 0.78f) * (1.0f - haze) + horizon_color_ * haze * 0.9f;
   sun_color_ = Eigen::Vector3f(1.0f, 0.96f - 0.15f * warm, 0.88f - 0.3f * warm);
   water_color_ = Eigen::Vector3f(0.03f, 0.1f, 0.14f);
   if (env.sun_elevation_deg < 0.0) {  // dusk: everything dimmer
@@ -93,7 +96,8 @@ Eigen::Vector3f SeaSkyShader::Sky(const Eigen::Vector3d& dir, bool direct) const
   if (cos_sun > 0.07) {
     // acos by its small-angle form: exact at the sun, 10 % long at 90 deg, where the glow is faint.
     const double angle = std::sqrt(2.0 * (1.0 - std::min(cos_sun, 1.0)));
-    sky += sun_color_ * static_cast<float>(0.25 * std::exp(-angle / 0.25) + 0.6 * std::exp(-angle / 0.03));
+    sky += sun_color_ *
+           static_cast<float>(0.25 * std::exp(-angle / 0.25) + 0.6 * std::exp(-angle / 0.03));
     if (direct && angle < kSunRadiusRad) sky += sun_color_ * 20.0f;
   }
   // Reflections skip the clouds: the waves blur them to the mean sky anyway.

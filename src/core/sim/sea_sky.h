@@ -1,8 +1,8 @@
 #pragma once
 
-#include <Eigen/Core>
-
 #include "core/sim/scenario.h"
+
+#include <Eigen/Core>
 
 namespace lookout {
 
@@ -37,13 +37,13 @@ class SeaSkyShader {
   int camera_index_;
   double time_s_;
   Eigen::Vector3d sun_dir_;
-  double slope_variance_;   // Cox-Munk mean-square slope
-  double swell_slope_;      // amplitude of the swell slopes
+  double slope_variance_;  // Cox-Munk mean-square slope
+  double swell_slope_;     // amplitude of the swell slopes
   struct SwellTrain {
     double wavelength_m, k, dx, dz, phase0;  // phase = k (dx x + dz z) + phase0
   };
   SwellTrain swell_[3];
-  double extinction_per_m_; // Koschmieder: 3.912 / visibility
+  double extinction_per_m_;  // Koschmieder: 3.912 / visibility
   Eigen::Vector3f horizon_color_, zenith_color_, sun_color_, water_color_;
 };
 

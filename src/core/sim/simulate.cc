@@ -1,15 +1,15 @@
 #include "core/sim/simulate.h"
 
+#include "core/geometry/rig_io.h"
+#include "core/io/recording.h"
+#include "core/sim/frame_renderer.h"
+#include "core/util/check.h"
+
 #include <algorithm>
 #include <filesystem>
 
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
-
-#include "core/geometry/rig_io.h"
-#include "core/io/recording.h"
-#include "core/sim/frame_renderer.h"
-#include "core/util/check.h"
 
 namespace lookout {
 

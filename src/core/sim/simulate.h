@@ -1,10 +1,10 @@
 #pragma once
 
+#include "core/sim/scenario.h"
+
 #include <cstdint>
 #include <functional>
 #include <string>
-
-#include "core/sim/scenario.h"
 
 namespace lookout {
 

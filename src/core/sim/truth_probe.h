@@ -1,12 +1,12 @@
 #pragma once
 
+#include "core/geometry/camera.h"
+#include "core/sim/scene.h"
+
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
-
-#include "core/geometry/camera.h"
-#include "core/sim/scene.h"
 
 namespace lookout {
 
@@ -25,6 +25,7 @@ struct ProbeHit {
 // sees both depths. Empty when the whole window sees sea or sky. Used to score measurements
 // against ground truth.
 std::vector<ProbeHit> ProbeWindow(const SceneModel& scene, const std::vector<PlacedVessel>& placed,
-                                  const Camera& camera, const Eigen::Vector2d& pixel, double radius_px);
+                                  const Camera& camera, const Eigen::Vector2d& pixel,
+                                  double radius_px);
 
 }  // namespace lookout

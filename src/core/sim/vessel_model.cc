@@ -20,7 +20,8 @@ void AddPlane(ConvexPart* part, const Eigen::Vector3d& normal, const Eigen::Vect
 }
 
 // Box from min to max corner.
-ConvexPart Box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Vector3f& albedo) {
+ConvexPart Box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+               const Eigen::Vector3f& albedo) {
   ConvexPart part;
   for (int axis = 0; axis < 3; ++axis) {
     Eigen::Vector3d n = Eigen::Vector3d::Zero();
@@ -132,11 +133,11 @@ VesselModel BuildVesselModel(const TargetSpec& spec) {
       box(-0.42 * b, f, z_aft, 0.42 * b, h - 2.5, z_fwd, super_c);
       box(-0.5 * b, h - 2.5, z_fwd - 0.04 * l, 0.5 * b, h, z_fwd, super_c);  // bridge, wings
       box(-0.1 * b, f, z_aft - 0.02 * l, 0.1 * b, h + 2.0, z_aft + 0.02 * l, dark);  // funnel
-      box(-0.03 * b, f, 0.36 * l, 0.03 * b, f + 0.1 * l, 0.37 * l, dark);  // foremast
+      box(-0.03 * b, f, 0.36 * l, 0.03 * b, f + 0.1 * l, 0.37 * l, dark);            // foremast
       if (!tanker) {
         // Container stacks in three colours along the deck.
-        const Eigen::Vector3f colors[3] = {{0.7f, 0.25f, 0.15f}, {0.2f, 0.35f, 0.55f},
-                                           {0.75f, 0.7f, 0.6f}};
+        const Eigen::Vector3f colors[3] = {
+            {0.7f, 0.25f, 0.15f}, {0.2f, 0.35f, 0.55f}, {0.75f, 0.7f, 0.6f}};
         const double stack_h = std::min(12.0, 0.05 * l + 2.0);
         for (int i = 0; i < 4; ++i) {
           const double z0 = z_fwd + 0.03 * l + i * 0.17 * l;

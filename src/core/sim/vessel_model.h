@@ -1,12 +1,12 @@
 #pragma once
 
+#include "core/sim/scenario.h"
+
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
-
-#include "core/sim/scenario.h"
 
 namespace lookout {
 

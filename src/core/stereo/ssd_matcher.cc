@@ -1,5 +1,7 @@
 #include "core/stereo/ssd_matcher.h"
 
+#include "core/util/check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,8 +9,6 @@
 
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/core/utility.hpp>
-
-#include "core/util/check.h"
 
 namespace lookout {
 
@@ -40,7 +40,8 @@ cv::Range DisparityRange(const MatchOptions& options, double focal_px, double ba
   const double d_near = focal_px * baseline_m / options.min_range_m;
   // One pixel of slack on each side so the parabola has neighbours at the limits (the end is
   // exclusive).
-  return cv::Range(static_cast<int>(std::floor(d_far)) - 1, static_cast<int>(std::ceil(d_near)) + 2);
+  return cv::Range(static_cast<int>(std::floor(d_far)) - 1,
+                   static_cast<int>(std::ceil(d_near)) + 2);
 }
 
 double ParabolaVertex(double r_minus, double r_zero, double r_plus) {
@@ -70,9 +71,9 @@ inline int SquaredDifferenceSum(const uchar* a, const uchar* b, int n) {
     for (; k + 16 <= n; k += 16) acc += squares(cv::v_load(a + k), cv::v_load(b + k));
     if (k < n) {
       // Lane i of the last 16 bytes is new when i >= 16 - (n - k).
-      alignas(16) static const uchar kMask[32] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
-                                                  255, 255, 255, 255, 255, 255, 255, 255,
-                                                  255, 255, 255, 255, 255, 255, 255, 255};
+      alignas(16) static const uchar kMask[32] = {
+          0,   0,   0,   0,   0,   0,   0,   0,   0,   0,   0,   0,   0,   0,   0,   0,
+          255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255};
       const cv::v_uint8x16 mask = cv::v_load(kMask + (n - k));
       acc += squares(cv::v_load(a + n - 16) & mask, cv::v_load(b + n - 16) & mask);
       k = n;
@@ -112,10 +113,11 @@ float WindowEnergy(const cv::Mat& image, int u, int v, int half) {
     }
   }
   const double count = double(n) * n;
-  return static_cast<float>(sq[0] + sq[1] + sq[2] - (sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]) / count);
+  return static_cast<float>(sq[0] + sq[1] + sq[2] -
+                            (sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]) / count);
 }
 
-constexpr int kClipLevel = 250;           // a channel at or above this is clipped by the sensor
+constexpr int kClipLevel = 250;             // a channel at or above this is clipped by the sensor
 constexpr int kDarkLevel = kClipLevel / 2;  // no channel above this: dark (a hull, not lit sea)
 
 inline int Brightest(const uchar* bgr) { return std::max({bgr[0], bgr[1], bgr[2]}); }
@@ -173,10 +175,10 @@ float GlareSsd(const cv::Mat& a, int ua, const cv::Mat& b, int ub, int v, int ha
 }
 
 struct Curve {
-  std::vector<float> cost;  // cost[i] for disparity range.start + i
-  int best = -1;            // index of the minimum (see SelectMinimum)
-  float best_cost = 0.0f;   // its SSD at the sub-pixel vertex (see SelectMinimum)
-  float second_cost = 0.0f; // the next local minimum's, at least two steps away (inf: none)
+  std::vector<float> cost;   // cost[i] for disparity range.start + i
+  int best = -1;             // index of the minimum (see SelectMinimum)
+  float best_cost = 0.0f;    // its SSD at the sub-pixel vertex (see SelectMinimum)
+  float second_cost = 0.0f;  // the next local minimum's, at least two steps away (inf: none)
 };
 
 // The SSD at the vertex of the parabola through cost[i] and its neighbours (Eq. 4-9): what
@@ -248,7 +250,8 @@ void SampleRow(const uchar* row, int x0, const CubicWeights& cubic, int count, f
   for (int k = 0; k < count; ++k) {
     const uchar* p = row + 3 * (x0 + k - 1);
     for (int c = 0; c < 3; ++c) {
-      out[k][c] = cubic.w[0] * p[c] + cubic.w[1] * p[3 + c] + cubic.w[2] * p[6 + c] + cubic.w[3] * p[9 + c];
+      out[k][c] =
+          cubic.w[0] * p[c] + cubic.w[1] * p[3 + c] + cubic.w[2] * p[6 + c] + cubic.w[3] * p[9 + c];
     }
   }
 }
@@ -266,7 +269,8 @@ double RefineShift(const cv::Mat& left, const cv::Mat& right, int u, int v, int 
     double jtj = 0.0, jte = 0.0;
     const float h = static_cast<float>(0.5 * s);
     // Sample k of a row is at column u - half - 1 + k - h on the left, that - d + 2h on the right.
-    const float xl = static_cast<float>(u - half - 1) - h, xr = static_cast<float>(u - half - 1 - d) + h;
+    const float xl = static_cast<float>(u - half - 1) - h,
+                xr = static_cast<float>(u - half - 1 - d) + h;
     const int il = static_cast<int>(std::floor(xl)), ir = static_cast<int>(std::floor(xr));
     const CubicWeights wl(xl - static_cast<float>(il)), wr(xr - static_cast<float>(ir));
     for (int dv = -half; dv <= half; ++dv) {
@@ -307,7 +311,8 @@ void RequireRowSupport(int min_support, MatchResult* result) {
     int support = 0;
     for (size_t j = lo; j < m.size() && m[j].v <= m[i].v + 2; ++j) {
       if (j == i || m[j].v == m[i].v) continue;
-      if (std::abs(m[j].u - m[i].u) <= 2 && std::abs(m[j].disparity_px - m[i].disparity_px) <= 0.5f) {
+      if (std::abs(m[j].u - m[i].u) <= 2 &&
+          std::abs(m[j].disparity_px - m[i].disparity_px) <= 0.5f) {
         ++support;
       }
     }
@@ -341,7 +346,8 @@ constexpr int kPad = 4;
 
 // What is decided about a salient point before the right image is read.
 PointSearch PlanPoint(const cv::Mat& left, const SalientPoint& p, const float* lowest_disparity,
-                      const cv::Range& full_range, const MatchOptions& options, const MatchSetup& setup) {
+                      const cv::Range& full_range, const MatchOptions& options,
+                      const MatchSetup& setup) {
   const int half = setup.half;
   PointSearch plan;
   cv::Range& range = plan.disparities;
@@ -372,9 +378,10 @@ PointSearch PlanPoint(const cv::Mat& left, const SalientPoint& p, const float* l
 
 // Matches one salient point (Eq. 3-2, Fig. 3-7, Eq. 4-9/4-10); counts a rejection's reason in
 // `stats`, or returns the match.
-std::optional<StereoMatch> MatchPoint(const cv::Mat& left, const cv::Mat& right, const SalientPoint& p,
-                                      const PointSearch& plan, const MatchOptions& options,
-                                      const MatchSetup& setup, MatchScratch* scratch, MatchStats* stats) {
+std::optional<StereoMatch> MatchPoint(const cv::Mat& left, const cv::Mat& right,
+                                      const SalientPoint& p, const PointSearch& plan,
+                                      const MatchOptions& options, const MatchSetup& setup,
+                                      MatchScratch* scratch, MatchStats* stats) {
   const int half = setup.half;
   const double window_pixels = setup.window_pixels;
   Curve& forward = scratch->forward;
@@ -417,7 +424,8 @@ std::optional<StereoMatch> MatchPoint(const cv::Mat& left, const cv::Mat& right,
   // aperture problem) can still curve steeply on the other. Two steps out, the SSD must
   // rise on both sides; a true match half a pixel off the grid does, a valley does not.
   const float rise = static_cast<float>(options.min_curvature * window_pixels);
-  if ((best >= 2 && forward.cost[best - 2] - r0 < rise) || (best + 2 < n && forward.cost[best + 2] - r0 < rise)) {
+  if ((best >= 2 && forward.cost[best - 2] - r0 < rise) ||
+      (best + 2 < n && forward.cost[best + 2] - r0 < rise)) {
     ++stats->flat;
     return std::nullopt;
   }
@@ -433,7 +441,8 @@ std::optional<StereoMatch> MatchPoint(const cv::Mat& left, const cv::Mat& right,
   // The glare cost knows less (it leaves pairs out, and sunlit white paint clips like glints
   // do): its rival must be four times worse, not twice.
   const double floor = window_pixels;
-  const double ratio = plan.glare ? options.ambiguity_ratio * options.ambiguity_ratio : options.ambiguity_ratio;
+  const double ratio =
+      plan.glare ? options.ambiguity_ratio * options.ambiguity_ratio : options.ambiguity_ratio;
   if (forward.best_cost + floor > ratio * (forward.second_cost + floor)) {
     ++stats->ambiguous;
     return std::nullopt;
@@ -483,7 +492,8 @@ void Add(const MatchStats& part, MatchStats* total) {
 }  // namespace
 
 std::vector<PointSearch> PlanSearches(const cv::Mat& left, const std::vector<SalientPoint>& points,
-                                      const MatchOptions& options, double focal_px, double baseline_m,
+                                      const MatchOptions& options, double focal_px,
+                                      double baseline_m,
                                       const std::vector<float>* lowest_disparity) {
   options.Check();
   LOOKOUT_CHECK(left.type() == CV_8UC3) << "matching needs 8-bit BGR images";
@@ -506,7 +516,8 @@ MatchResult MatchSalientPoints(const cv::Mat& left, const cv::Mat& right,
                                double focal_px, double baseline_m,
                                const std::vector<float>* lowest_disparity) {
   return MatchPlanned(left, right, points,
-                      PlanSearches(left, points, options, focal_px, baseline_m, lowest_disparity), options);
+                      PlanSearches(left, points, options, focal_px, baseline_m, lowest_disparity),
+                      options);
 }
 
 MatchResult MatchPlanned(const cv::Mat& left, const cv::Mat& right,
@@ -550,28 +561,35 @@ namespace lookout {
 
 const ParameterTable<MatchOptions>& MatchParameters() {
   using O = MatchOptions;
-  static const ParameterTable<O> table = ParameterTable<O>()
-      .Int("window_px", "SSD window side, Eq. (3-2) (odd)", "px", 3, 31, [](O& o) -> int& { return o.window_px; })
-      .Double("min_range_m", "Nearest range searched (the largest disparity)", "m", 1, 1e6,
-              [](O& o) -> double& { return o.min_range_m; })
-      .Double("max_range_m", "Farthest range searched (the smallest disparity)", "m", 1, 1e7,
-              [](O& o) -> double& { return o.max_range_m; })
-      .Double("reverse_tolerance_px", "Right-to-left check, Fig. 3-7: allowed difference", "px", 0, 5,
-              [](O& o) -> double& { return o.reverse_tolerance_px; })
-      .Double("ambiguity_ratio", "Reject when the best SSD exceeds this share of a distinct second minimum", "", 0.001, 1,
-              [](O& o) -> double& { return o.ambiguity_ratio; })
-      .Double("min_curvature", "Reject flat minima: SSD curvature per window pixel", "grey²", 0, 1e6,
-              [](O& o) -> double& { return o.min_curvature; })
-      .Double("max_relative_ssd", "Reject when the best SSD exceeds this share of the template's energy", "", 0.001, 4,
-              [](O& o) -> double& { return o.max_relative_ssd; })
-      .Double("max_saturated_share", "Reject templates with more saturated pixels (sun glitter)", "", 0, 1,
-              [](O& o) -> double& { return o.max_saturated_share; })
-      .Double("glare_min_dark_share", "...but match those this dark with the glare cost (a hull in glitter; 1: never)", "", 0, 1,
-              [](O& o) -> double& { return o.glare_min_dark_share; })
-      .Choice("subpixel", "Sub-pixel refinement: Eq. (4-10), then Gauss-Newton", {"none", "parabola", "parabola_gradient"},
-              [](O& o) -> SubpixelMethod& { return o.subpixel; })
-      .Int("min_row_support", "Matches needed on the neighbouring rows (0: off)", "", 0, 8,
-           [](O& o) -> int& { return o.min_row_support; });
+  static const ParameterTable<O> table =
+      ParameterTable<O>()
+          .Int("window_px", "SSD window side, Eq. (3-2) (odd)", "px", 3, 31,
+               [](O& o) -> int& { return o.window_px; })
+          .Double("min_range_m", "Nearest range searched (the largest disparity)", "m", 1, 1e6,
+                  [](O& o) -> double& { return o.min_range_m; })
+          .Double("max_range_m", "Farthest range searched (the smallest disparity)", "m", 1, 1e7,
+                  [](O& o) -> double& { return o.max_range_m; })
+          .Double("reverse_tolerance_px", "Right-to-left check, Fig. 3-7: allowed difference", "px",
+                  0, 5, [](O& o) -> double& { return o.reverse_tolerance_px; })
+          .Double("ambiguity_ratio",
+                  "Reject when the best SSD exceeds this share of a distinct second minimum", "",
+                  0.001, 1, [](O& o) -> double& { return o.ambiguity_ratio; })
+          .Double("min_curvature", "Reject flat minima: SSD curvature per window pixel", "grey²", 0,
+                  1e6, [](O& o) -> double& { return o.min_curvature; })
+          .Double("max_relative_ssd",
+                  "Reject when the best SSD exceeds this share of the template's energy", "", 0.001,
+                  4, [](O& o) -> double& { return o.max_relative_ssd; })
+          .Double("max_saturated_share",
+                  "Reject templates with more saturated pixels (sun glitter)", "", 0, 1,
+                  [](O& o) -> double& { return o.max_saturated_share; })
+          .Double("glare_min_dark_share",
+                  "...but match those this dark with the glare cost (a hull in glitter; 1: never)",
+                  "", 0, 1, [](O& o) -> double& { return o.glare_min_dark_share; })
+          .Choice("subpixel", "Sub-pixel refinement: Eq. (4-10), then Gauss-Newton",
+                  {"none", "parabola", "parabola_gradient"},
+                  [](O& o) -> SubpixelMethod& { return o.subpixel; })
+          .Int("min_row_support", "Matches needed on the neighbouring rows (0: off)", "", 0, 8,
+               [](O& o) -> int& { return o.min_row_support; });
   return table;
 }
 

@@ -1,10 +1,10 @@
 #pragma once
 
+#include "core/detect/salient_points.h"
+
 #include <vector>
 
 #include <opencv2/core.hpp>
-
-#include "core/detect/salient_points.h"
 
 namespace lookout {
 
@@ -17,12 +17,12 @@ enum class SubpixelMethod {
 };
 
 struct MatchOptions {
-  int window_px = 7;                // SSD window side (Eq. 3-2), odd, 3..31
-  double min_range_m = 150.0;       // nearest range searched: gives the largest disparity
-  double max_range_m = 20000.0;     // farthest range searched: gives the smallest disparity
+  int window_px = 7;                  // SSD window side (Eq. 3-2), odd, 3..31
+  double min_range_m = 150.0;         // nearest range searched: gives the largest disparity
+  double max_range_m = 20000.0;       // farthest range searched: gives the smallest disparity
   double reverse_tolerance_px = 1.0;  // right-to-left check (Fig. 3-7): allowed difference
-  double ambiguity_ratio = 0.5;     // reject when best SSD > ratio x a distinct second minimum
-  double min_curvature = 4.0;       // reject flat minima: curvature per window pixel, grey^2
+  double ambiguity_ratio = 0.5;       // reject when best SSD > ratio x a distinct second minimum
+  double min_curvature = 4.0;         // reject flat minima: curvature per window pixel, grey^2
   // Reject when the best SSD exceeds this share of the template's own energy (its squared
   // deviations from its mean): a true match explains the texture, glitter that differs
   // between the views does not.
@@ -48,28 +48,28 @@ const ParameterTable<MatchOptions>& MatchParameters();
 
 // A verified correspondence in rectified images: left (u, v) matches right (u - disparity, v).
 struct StereoMatch {
-  int u = 0;                   // left column (template centre)
-  int v = 0;                   // row
-  float disparity_px = 0.0f;   // sub-pixel
-  int polarity = 0;            // of the salient point it came from
-  float ssd = 0.0f;            // SSD at the best whole-pixel disparity
-  bool glare = false;          // matched with the glare cost (a saturated template)
+  int u = 0;                  // left column (template centre)
+  int v = 0;                  // row
+  float disparity_px = 0.0f;  // sub-pixel
+  int polarity = 0;           // of the salient point it came from
+  float ssd = 0.0f;           // SSD at the best whole-pixel disparity
+  bool glare = false;         // matched with the glare cost (a saturated template)
 };
 
 // Why candidates were rejected, one count each (a candidate counts once, first reason).
 struct MatchStats {
   int candidates = 0;
   int accepted = 0;
-  int glare = 0;           // of them, matched with the glare cost (a hull in sun glitter)
-  int near_border = 0;     // window or disparity range leaves the image
+  int glare = 0;              // of them, matched with the glare cost (a hull in sun glitter)
+  int near_border = 0;        // window or disparity range leaves the image
   int nothing_to_search = 0;  // the sea there is nearer than min_range_m: no target possible
-  int at_range_limit = 0;  // best disparity on the edge of the searched range
-  int flat = 0;            // no texture: the SSD minimum is too shallow
-  int ambiguous = 0;       // repeated texture: a second minimum nearly as good
-  int dissimilar = 0;      // even the best window differs too much (glitter, occlusion)
-  int saturated = 0;       // too much of the template clipped by the sensor
-  int unsupported = 0;     // no match like it on the neighbouring rows
-  int reverse_failed = 0;  // right-to-left search lands elsewhere
+  int at_range_limit = 0;     // best disparity on the edge of the searched range
+  int flat = 0;               // no texture: the SSD minimum is too shallow
+  int ambiguous = 0;          // repeated texture: a second minimum nearly as good
+  int dissimilar = 0;         // even the best window differs too much (glitter, occlusion)
+  int saturated = 0;          // too much of the template clipped by the sensor
+  int unsupported = 0;        // no match like it on the neighbouring rows
+  int reverse_failed = 0;     // right-to-left search lands elsewhere
 };
 
 struct MatchResult {
@@ -93,16 +93,17 @@ MatchResult MatchSalientPoints(const cv::Mat& left, const cv::Mat& right,
 enum class SearchDecision { kSearch, kNothingToSearch, kNearBorder, kSaturated };
 struct PointSearch {
   SearchDecision decision = SearchDecision::kNearBorder;
-  int u = 0;               // template column (the salient point's, rounded)
-  cv::Range disparities;   // searched, when decision is kSearch
-  bool glare = false;      // a saturated template with a dark part: searched with the glare cost
+  int u = 0;              // template column (the salient point's, rounded)
+  cv::Range disparities;  // searched, when decision is kSearch
+  bool glare = false;     // a saturated template with a dark part: searched with the glare cost
 };
 // MatchSalientPoints in two steps, so that a caller can prepare (rectify) only the right rows
 // matching reads: PlanSearches makes the checks that need only the left image (window or range
 // off the image, nothing to search, a saturated template); MatchPlanned then reads right rows
 // p.v - window_px / 2 .. p.v + window_px / 2 for each point p planned kSearch, and no others.
 std::vector<PointSearch> PlanSearches(const cv::Mat& left, const std::vector<SalientPoint>& points,
-                                      const MatchOptions& options, double focal_px, double baseline_m,
+                                      const MatchOptions& options, double focal_px,
+                                      double baseline_m,
                                       const std::vector<float>* lowest_disparity = nullptr);
 MatchResult MatchPlanned(const cv::Mat& left, const cv::Mat& right,
                          const std::vector<SalientPoint>& points,

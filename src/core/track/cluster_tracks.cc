@@ -1,10 +1,10 @@
 #include "core/track/cluster_tracks.h"
 
+#include "core/track/tracker.h"
+
 #include <algorithm>
 #include <cmath>
 #include <tuple>
-
-#include "core/track/tracker.h"
 
 namespace lookout {
 namespace {
@@ -41,7 +41,8 @@ void ClusterTracks::Update(std::vector<FrameCluster>* clusters, double time_s,
       const double dv = std::abs(fc.levelled.v - pv) / (share * options.gate_dv_px);
       const double dd = std::abs(fc.levelled.disparity_px - pd) /
                         (share * DisparityTolerance(pd, options.gate_dd_px, options.gate_dd_share));
-      if (du <= 1.0 && dv <= 1.0 && dd <= 1.0) pairs.emplace_back(du * du + dv * dv + dd * dd, t, c);
+      if (du <= 1.0 && dv <= 1.0 && dd <= 1.0)
+        pairs.emplace_back(du * du + dv * dv + dd * dd, t, c);
     }
   }
   std::sort(pairs.begin(), pairs.end());
@@ -55,8 +56,9 @@ void ClusterTracks::Update(std::vector<FrameCluster>* clusters, double time_s,
     if (since > 0.0) {
       track.u_rate += kRateGain * ((fc.levelled.u - track.position.u) / since - track.u_rate);
       track.v_rate += kRateGain * ((fc.levelled.v - track.position.v) / since - track.v_rate);
-      track.d_rate += kRateGain * ((fc.levelled.disparity_px - track.position.disparity_px) / since -
-                                   track.d_rate);
+      track.d_rate +=
+          kRateGain *
+          ((fc.levelled.disparity_px - track.position.disparity_px) / since - track.d_rate);
     }
     track.position = fc.levelled;
     track.disparity_filtered = track.disparity_filter.Filter(fc.levelled.disparity_px, since);
@@ -110,7 +112,8 @@ void ClusterTracks::Update(std::vector<FrameCluster>* clusters, double time_s,
     if (!track.hit) continue;
     const Eigen::Vector2d raw(track.last.world_m.x(), track.last.world_m.z());
     const double scale = track.disparity_filtered > 0.0
-                             ? track.position.disparity_px / track.disparity_filtered : 1.0;
+                             ? track.position.disparity_px / track.disparity_filtered
+                             : 1.0;
     track.xz_m = raw * scale;
   }
 }

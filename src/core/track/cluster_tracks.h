@@ -1,9 +1,9 @@
 #pragma once
 
-#include <vector>
-
 #include "core/track/butterworth.h"
 #include "core/track/clustering.h"
+
+#include <vector>
 
 namespace lookout {
 
@@ -13,20 +13,20 @@ struct TrackerOptions;
 struct ClusterTrack {
   int id = 0;
   int polarity = 0;
-  LevelledPoint position;         // last measured (levelled pixels, raw disparity)
+  LevelledPoint position;  // last measured (levelled pixels, raw disparity)
   double u_rate = 0.0, v_rate = 0.0, d_rate = 0.0;  // per second, for the prediction
-  double half_width = 0.0;        // levelled px
-  Butterworth2 disparity_filter{0.0};  // Eq. (4-11)
+  double half_width = 0.0;                          // levelled px
+  Butterworth2 disparity_filter{0.0};               // Eq. (4-11)
   double disparity_filtered = 0.0;
   Eigen::Vector2d xz_m = Eigen::Vector2d::Zero();  // world, at the filtered disparity
-  Cluster last;                   // last frame cluster, for overlays
+  Cluster last;                                    // last frame cluster, for overlays
   int hits = 0;
-  int misses = 0;                 // frames in a row without a hit
+  int misses = 0;  // frames in a row without a hit
   double last_hit_s = 0.0;
-  bool hit = false;               // in the current frame
-  bool confirmed = false;         // hit at least confirm_hits times (feedback, ch. 6.3)
-  double candidate_cost = 0.0;    // sum of squared normalised residuals while a candidate
-  int target_id = 0;              // target it belongs to (0: none yet)
+  bool hit = false;             // in the current frame
+  bool confirmed = false;       // hit at least confirm_hits times (feedback, ch. 6.3)
+  double candidate_cost = 0.0;  // sum of squared normalised residuals while a candidate
+  int target_id = 0;            // target it belongs to (0: none yet)
 };
 
 // Spatio-temporal clustering (ch. 6.3): the clusters of time t are kept; the clusters of t+1

@@ -1,10 +1,10 @@
 #include "core/track/clustering.h"
 
+#include "core/track/tracker.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include "core/track/tracker.h"
 
 namespace lookout {
 

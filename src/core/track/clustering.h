@@ -1,9 +1,9 @@
 #pragma once
 
-#include <vector>
-
 #include "core/pipeline/frame_result.h"
 #include "core/track/target.h"
+
+#include <vector>
 
 namespace lookout {
 
@@ -20,8 +20,8 @@ LevelledPoint Level(const MeasuredPoint& point, double focal_px);
 
 // A frame's cluster with its levelled position, as the tracker needs it.
 struct FrameCluster {
-  Cluster cluster;            // image-space summary for overlays
-  LevelledPoint levelled;     // running mean (Fig. 6-2)
+  Cluster cluster;                  // image-space summary for overlays
+  LevelledPoint levelled;           // running mean (Fig. 6-2)
   double u_min = 0.0, u_max = 0.0;  // levelled extent
 };
 

@@ -36,7 +36,8 @@ double ConstantVelocityKalman::Mahalanobis2(const Eigen::Vector2d& xz_m,
   return innovation.dot(s.ldlt().solve(innovation));
 }
 
-void ConstantVelocityKalman::Update(const Eigen::Vector2d& xz_m, const Eigen::Matrix2d& covariance) {
+void ConstantVelocityKalman::Update(const Eigen::Vector2d& xz_m,
+                                    const Eigen::Matrix2d& covariance) {
   const Eigen::Vector2d innovation = xz_m - x_.head<2>();
   const Eigen::Matrix2d s = p_.topLeftCorner<2, 2>() + covariance;
   const Eigen::Matrix<double, 4, 2> gain = p_.leftCols<2>() * s.inverse();

@@ -1,10 +1,10 @@
 #include "core/track/ship_grouping.h"
 
+#include "core/track/tracker.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-
-#include "core/track/tracker.h"
 
 namespace lookout {
 namespace {

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <vector>
-
 #include "core/track/cluster_tracks.h"
+
+#include <vector>
 
 namespace lookout {
 

@@ -18,8 +18,8 @@ enum class TargetOrigin { kAutomatic, kManual };
 // A cluster of verified points in one frame (ch. 6.2, Fig. 6-2): the running mean of image
 // position and disparity of points of one polarity, with its extent, for overlays.
 struct Cluster {
-  int track_id = -1;         // spatio-temporal cluster it joined (ch. 6.3); -1: none yet
-  int polarity = 0;          // +1 / -1 (ch. 6.4)
+  int track_id = -1;              // spatio-temporal cluster it joined (ch. 6.3); -1: none yet
+  int polarity = 0;               // +1 / -1 (ch. 6.4)
   double u_px = 0.0, v_px = 0.0;  // mean, original left image
   double disparity_px = 0.0;      // mean of the frame's points
   double u_min_px = 0.0, u_max_px = 0.0, v_min_px = 0.0, v_max_px = 0.0;
@@ -37,29 +37,29 @@ struct TrailPoint {
 // with own ship; X to starboard, Z ahead. Bearings and courses clockwise from own heading.
 // Quantities not yet known (course while acquiring, CPA of a target moving with us) are NaN.
 struct Target {
-  int id = 0;                  // 1..99, stable while the target lives (NMEA TTM)
+  int id = 0;  // 1..99, stable while the target lives (NMEA TTM)
   TrackState state = TrackState::kAcquiring;
   TargetOrigin origin = TargetOrigin::kAutomatic;
-  double time_s = 0.0;         // of the estimate
+  double time_s = 0.0;  // of the estimate
   double first_seen_s = 0.0;
-  Eigen::Vector2d xz_m = Eigen::Vector2d::Zero();           // filtered position
+  Eigen::Vector2d xz_m = Eigen::Vector2d::Zero();              // filtered position
   Eigen::Vector2d velocity_rel_mps = Eigen::Vector2d::Zero();  // relative to own ship
-  Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();     // of (x, z, vx, vz)
+  Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();        // of (x, z, vx, vz)
   double range_m = 0.0;
   double bearing_deg = 0.0;
   double range_sd_m = 0.0;
-  double course_deg = 0.0;     // true (over ground)
+  double course_deg = 0.0;  // true (over ground)
   double speed_kn = 0.0;
   double course_sd_deg = 0.0;
   double speed_sd_kn = 0.0;
   double rel_course_deg = 0.0;  // relative motion, as ARPA's relative vector
   double rel_speed_kn = 0.0;
-  double cpa_m = 0.0;          // closest point of approach, from the relative motion
-  double tcpa_s = 0.0;         // time to it; negative once passed
-  double bcr_m = 0.0;          // bow crossing range: where it crosses our heading line ahead
-  double bct_s = 0.0;          // time to that; NaN when it never crosses ahead
-  double length_m = 0.0;       // estimated from the bow and stern edges (ch. 6.4)
-  double confidence = 0.0;     // 0..1
+  double cpa_m = 0.0;       // closest point of approach, from the relative motion
+  double tcpa_s = 0.0;      // time to it; negative once passed
+  double bcr_m = 0.0;       // bow crossing range: where it crosses our heading line ahead
+  double bct_s = 0.0;       // time to that; NaN when it never crosses ahead
+  double length_m = 0.0;    // estimated from the bow and stern edges (ch. 6.4)
+  double confidence = 0.0;  // 0..1
   // Box in the original left image (for overlays): columns and rows spanned by its clusters.
   double u_min_px = 0.0, u_max_px = 0.0, v_min_px = 0.0, v_max_px = 0.0;
   std::vector<TrailPoint> trail;  // past positions, oldest first

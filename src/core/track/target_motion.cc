@@ -1,11 +1,11 @@
 #include "core/track/target_motion.h"
 
-#include <cmath>
-#include <limits>
-
 #include "core/geometry/rotation.h"
 #include "core/track/encounter.h"
 #include "core/util/units.h"
+
+#include <cmath>
+#include <limits>
 
 namespace lookout {
 namespace {
@@ -48,8 +48,7 @@ void DescribeMotion(const ConstantVelocityKalman& filter, double own_speed_kn, b
     const Eigen::Vector2d unit = v_true / speed;
     const Eigen::Vector2d across(unit.y(), -unit.x());
     target->speed_sd_kn = std::sqrt(std::max(0.0, unit.dot(v_cov * unit))) / kKnotMps;
-    target->course_sd_deg =
-        RadToDeg(std::sqrt(std::max(0.0, across.dot(v_cov * across))) / speed);
+    target->course_sd_deg = RadToDeg(std::sqrt(std::max(0.0, across.dot(v_cov * across))) / speed);
   } else {
     target->speed_sd_kn = std::sqrt(v_cov.trace() / 2.0) / kKnotMps;
     target->course_sd_deg = 180.0;

@@ -1,10 +1,10 @@
 #include "core/track/template_follower.h"
 
+#include "core/stereo/ssd_matcher.h"
+
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
-
-#include "core/stereo/ssd_matcher.h"
 
 namespace lookout {
 namespace {
@@ -33,9 +33,11 @@ bool TemplateFollower::Grab(const cv::Mat& image, const cv::Range& valid, const 
   return true;
 }
 
-bool TemplateFollower::Start(const cv::Mat& image, const cv::Range& valid, const Eigen::Vector2d& at_px) {
-  if (!Grab(image, valid, cv::Point(static_cast<int>(std::lround(at_px.x())),
-                                    static_cast<int>(std::lround(at_px.y()))))) {
+bool TemplateFollower::Start(const cv::Mat& image, const cv::Range& valid,
+                             const Eigen::Vector2d& at_px) {
+  if (!Grab(image, valid,
+            cv::Point(static_cast<int>(std::lround(at_px.x())),
+                      static_cast<int>(std::lround(at_px.y()))))) {
     return false;
   }
   cv::Scalar mean, sd;
@@ -45,7 +47,8 @@ bool TemplateFollower::Start(const cv::Mat& image, const cv::Range& valid, const
   return true;
 }
 
-std::optional<Eigen::Vector2d> TemplateFollower::Follow(const cv::Mat& image, const cv::Range& valid) {
+std::optional<Eigen::Vector2d> TemplateFollower::Follow(const cv::Mat& image,
+                                                        const cv::Range& valid) {
   if (template_.empty()) return std::nullopt;
   const int half = options_.template_px / 2;
   const int cx = static_cast<int>(std::lround(position_.x()));
@@ -53,7 +56,8 @@ std::optional<Eigen::Vector2d> TemplateFollower::Follow(const cv::Mat& image, co
   const int reach = half + options_.search_px;
   const cv::Rect area = cv::Rect(cx - reach, cy - reach, 2 * reach + 1, 2 * reach + 1) &
                         cv::Rect(0, valid.start, image.cols, valid.size());
-  if (area.width < options_.template_px + 2 || area.height < options_.template_px + 2) return std::nullopt;
+  if (area.width < options_.template_px + 2 || area.height < options_.template_px + 2)
+    return std::nullopt;
   cv::Mat ssd;
   cv::matchTemplate(Grey(image(area)), template_, ssd, cv::TM_SQDIFF);
   double best;
@@ -66,10 +70,12 @@ std::optional<Eigen::Vector2d> TemplateFollower::Follow(const cv::Mat& image, co
   // Eq. (4-10) along each axis where the neighbours exist.
   double du = 0.0, dv = 0.0;
   if (at.x > 0 && at.x + 1 < ssd.cols) {
-    du = ParabolaVertex(ssd.at<float>(at.y, at.x - 1), ssd.at<float>(at.y, at.x), ssd.at<float>(at.y, at.x + 1));
+    du = ParabolaVertex(ssd.at<float>(at.y, at.x - 1), ssd.at<float>(at.y, at.x),
+                        ssd.at<float>(at.y, at.x + 1));
   }
   if (at.y > 0 && at.y + 1 < ssd.rows) {
-    dv = ParabolaVertex(ssd.at<float>(at.y - 1, at.x), ssd.at<float>(at.y, at.x), ssd.at<float>(at.y + 1, at.x));
+    dv = ParabolaVertex(ssd.at<float>(at.y - 1, at.x), ssd.at<float>(at.y, at.x),
+                        ssd.at<float>(at.y + 1, at.x));
   }
   const cv::Point centre(area.x + at.x + half, area.y + at.y + half);
   position_ = Eigen::Vector2d(centre.x + du, centre.y + dv);

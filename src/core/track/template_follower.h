@@ -8,9 +8,9 @@
 namespace lookout {
 
 struct TemplateFollowerOptions {
-  int template_px = 15;        // side of the square template, odd
-  int search_px = 24;          // how far it may move between frames, each way
-  double min_texture = 6.0;    // grey-level standard deviation a template needs
+  int template_px = 15;           // side of the square template, odd
+  int search_px = 24;             // how far it may move between frames, each way
+  double min_texture = 6.0;       // grey-level standard deviation a template needs
   double max_relative_ssd = 0.5;  // best SSD / (template variance x pixels), else lost
 };
 

@@ -1,12 +1,5 @@
 #include "core/track/tracker.h"
 
-#include <algorithm>
-#include <cmath>
-#include <deque>
-#include <map>
-#include <set>
-#include <tuple>
-
 #include "core/geometry/rotation.h"
 #include "core/track/cluster_tracks.h"
 #include "core/track/clustering.h"
@@ -14,6 +7,13 @@
 #include "core/track/ship_grouping.h"
 #include "core/track/target_motion.h"
 #include "core/track/target_numbers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <set>
+#include <tuple>
 
 namespace lookout {
 namespace {
@@ -23,7 +23,7 @@ constexpr double kOffsetGain = 0.05;           // how fast a member's place on t
 constexpr double kGate1D2 = 10.8;              // chi-square, 1 dof, 99.9 %
 constexpr int kConfidenceFrames = 16;
 constexpr double kLengthGain = 0.1;
-constexpr int kSuppressed = -1;                // cluster track of a cancelled target
+constexpr int kSuppressed = -1;  // cluster track of a cancelled target
 
 struct TargetTrack {
   Target out;
@@ -33,8 +33,8 @@ struct TargetTrack {
   unsigned recent = 0;                     // one bit per frame, set when measured
   int updates = 0;
   double next_trail_s = 0.0;
-  bool updated = false;                    // in the current frame
-  double width_m = 0.0;                    // apparent width across the line of sight, smoothed
+  bool updated = false;  // in the current frame
+  double width_m = 0.0;  // apparent width across the line of sight, smoothed
   // Levelled columns the target's clusters spanned in recent frames, relative to its centre's
   // column: a group seen anywhere on that span belongs to it even if those clusters are gone.
   std::deque<std::tuple<double, double, double>> spans;  // time, from, to
@@ -52,13 +52,15 @@ struct ShipMeasurement {
 
 const char* TrackStateName(TrackState state) {
   switch (state) {
-    case TrackState::kAcquiring: return "acquiring";
-    case TrackState::kTracking: return "tracking";
-    case TrackState::kLost: return "lost";
+    case TrackState::kAcquiring:
+      return "acquiring";
+    case TrackState::kTracking:
+      return "tracking";
+    case TrackState::kLost:
+      return "lost";
   }
   return "?";
 }
-
 
 struct Tracker::State {
   double focal_px = 1.0;
@@ -193,8 +195,8 @@ struct Tracker::State {
     return static_cast<int>(targets.size()) - 1;
   }
 
-  void Measure(TargetTrack& target, const Eigen::Vector2d& xz, double time_s, const TrackerOptions& o,
-               const Eigen::Matrix2d& extra = Eigen::Matrix2d::Zero()) {
+  void Measure(TargetTrack& target, const Eigen::Vector2d& xz, double time_s,
+               const TrackerOptions& o, const Eigen::Matrix2d& extra = Eigen::Matrix2d::Zero()) {
     target.filter.Update(xz, MeasurementCovariance(xz, o) + extra);
     target.last_update_s = time_s;
     if (!target.updated) {
@@ -232,7 +234,8 @@ void Tracker::State::AssignShips(std::vector<ShipMeasurement>* ships, const Trac
     for (const auto& [index, weight] : votes) {
       const Target& a = targets[index].out;
       const Target& b = targets[winner].out;
-      if (a.first_seen_s < b.first_seen_s || (a.first_seen_s == b.first_seen_s && weight > votes[winner])) {
+      if (a.first_seen_s < b.first_seen_s ||
+          (a.first_seen_s == b.first_seen_s && weight > votes[winner])) {
         winner = index;
       }
     }
@@ -277,7 +280,8 @@ void Tracker::State::AssignShips(std::vector<ShipMeasurement>* ships, const Trac
   for (int a : absorbed) {
     bool still_measured = false;
     for (const ShipMeasurement& ship : *ships) still_measured |= ship.target == a;
-    if (!still_measured && targets[a].out.origin == TargetOrigin::kAutomatic) targets[a].out.id = -targets[a].out.id;
+    if (!still_measured && targets[a].out.origin == TargetOrigin::kAutomatic)
+      targets[a].out.id = -targets[a].out.id;
   }
 }
 
@@ -344,7 +348,8 @@ void Tracker::State::DescribeExtent(TargetTrack& target, const std::vector<int>&
   // Length from the extent across the line of sight, corrected for the aspect once the
   // course is known (a ship end-on shows only its beam).
   const double across_m = (lev_max - lev_min) / focal_px * target.filter.position().norm();
-  target.width_m = target.width_m > 0.0 ? target.width_m + kLengthGain * (across_m - target.width_m) : across_m;
+  target.width_m =
+      target.width_m > 0.0 ? target.width_m + kLengthGain * (across_m - target.width_m) : across_m;
   double length = across_m;
   if (target.out.state == TrackState::kTracking && std::isfinite(target.out.course_deg) &&
       target.out.speed_kn > 1.0) {
@@ -389,18 +394,22 @@ void Tracker::State::MergeMovingAsOne(const TrackerOptions& o) {
       const auto [o_min, o_max] = RecentSpan(older);
       const auto [y_min, y_max] = RecentSpan(younger);
       const double gap_px = std::max(y_min - o_max, o_min - y_max);
-      const double range_tolerance = o.group_range_sigmas * std::sqrt(2.0) *
-                                         StereoRangeSd(range, focal_px, baseline_m, o.disparity_sd_px) +
-                                     o.group_gap_m;
+      const double range_tolerance =
+          o.group_range_sigmas * std::sqrt(2.0) *
+              StereoRangeSd(range, focal_px, baseline_m, o.disparity_sd_px) +
+          o.group_gap_m;
       if (gap_px / focal_px * range > o.merge_gap_m || range_gap > range_tolerance) continue;
       // Both velocities must be known well enough to say they agree.
       const auto velocity_sd = [](const TargetTrack& t) {
         return std::sqrt(t.filter.covariance().bottomRightCorner<2, 2>().trace());
       };
-      if (velocity_sd(older) > o.merge_speed_mps || velocity_sd(younger) > o.merge_speed_mps) continue;
-      if ((older.filter.velocity() - younger.filter.velocity()).norm() > o.merge_speed_mps) continue;
+      if (velocity_sd(older) > o.merge_speed_mps || velocity_sd(younger) > o.merge_speed_mps)
+        continue;
+      if ((older.filter.velocity() - younger.filter.velocity()).norm() > o.merge_speed_mps)
+        continue;
       // Weighted by how many clusters each holds: the middle of the ship seen so far.
-      const double wa = std::max<size_t>(1, older.offsets.size()), wb = std::max<size_t>(1, younger.offsets.size());
+      const double wa = std::max<size_t>(1, older.offsets.size()),
+                   wb = std::max<size_t>(1, younger.offsets.size());
       older.filter.ShiftPosition((wa * a + wb * b) / (wa + wb) - a);
       for (ClusterTrack& c : clusters.tracks()) {
         if (c.target_id == younger.out.id) c.target_id = older.out.id;
@@ -415,7 +424,8 @@ void Tracker::State::MergeMovingAsOne(const TrackerOptions& o) {
   }
 }
 
-void Tracker::State::ApplyManual(const std::vector<ManualMeasurement>& manual, const TrackerOptions& o) {
+void Tracker::State::ApplyManual(const std::vector<ManualMeasurement>& manual,
+                                 const TrackerOptions& o) {
   for (const ManualMeasurement& m : manual) {
     if (!m.found) continue;
     for (TargetTrack& target : targets) {
@@ -470,7 +480,8 @@ void Tracker::State::Publish(const TrackerInput& input, const TrackerOptions& o)
                        std::min(1.0, t.updates / static_cast<double>(kConfidenceFrames));
     if (t.updated && time_s >= t.next_trail_s && o.trail_points > 0) {
       t.out.trail.push_back({time_s, t.filter.position()});
-      if (static_cast<int>(t.out.trail.size()) > o.trail_points) t.out.trail.erase(t.out.trail.begin());
+      if (static_cast<int>(t.out.trail.size()) > o.trail_points)
+        t.out.trail.erase(t.out.trail.begin());
       t.next_trail_s = time_s + o.trail_interval_s;
     }
     published.push_back(t.out);
@@ -514,7 +525,8 @@ TrackerOutput Tracker::Update(const TrackerInput& input, const TrackerOptions& o
   std::vector<int> candidates;
   const auto& tracks = s.clusters.tracks();
   for (int i = 0; i < static_cast<int>(tracks.size()); ++i) {
-    if (tracks[i].hit && tracks[i].confirmed && tracks[i].target_id != kSuppressed) candidates.push_back(i);
+    if (tracks[i].hit && tracks[i].confirmed && tracks[i].target_id != kSuppressed)
+      candidates.push_back(i);
   }
   std::vector<ShipMeasurement> ships;
   for (auto& group : GroupIntoShips(tracks, candidates, s.focal_px, s.baseline_m, options)) {

@@ -1,12 +1,12 @@
 #pragma once
 
-#include <map>
-#include <memory>
-#include <vector>
-
 #include "core/pipeline/frame_result.h"
 #include "core/track/target.h"
 #include "core/util/parameters.h"
+
+#include <map>
+#include <memory>
+#include <vector>
 
 namespace lookout {
 
@@ -14,12 +14,12 @@ namespace lookout {
 // pixels: azimuth and elevation angles times the focal length, so a cluster does not smear
 // while the ship rolls; on a level ship they are the image's own pixels.
 struct ClusterOptions {
-  double max_du_px = 12.0;       // column distance from the running mean, 0.5..500
-  double max_dv_px = 10.0;       // row distance, 0.5..500
-  double max_dd_px = 0.6;        // disparity difference, 0.01..50
-  double max_dd_share = 0.08;    // or this share of the disparity, whichever is larger, 0..1
-  bool split_polarity = true;    // (+) and (-) edges cluster separately (ch. 6.4)
-  int min_points = 2;            // smaller clusters are dropped, 1..1000
+  double max_du_px = 12.0;     // column distance from the running mean, 0.5..500
+  double max_dv_px = 10.0;     // row distance, 0.5..500
+  double max_dd_px = 0.6;      // disparity difference, 0.01..50
+  double max_dd_share = 0.08;  // or this share of the disparity, whichever is larger, 0..1
+  bool split_polarity = true;  // (+) and (-) edges cluster separately (ch. 6.4)
+  int min_points = 2;          // smaller clusters are dropped, 1..1000
   void Check() const;
 };
 
@@ -30,45 +30,45 @@ const ParameterTable<ClusterOptions>& ClusterParameters();
 struct TrackerOptions {
   ClusterOptions cluster;
   // Association of a frame's clusters to the tracked clusters, on their predicted place.
-  double gate_du_px = 16.0;     // 0.5..500
-  double gate_dv_px = 12.0;     // 0.5..500
+  double gate_du_px = 16.0;  // 0.5..500
+  double gate_dv_px = 12.0;  // 0.5..500
   // A few times the frame-to-frame disparity noise of a cluster mean, which the cameras'
   // vibration makes common to the whole frame (~0.15 px on the demo rig until hull points
   // correct it, ch. 7.2.2).
   double gate_dd_px = 0.6;      // 0.01..50
   double gate_dd_share = 0.05;  // 0..1: ships closing fast at short range
-  int confirm_hits = 5;         // M: hits before a cluster counts (feedback against glitter), 1..100
-  int max_misses = 5;           // K: frames without a hit before a cluster is removed, 1..1000
+  int confirm_hits = 5;  // M: hits before a cluster counts (feedback against glitter), 1..100
+  int max_misses = 5;    // K: frames without a hit before a cluster is removed, 1..1000
   // Candidates (not yet confirmed) go sooner and must hit closer to their prediction: chance
   // alignments of glitter rarely repeat M times in a row in a small window.
-  int candidate_max_misses = 2;     // 1..1000
+  int candidate_max_misses = 2;       // 1..1000
   double candidate_gate_share = 0.5;  // of the gates, 0.05..1
   // Eq. (4-11): 2nd-order Butterworth low-pass on each cluster's disparity; 0 switches it off.
   double disparity_cutoff_hz = 0.0;  // 0..100
   // Clusters whose ranges agree and whose gap across the line of sight is below this are one
   // ship (bow and stern edges, superstructure between).
-  double group_gap_m = 50.0;    // 0..1000
+  double group_gap_m = 50.0;        // 0..1000
   double group_range_sigmas = 3.0;  // range agreement in standard deviations, 0.1..100
   // Disparity error between two clusters of one frame: matching alone, as the cameras'
   // vibration shifts both alike (so it is well below disparity_sd_px).
   double group_disparity_sd_px = 0.05;  // 0.001..10
   // Kalman filter on position (constant velocity): measurement and process noise.
-  double disparity_sd_px = 0.15;   // 0.001..10
-  double bearing_sd_deg = 0.03;    // 0.0001..10
+  double disparity_sd_px = 0.15;  // 0.001..10
+  double bearing_sd_deg = 0.03;   // 0.0001..10
   // How much a ship's measured middle moves about on it from frame to frame, as edges come
   // and go: it dominates across the line of sight, where the bearing itself is precise.
-  double centre_sd_m = 20.0;       // 0..1000
+  double centre_sd_m = 20.0;           // 0..1000
   double acceleration_sd_mps2 = 0.05;  // 0.0001..10
   // Two targets that move as one with at most merge_gap_m between their ends are one ship
   // whose middle showed no edges: the younger merges into the older once both are this old.
-  double merge_after_s = 2.0;       // 0..600
-  double merge_gap_m = 250.0;       // 0..1000: a VLCC's flat deck between bow and bridge
-  double merge_speed_mps = 1.0;     // largest difference of their velocities, 0..20
-  double confirm_s = 2.0;       // acquiring -> tracking after this long with hits, 0..600
-  double lost_after_s = 3.0;    // tracking -> lost without measurements, 0.1..600
-  double drop_after_s = 30.0;   // lost -> dropped, number freed, 0.1..3600
+  double merge_after_s = 2.0;      // 0..600
+  double merge_gap_m = 250.0;      // 0..1000: a VLCC's flat deck between bow and bridge
+  double merge_speed_mps = 1.0;    // largest difference of their velocities, 0..20
+  double confirm_s = 2.0;          // acquiring -> tracking after this long with hits, 0..600
+  double lost_after_s = 3.0;       // tracking -> lost without measurements, 0.1..600
+  double drop_after_s = 30.0;      // lost -> dropped, number freed, 0.1..3600
   double trail_interval_s = 10.0;  // one trail point every, 0.1..600
-  int trail_points = 36;        // kept, 0..10000
+  int trail_points = 36;           // kept, 0..10000
   void Check() const;
 };
 
@@ -78,7 +78,7 @@ const ParameterTable<TrackerOptions>& TrackerParameters();
 // A manual target's measurement in one frame (ch. 3.4): its template found and triangulated.
 struct ManualMeasurement {
   int id = 0;
-  bool found = false;         // false: the template was lost or the point did not match
+  bool found = false;  // false: the template was lost or the point did not match
   Eigen::Vector2d xz_m = Eigen::Vector2d::Zero();
   Eigen::Vector2d left_px = Eigen::Vector2d::Zero();  // original left image
 };

@@ -21,9 +21,9 @@ namespace internal {
 }  // namespace lookout
 
 // LOOKOUT_CHECK(cond) << "context";  throws lookout::Error with the streamed message.
-#define LOOKOUT_CHECK(condition)                                                        \
-  if (condition) {                                                                      \
-  } else                                                                                \
+#define LOOKOUT_CHECK(condition) \
+  if (condition) {               \
+  } else                         \
     ::lookout::internal::CheckMessage(__FILE__, __LINE__, #condition).stream()
 
 #define LOOKOUT_CHECK_OP(a, op, b) LOOKOUT_CHECK((a)op(b)) << "(" << (a) << " vs " << (b) << ") "

@@ -1,13 +1,13 @@
 #include "core/util/parameters.h"
 
+#include "core/util/check.h"
+#include "core/util/yaml_fields.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
-
-#include "core/util/check.h"
-#include "core/util/yaml_fields.h"
 
 namespace lookout {
 namespace {
@@ -25,27 +25,33 @@ std::string ParameterRangeError(const ParameterInfo& info, double value) {
   if (ok) return "";
   std::string range;
   switch (info.kind) {
-    case ParameterKind::kBool: range = "true or false"; break;
+    case ParameterKind::kBool:
+      range = "true or false";
+      break;
     case ParameterKind::kChoice: {
       range = "one of";
       for (const std::string& c : info.choices) range += " " + c;
       break;
     }
     default:
-      range = "[" + Number(info.min) + ", " + Number(info.max) + "]" + (info.unit.empty() ? "" : " " + info.unit);
+      range = "[" + Number(info.min) + ", " + Number(info.max) + "]" +
+              (info.unit.empty() ? "" : " " + info.unit);
   }
-  return info.key + " must be " + (info.kind == ParameterKind::kChoice || info.kind == ParameterKind::kBool ? "" : "in ") +
+  return info.key + " must be " +
+         (info.kind == ParameterKind::kChoice || info.kind == ParameterKind::kBool ? "" : "in ") +
          range + ", got " + Number(value);
 }
 
 std::string FormatParameter(const ParameterInfo& info, double value) {
   switch (info.kind) {
-    case ParameterKind::kBool: return value != 0.0 ? "true" : "false";
+    case ParameterKind::kBool:
+      return value != 0.0 ? "true" : "false";
     case ParameterKind::kChoice: {
       const int i = static_cast<int>(value);
       return i >= 0 && i < static_cast<int>(info.choices.size()) ? info.choices[i] : Number(value);
     }
-    default: return Number(value);
+    default:
+      return Number(value);
   }
 }
 
@@ -73,8 +79,9 @@ double ParseParameter(const ParameterInfo& info, const std::string& text) {
     }
   }
   if (!parsed) {
-    const char* expected = info.kind == ParameterKind::kInt ? "an integer"
-                           : info.kind == ParameterKind::kDouble ? "a number" : "a valid value";
+    const char* expected = info.kind == ParameterKind::kInt      ? "an integer"
+                           : info.kind == ParameterKind::kDouble ? "a number"
+                                                                 : "a valid value";
     throw Error(info.key + ": expected " + expected + ", got '" + text + "'");
   }
   const std::string error = ParameterRangeError(info, value);
@@ -102,7 +109,8 @@ void Flatten(const YAML::Node& node, const std::string& prefix, const std::strin
 
 }  // namespace
 
-std::vector<ParameterText> FlattenYamlParameters(const std::string& yaml_text, const std::string& label) {
+std::vector<ParameterText> FlattenYamlParameters(const std::string& yaml_text,
+                                                 const std::string& label) {
   const YAML::Node root = ParseYamlText(yaml_text, label);
   std::vector<ParameterText> out;
   if (root.IsNull()) return out;

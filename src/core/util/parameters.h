@@ -36,23 +36,37 @@ class ParameterTable {
   template <typename F>
   ParameterTable& Double(std::string key, std::string description, std::string unit, double min,
                          double max, F field) {
-    return Add({std::move(key), std::move(description), std::move(unit), ParameterKind::kDouble, min, max, {}},
-               [field](const O& o) { return field(const_cast<O&>(o)); },
-               [field](O& o, double v) { field(o) = v; });
+    return Add(
+        {std::move(key),
+         std::move(description),
+         std::move(unit),
+         ParameterKind::kDouble,
+         min,
+         max,
+         {}},
+        [field](const O& o) { return field(const_cast<O&>(o)); },
+        [field](O& o, double v) { field(o) = v; });
   }
   template <typename F>
   ParameterTable& Int(std::string key, std::string description, std::string unit, int min, int max,
                       F field) {
-    return Add({std::move(key), std::move(description), std::move(unit), ParameterKind::kInt,
-                static_cast<double>(min), static_cast<double>(max), {}},
-               [field](const O& o) { return static_cast<double>(field(const_cast<O&>(o))); },
-               [field](O& o, double v) { field(o) = static_cast<int>(v); });
+    return Add(
+        {std::move(key),
+         std::move(description),
+         std::move(unit),
+         ParameterKind::kInt,
+         static_cast<double>(min),
+         static_cast<double>(max),
+         {}},
+        [field](const O& o) { return static_cast<double>(field(const_cast<O&>(o))); },
+        [field](O& o, double v) { field(o) = static_cast<int>(v); });
   }
   template <typename F>
   ParameterTable& Bool(std::string key, std::string description, F field) {
-    return Add({std::move(key), std::move(description), "", ParameterKind::kBool, 0.0, 1.0, {}},
-               [field](const O& o) { return field(const_cast<O&>(o)) ? 1.0 : 0.0; },
-               [field](O& o, double v) { field(o) = v != 0.0; });
+    return Add(
+        {std::move(key), std::move(description), "", ParameterKind::kBool, 0.0, 1.0, {}},
+        [field](const O& o) { return field(const_cast<O&>(o)) ? 1.0 : 0.0; },
+        [field](O& o, double v) { field(o) = v != 0.0; });
   }
   // Choices by name, in the enum's order.
   template <typename F>
@@ -60,9 +74,11 @@ class ParameterTable {
                          F field) {
     using Enum = std::remove_reference_t<decltype(field(std::declval<O&>()))>;
     const double last = static_cast<double>(names.size()) - 1.0;
-    return Add({std::move(key), std::move(description), "", ParameterKind::kChoice, 0.0, last, std::move(names)},
-               [field](const O& o) { return static_cast<double>(field(const_cast<O&>(o))); },
-               [field](O& o, double v) { field(o) = static_cast<Enum>(static_cast<int>(v)); });
+    return Add(
+        {std::move(key), std::move(description), "", ParameterKind::kChoice, 0.0, last,
+         std::move(names)},
+        [field](const O& o) { return static_cast<double>(field(const_cast<O&>(o))); },
+        [field](O& o, double v) { field(o) = static_cast<Enum>(static_cast<int>(v)); });
   }
 
   // The parameters of a nested options struct, keys prefixed ("cluster." + "max_du_px").
@@ -73,7 +89,8 @@ class ParameterTable {
       info.key = prefix + info.key;
       auto get = e.get;
       auto set = e.set;
-      Add(std::move(info), [get, field](const O& o) { return get(field(const_cast<O&>(o))); },
+      Add(
+          std::move(info), [get, field](const O& o) { return get(field(const_cast<O&>(o))); },
           [set, field](O& o, double v) { set(field(o), v); });
     }
     return *this;
@@ -107,7 +124,8 @@ double ParseParameter(const ParameterInfo& info, const std::string& text);
 
 // Throws lookout::Error with the first out-of-range field; `prefix` is put before its key.
 template <typename O>
-void CheckParameters(const ParameterTable<O>& table, const O& options, const std::string& prefix = "");
+void CheckParameters(const ParameterTable<O>& table, const O& options,
+                     const std::string& prefix = "");
 
 // A YAML options map flattened to dotted keys with their scalar text and line, for files.
 struct ParameterText {
@@ -116,7 +134,8 @@ struct ParameterText {
   int line = 0;
 };
 // Throws lookout::Error naming `label` and the line for a syntax error or a non-scalar leaf.
-std::vector<ParameterText> FlattenYamlParameters(const std::string& yaml_text, const std::string& label);
+std::vector<ParameterText> FlattenYamlParameters(const std::string& yaml_text,
+                                                 const std::string& label);
 // Nested YAML of dotted keys and values, in the given order.
 std::string NestYamlParameters(const std::vector<std::pair<std::string, std::string>>& values);
 
@@ -125,8 +144,8 @@ std::string NestYamlParameters(const std::vector<std::pair<std::string, std::str
 // top-level map are read ("tracking" reads tracking.confirm_hits as confirm_hits); without
 // one, the keys under the `other_sections` maps are left to their own tables.
 template <typename O>
-O ParseParameters(const ParameterTable<O>& table, const std::string& yaml_text, const std::string& label,
-                  O options = O{}, const std::string& section = "",
+O ParseParameters(const ParameterTable<O>& table, const std::string& yaml_text,
+                  const std::string& label, O options = O{}, const std::string& section = "",
                   const std::vector<std::string>& other_sections = {});
 // All parameters as YAML, loadable by ParseParameters.
 template <typename O>

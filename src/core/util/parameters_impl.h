@@ -13,8 +13,8 @@ void CheckParameters(const ParameterTable<O>& table, const O& options, const std
 }
 
 template <typename O>
-O ParseParameters(const ParameterTable<O>& table, const std::string& yaml_text, const std::string& label,
-                  O options, const std::string& section,
+O ParseParameters(const ParameterTable<O>& table, const std::string& yaml_text,
+                  const std::string& label, O options, const std::string& section,
                   const std::vector<std::string>& other_sections) {
   const std::string prefix = section.empty() ? "" : section + ".";
   const auto in_other_section = [&other_sections](const std::string& key) {
@@ -41,7 +41,8 @@ O ParseParameters(const ParameterTable<O>& table, const std::string& yaml_text, 
 template <typename O>
 std::string FormatParameters(const ParameterTable<O>& table, const O& options) {
   std::vector<std::pair<std::string, std::string>> values;
-  for (const auto& e : table.entries()) values.emplace_back(e.info.key, FormatParameter(e.info, e.get(options)));
+  for (const auto& e : table.entries())
+    values.emplace_back(e.info.key, FormatParameter(e.info, e.get(options)));
   return NestYamlParameters(values);
 }
 

@@ -1,10 +1,10 @@
 #include "core/util/resources.h"
 
+#include "core/util/check.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace fs = std::filesystem;

@@ -1,11 +1,11 @@
 #include "core/util/yaml_fields.h"
 
+#include "core/util/check.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include "core/util/check.h"
 
 namespace lookout {
 

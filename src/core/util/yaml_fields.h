@@ -26,7 +26,7 @@ class YamlFields {
   std::string String(const char* key) const;
   std::string String(const char* key, const std::string& fallback) const;
   std::vector<double> Doubles(const char* key, size_t count) const;  // required, exact length
-  YamlFields Map(const char* key) const;  // required sub-map
+  YamlFields Map(const char* key) const;                             // required sub-map
   YamlFields MapOrEmpty(const char* key) const;
   std::vector<YamlFields> List(const char* key) const;  // optional list of maps
 

@@ -29,23 +29,25 @@ QString DistortionText(const Distortion& d) {
 }
 
 QString IntrinsicsHtml(const Intrinsics& k, const Distortion& d) {
-  return QObject::tr("<table cellspacing='4'>"
-                     "<tr><td>K</td><td align='right'>%1</td><td align='right'>%2</td>"
-                     "<td align='right'>%3</td></tr>"
-                     "<tr><td></td><td align='right'>0</td><td align='right'>%4</td>"
-                     "<td align='right'>%5</td></tr>"
-                     "<tr><td></td><td align='right'>0</td><td align='right'>0</td>"
-                     "<td align='right'>1</td></tr></table>"
-                     "field of view %6° · lens: %7")
+  return QObject::tr(
+             "<table cellspacing='4'>"
+             "<tr><td>K</td><td align='right'>%1</td><td align='right'>%2</td>"
+             "<td align='right'>%3</td></tr>"
+             "<tr><td></td><td align='right'>0</td><td align='right'>%4</td>"
+             "<td align='right'>%5</td></tr>"
+             "<tr><td></td><td align='right'>0</td><td align='right'>0</td>"
+             "<td align='right'>1</td></tr></table>"
+             "field of view %6° · lens: %7")
       .arg(Num(k.alpha_u, 2), Num(k.beta, 2), Num(k.u0, 2), Num(k.alpha_v, 2), Num(k.v0, 2),
            Num(k.HfovDeg(), 2), DistortionText(d));
 }
 
 QString PoseHtml(const CameraCalibration& c) {
   const RigCamera& cam = c.camera;
-  return QObject::tr("φx %1°, φy %2°, φz %3° (± %4, %5, %6)<br>"
-                     "T %7, %8, %9 m (± %10, %11, %12)<br>"
-                     "residual RMS %13 px over %14 points, %15 outliers (%16)")
+  return QObject::tr(
+             "φx %1°, φy %2°, φz %3° (± %4, %5, %6)<br>"
+             "T %7, %8, %9 m (± %10, %11, %12)<br>"
+             "residual RMS %13 px over %14 points, %15 outliers (%16)")
       .arg(Num(cam.phi_deg.x(), 4), Num(cam.phi_deg.y(), 4), Num(cam.phi_deg.z(), 4))
       .arg(Num(c.sigma_phi_deg.x(), 4), Num(c.sigma_phi_deg.y(), 4), Num(c.sigma_phi_deg.z(), 4))
       .arg(Num(cam.position_ship_m.x(), 3), Num(cam.position_ship_m.y(), 3),

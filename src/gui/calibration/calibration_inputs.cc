@@ -15,7 +15,8 @@ namespace {
 
 bool IsImageFile(const fs::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" ||
          ext == ".tiff" || ext == ".ppm" || ext == ".pgm";
 }
@@ -30,7 +31,8 @@ std::vector<std::string> ListCameraImages(const std::string& folder, Side side) 
   for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
     if (!entry.is_regular_file() || !IsImageFile(entry.path())) continue;
     all.push_back(entry.path().string());
-    if (entry.path().filename().string().rfind(prefix, 0) == 0) mine.push_back(entry.path().string());
+    if (entry.path().filename().string().rfind(prefix, 0) == 0)
+      mine.push_back(entry.path().string());
   }
   std::vector<std::string>& chosen = mine.empty() ? all : mine;
   std::sort(chosen.begin(), chosen.end());
@@ -53,8 +55,8 @@ std::array<LabelledImages, 2> ReadRecordingViews(const std::string& dir, int fir
   LOOKOUT_CHECK(step >= 1 && max_views >= 1 && first >= 0) << "bad frame selection";
   RecordingReader reader(dir);
   std::array<LabelledImages, 2> out;
-  for (int64_t i = first; i < reader.frame_count() && static_cast<int>(out[0].images.size()) < max_views;
-       i += step) {
+  for (int64_t i = first;
+       i < reader.frame_count() && static_cast<int>(out[0].images.size()) < max_views; i += step) {
     const StereoFrame frame = reader.Read(i);
     for (int side = 0; side < 2; ++side) {
       out[side].labels.push_back("frame " + std::to_string(i));
@@ -67,11 +69,10 @@ std::array<LabelledImages, 2> ReadRecordingViews(const std::string& dir, int fir
 std::array<cv::Mat, 2> ReadRecordingFrame(const std::string& dir, int index) {
   RecordingReader reader(dir);
   LOOKOUT_CHECK(index >= 0 && index < reader.frame_count())
-      << dir << ": frame " << index << " does not exist (the recording has "
-      << reader.frame_count() << " frames)";
+      << dir << ": frame " << index << " does not exist (the recording has " << reader.frame_count()
+      << " frames)";
   const StereoFrame frame = reader.Read(index);
   return {frame.left, frame.right};
 }
-
 
 }  // namespace lookout::gui

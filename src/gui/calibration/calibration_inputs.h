@@ -32,5 +32,4 @@ std::array<LabelledImages, 2> ReadRecordingViews(const std::string& dir, int fir
 // One frame of a recording, both cameras.
 std::array<cv::Mat, 2> ReadRecordingFrame(const std::string& dir, int index);
 
-
 }  // namespace lookout::gui

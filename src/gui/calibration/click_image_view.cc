@@ -96,10 +96,12 @@ void ClickImageView::paintEvent(QPaintEvent*) {
   painter.drawImage(target, image_);
   // Dimmed as the video is: a bright image would spoil a dark-adapted eye at night.
   if (colors.video_brightness < 1.0) {
-    painter.fillRect(target, QColor(0, 0, 0, static_cast<int>(255 * (1.0 - colors.video_brightness))));
+    painter.fillRect(target,
+                     QColor(0, 0, 0, static_cast<int>(255 * (1.0 - colors.video_brightness))));
   }
   painter.setRenderHint(QPainter::Antialiasing, true);
-  DrawMarks(painter, [this](const QPointF& p) { return ImageToWidget(p); }, true);
+  DrawMarks(
+      painter, [this](const QPointF& p) { return ImageToWidget(p); }, true);
   if (magnifier_at_) DrawMagnifier(painter);
 }
 
@@ -160,11 +162,12 @@ void ClickImageView::DrawMagnifier(QPainter& painter) const {
   painter.fillRect(inset, colors.video_surround);
   // Nearest-neighbour: the officer sees the real pixels, not an interpolation.
   painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
-  const QRectF source(at.x() + 0.5 - half_image_px, at.y() + 0.5 - half_image_px,
-                      2 * half_image_px, 2 * half_image_px);
+  const QRectF source(at.x() + 0.5 - half_image_px, at.y() + 0.5 - half_image_px, 2 * half_image_px,
+                      2 * half_image_px);
   painter.drawImage(inset, image_, source);
   if (colors.video_brightness < 1.0) {
-    painter.fillRect(inset, QColor(0, 0, 0, static_cast<int>(255 * (1.0 - colors.video_brightness))));
+    painter.fillRect(inset,
+                     QColor(0, 0, 0, static_cast<int>(255 * (1.0 - colors.video_brightness))));
   }
   painter.setRenderHint(QPainter::Antialiasing, true);
   DrawMarks(painter, to_inset, false);
@@ -178,7 +181,8 @@ void ClickImageView::DrawMagnifier(QPainter& painter) const {
   painter.setBrush(Qt::NoBrush);
   painter.drawRect(inset);
   const QString text = QStringLiteral("%1, %2 px").arg(at.x(), 0, 'f', 1).arg(at.y(), 0, 'f', 1);
-  const QRectF label(inset.left(), inset.bottom() + 2, inset.width(), painter.fontMetrics().height() + 4);
+  const QRectF label(inset.left(), inset.bottom() + 2, inset.width(),
+                     painter.fontMetrics().height() + 4);
   painter.fillRect(label, colors.label_background);
   painter.setPen(colors.label_text);
   painter.drawText(label, Qt::AlignCenter, text);

@@ -27,7 +27,7 @@ class ClickImageView : public QWidget {
     QPointF image_px;
     QColor color;
     Shape shape = Shape::kCross;
-    QString label;  // drawn beside the mark; empty: none
+    QString label;                   // drawn beside the mark; empty: none
     std::optional<QPointF> line_to;  // e.g. the reprojection of a clicked point
   };
 

@@ -31,8 +31,9 @@ HullClickPage::HullClickPage(HullWizardState* state, Side side, QWidget* parent)
     : QWizardPage(parent), state_(state), side_(side) {
   const QString camera = side == Side::kLeft ? tr("left") : tr("right");
   setTitle(tr("Hull points in the %1 camera").arg(camera));
-  setSubTitle(tr("Click at least two stable marks on the hull (corners of a painted checker "
-                 "work best), far apart in the image, and give their ship coordinates."));
+  setSubTitle(
+      tr("Click at least two stable marks on the hull (corners of a painted checker "
+         "work best), far apart in the image, and give their ship coordinates."));
   auto* layout = new QVBoxLayout(this);
   auto* splitter = new QSplitter(Qt::Horizontal, this);
   image_ = new ClickImageView(splitter);
@@ -47,8 +48,8 @@ HullClickPage::HullClickPage(HullWizardState* state, Side side, QWidget* parent)
   buttons->addStretch(1);
   panel_layout->addLayout(buttons);
   table_ = MakePointTable(
-      {tr("Name"), tr("X m"), tr("Y m"), tr("Z m"), tr("u px"), tr("v px"), tr("Template")},
-      520, panel);
+      {tr("Name"), tr("X m"), tr("Y m"), tr("Z m"), tr("u px"), tr("v px"), tr("Template")}, 520,
+      panel);
   panel_layout->addWidget(table_, 1);
   auto* preview = new QHBoxLayout;
   template_ = new QLabel(panel);
@@ -180,7 +181,8 @@ void HullClickPage::FillTable() {
       table_->setItem(r, 1 + a, item);
     }
     for (int a = 0; a < 2; ++a) {
-      auto* item = new QTableWidgetItem(p.pixel[s] ? QString::number((*p.pixel[s])[a], 'f', 2) : QString());
+      auto* item =
+          new QTableWidgetItem(p.pixel[s] ? QString::number((*p.pixel[s])[a], 'f', 2) : QString());
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       item->setFlags(item->flags() & ~Qt::ItemIsEditable);
       table_->setItem(r, kColumnU + a, item);
@@ -269,8 +271,8 @@ void HullClickPage::ShowTemplate() {
                         cv::Rect(0, 0, frame.cols, frame.rows);
   if (rect.area() == 0) return;
   const QImage patch = MatToQImage(frame(rect).clone());
-  template_->setPixmap(QPixmap::fromImage(patch.scaled(patch.size() * kTemplateZoom)).scaled(
-      template_->size(), Qt::KeepAspectRatio, Qt::FastTransformation));
+  template_->setPixmap(QPixmap::fromImage(patch.scaled(patch.size() * kTemplateZoom))
+                           .scaled(template_->size(), Qt::KeepAspectRatio, Qt::FastTransformation));
   const TemplateDistinctiveness& c = p.check[s];
   const QString rival = c.second_peak < -0.5
                             ? tr("no other peak within the tracker's search")
@@ -286,7 +288,9 @@ void HullClickPage::ShowTemplate() {
                                    .arg(QString::fromStdString(c.reason).toHtmlEscaped()));
 }
 
-void HullClickPage::SetMessage(const QString& text, bool error) { ShowPageMessage(message_, text, error); }
+void HullClickPage::SetMessage(const QString& text, bool error) {
+  ShowPageMessage(message_, text, error);
+}
 
 QString HullClickPage::message() const { return message_->text(); }
 

@@ -5,6 +5,8 @@
 #include "gui/calibration/hull_click_page.h"
 #include "gui/calibration/hull_track_page.h"
 
+#include <functional>
+
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -15,8 +17,6 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
-
-#include <functional>
 
 namespace lookout::gui {
 namespace {
@@ -40,8 +40,9 @@ QWidget* BrowseRow(QWidget* parent, QLineEdit* edit, const std::function<QString
 HullSourcePage::HullSourcePage(HullWizardState* state, QWidget* parent)
     : QWizardPage(parent), state_(state) {
   setTitle(tr("Rig and recording"));
-  setSubTitle(tr("Hull points are clicked in one frame of the recording, which gives their "
-                 "templates, then tracked over the whole recording."));
+  setSubTitle(
+      tr("Hull points are clicked in one frame of the recording, which gives their "
+         "templates, then tracked over the whole recording."));
   auto* layout = new QVBoxLayout(this);
   auto* form = new QFormLayout;
   rig_ = new QLineEdit(this);
@@ -51,7 +52,8 @@ HullSourcePage::HullSourcePage(HullWizardState* state, QWidget* parent)
                                                      tr("Rig files (*.yaml);;All files (*)"));
                }));
   form->addRow(tr("Recording:"), BrowseRow(this, recording_, [this] {
-                 return QFileDialog::getExistingDirectory(this, tr("Recording"), recording_->text());
+                 return QFileDialog::getExistingDirectory(this, tr("Recording"),
+                                                          recording_->text());
                }));
   frame_ = new QSpinBox(this);
   frame_->setRange(0, 10'000'000);
@@ -59,7 +61,8 @@ HullSourcePage::HullSourcePage(HullWizardState* state, QWidget* parent)
   half_px_->setRange(4, 60);
   half_px_->setValue(state->template_half_px);
   half_px_->setSuffix(tr(" px"));
-  half_px_->setToolTip(tr("Half side of each template: it should cover the mark only, no sea or sky"));
+  half_px_->setToolTip(
+      tr("Half side of each template: it should cover the mark only, no sea or sky"));
   form->addRow(tr("Click in frame:"), frame_);
   form->addRow(tr("Template half side:"), half_px_);
   form->setFieldGrowthPolicy(QFormLayout::ExpandingFieldsGrow);
@@ -99,13 +102,14 @@ bool HullSourcePage::validatePage() {
       const Intrinsics& k = rig.camera(side).intrinsics;
       const cv::Mat& image = frame[static_cast<int>(side)];
       if (k.width_px != image.cols || k.height_px != image.rows) {
-        throw std::runtime_error(tr("The rig's %1 camera is %2×%3 px, the recording's images %4×%5 px.")
-                                     .arg(SideName(side))
-                                     .arg(k.width_px)
-                                     .arg(k.height_px)
-                                     .arg(image.cols)
-                                     .arg(image.rows)
-                                     .toStdString());
+        throw std::runtime_error(
+            tr("The rig's %1 camera is %2×%3 px, the recording's images %4×%5 px.")
+                .arg(SideName(side))
+                .arg(k.width_px)
+                .arg(k.height_px)
+                .arg(image.cols)
+                .arg(image.rows)
+                .toStdString());
       }
     }
     state_->rig_path = rig_->text().trimmed();
@@ -114,7 +118,8 @@ bool HullSourcePage::validatePage() {
     state_->template_half_px = half_px_->value();
     // The rig's own hull points, if any, to be clicked again in this frame.
     if (state_->points.empty()) {
-      for (const HullPoint& p : rig.hull_points) state_->points.push_back({p.name, p.position_ship_m, {}, {}});
+      for (const HullPoint& p : rig.hull_points)
+        state_->points.push_back({p.name, p.position_ship_m, {}, {}});
     }
     state_->rig = std::move(rig);
     state_->frame = std::move(frame);

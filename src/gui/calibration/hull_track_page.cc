@@ -30,7 +30,8 @@ HullTrackPage::Job Track(StereoRig rig, HullTemplates templates, std::string rec
   try {
     HullPointTracker tracker(rig, templates);
     RecordingReader reader(recording_dir);
-    const int total = static_cast<int>(std::min<int64_t>(reader.frame_count(), HullTrackPage::kMaxFrames));
+    const int total =
+        static_cast<int>(std::min<int64_t>(reader.frame_count(), HullTrackPage::kMaxFrames));
     progress->total = total;
     StereoFrame frame;
     const HullPointOptions options;
@@ -63,9 +64,10 @@ int Found(const CameraRotation& r) {
 HullTrackPage::HullTrackPage(HullWizardState* state, QWidget* parent)
     : QWizardPage(parent), state_(state) {
   setTitle(tr("Tracking the hull points"));
-  setSubTitle(tr("Each camera's rotation to the ship re-estimated in every frame from the hull "
-                 "points (φx, φy, φz in degrees, K and T fixed): it should stay steady, apart "
-                 "from the cameras' vibration."));
+  setSubTitle(
+      tr("Each camera's rotation to the ship re-estimated in every frame from the hull "
+         "points (φx, φy, φz in degrees, K and T fixed): it should stay steady, apart "
+         "from the cameras' vibration."));
   setFinalPage(true);
   auto* layout = new QVBoxLayout(this);
   auto* top = new QHBoxLayout;
@@ -85,7 +87,8 @@ HullTrackPage::HullTrackPage(HullWizardState* state, QWidget* parent)
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   plot_ = new LinePlot(splitter);
   plot_->SetAxes(QString(), tr("°"), 1.0, false);
-  plot_->setToolTip(tr("Change of each camera's pitch (φx) and yaw (φy) from the calibration, per frame"));
+  plot_->setToolTip(
+      tr("Change of each camera's pitch (φx) and yaw (φy) from the calibration, per frame"));
   splitter->addWidget(table_);
   splitter->addWidget(plot_);
   splitter->setSizes({680, 640});
@@ -186,7 +189,8 @@ void HullTrackPage::OnFinished() {
     for (int c = 0; c < 5; ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-      if ((c == 2 && !r[0].measured) || (c == 4 && !r[1].measured)) item->setForeground(colors.target_lost);
+      if ((c == 2 && !r[0].measured) || (c == 4 && !r[1].measured))
+        item->setForeground(colors.target_lost);
       table_->setItem(i, c, item);
     }
   }

@@ -26,9 +26,9 @@ struct HullPointDraft {
 
 // Shared by the hull points wizard's pages; GUI thread only.
 struct HullWizardState {
-  QString rig_path;       // the rig the points are added to
-  QString recording_dir;  // clicked in, and tracked over
-  int frame_index = 0;    // the frame clicked in (templates are cut from it)
+  QString rig_path;           // the rig the points are added to
+  QString recording_dir;      // clicked in, and tracked over
+  int frame_index = 0;        // the frame clicked in (templates are cut from it)
   int template_half_px = 10;  // templates are 2 h + 1 px square (HullTemplateRect)
   StereoRig rig;              // as loaded; its hull points are replaced on saving
   std::array<cv::Mat, 2> frame;

@@ -28,8 +28,8 @@ IntrinsicsPage::Job Detect(PairCalibrationInputs in, Side side,
   try {
     const int s = static_cast<int>(side);
     if (in.kind == PairCalibrationInputs::Kind::kRecording) {
-      job.images = ReadRecordingViews(in.recording_dir.toStdString(), in.first_frame,
-                                      in.frame_step, in.max_views)[s];
+      job.images = ReadRecordingViews(in.recording_dir.toStdString(), in.first_frame, in.frame_step,
+                                      in.max_views)[s];
     } else {
       job.images = ReadImages(ListCameraImages(in.board_folders[s].toStdString(), side));
     }
@@ -72,8 +72,9 @@ IntrinsicsPage::IntrinsicsPage(PairCalibrationState* state, Side side, QWidget* 
     : QWizardPage(parent), state_(state), side_(side) {
   const QString camera = side == Side::kLeft ? tr("left") : tr("right");
   setTitle(tr("Intrinsics of the %1 camera").arg(camera));
-  setSubTitle(tr("The board is found in each image and the camera calibrated from the views "
-                 "(Zhang). Views that fit badly are left out; untick others to leave them out."));
+  setSubTitle(
+      tr("The board is found in each image and the camera calibrated from the views "
+         "(Zhang). Views that fit badly are left out; untick others to leave them out."));
   auto* layout = new QVBoxLayout(this);
   auto* top = new QHBoxLayout;
   status_ = new QLabel(this);
@@ -97,8 +98,8 @@ IntrinsicsPage::IntrinsicsPage(PairCalibrationState* state, Side side, QWidget* 
   auto* side_panel = new QWidget(splitter);
   auto* side_layout = new QVBoxLayout(side_panel);
   side_layout->setContentsMargins(0, 0, 0, 0);
-  side_layout->addWidget(new QLabel(tr("<b>Corners seen</b> (empty cells: hold the board there)"),
-                                    side_panel));
+  side_layout->addWidget(
+      new QLabel(tr("<b>Corners seen</b> (empty cells: hold the board there)"), side_panel));
   coverage_ = new CoverageView(side_panel);
   side_layout->addWidget(coverage_);
   coverage_label_ = new QLabel(side_panel);
@@ -150,7 +151,7 @@ void IntrinsicsPage::Start(bool detect) {
     auto progress = progress_;
     const Side side = side_;
     busy_ = true;
-  watcher_.setFuture(QtConcurrent::run([in, side, progress] {
+    watcher_.setFuture(QtConcurrent::run([in, side, progress] {
       Job job = Detect(in, side, progress);
       if (job.error.isEmpty() && !progress->cancel) Calibrate(&job, in.board);
       return job;
@@ -168,7 +169,7 @@ void IntrinsicsPage::Start(bool detect) {
     }
     status_->setText(tr("Calibrating…"));
     busy_ = true;
-  watcher_.setFuture(QtConcurrent::run([job, board = in.board]() mutable {
+    watcher_.setFuture(QtConcurrent::run([job, board = in.board]() mutable {
       Calibrate(&job, board);
       return job;
     }));
@@ -204,8 +205,9 @@ void IntrinsicsPage::OnFinished() {
   std::optional<BoardCalibration>& board = state_->camera(side_).board;
   board = job.calibration;
   if (!job.error.isEmpty()) {
-    status_->setText(tr("<span style='color:%1'>%2</span>")
-                         .arg(ColorsFor(CurrentPalette()).target_lost.name(), job.error.toHtmlEscaped()));
+    status_->setText(
+        tr("<span style='color:%1'>%2</span>")
+            .arg(ColorsFor(CurrentPalette()).target_lost.name(), job.error.toHtmlEscaped()));
   } else if (board) {
     status_->setText(tr("%1 of %2 views used, RMS %3 px")
                          .arg(board->views_used)
@@ -231,7 +233,8 @@ void IntrinsicsPage::ShowResults() {
     QString text;
     QColor color = palette().color(QPalette::Text);
     if (v.found && v.rejected) {
-      text = tr("%1\nrejected: %2 px").arg(QString::fromStdString(v.label)).arg(v.rms_px, 0, 'f', 2);
+      text =
+          tr("%1\nrejected: %2 px").arg(QString::fromStdString(v.label)).arg(v.rms_px, 0, 'f', 2);
       color = colors.target_lost;
     } else if (v.found) {
       text = tr("%1\n%2 corners, RMS %3 px")
@@ -240,13 +243,14 @@ void IntrinsicsPage::ShowResults() {
                  .arg(v.rms_px, 0, 'f', 2);
     } else {
       text = tr("%1\n%2").arg(QString::fromStdString(v.label),
-                                QString::fromStdString(v.reason.empty() ? "no board" : v.reason));
+                              QString::fromStdString(v.reason.empty() ? "no board" : v.reason));
       color = colors.target_acquiring;
     }
     auto* item = new QListWidgetItem(text, list_);
     item->setForeground(color);
     const bool detected = i < views_.size() && views_[i].found;
-    item->setFlags(detected ? item->flags() | Qt::ItemIsUserCheckable : item->flags() & ~Qt::ItemIsUserCheckable);
+    item->setFlags(detected ? item->flags() | Qt::ItemIsUserCheckable
+                            : item->flags() & ~Qt::ItemIsUserCheckable);
     if (detected) item->setCheckState(i < checks.size() ? checks[i] : Qt::Checked);
   }
   list_->blockSignals(false);
@@ -254,7 +258,8 @@ void IntrinsicsPage::ShowResults() {
 
   const cv::Mat1i coverage = CornerCoverage(shown, image_size_, kCoverageCellsX, kCoverageCellsY);
   coverage_->SetCoverage(coverage, image_size_);
-  coverage_label_->setText(tr("%1 % of the image covered").arg(100.0 * CoverageShare(coverage), 0, 'f', 0));
+  coverage_label_->setText(
+      tr("%1 % of the image covered").arg(100.0 * CoverageShare(coverage), 0, 'f', 0));
   result_->setText(board ? tr("<b>%1 camera</b><br>%2<br>RMS %3 px over %4 views")
                                .arg(side_ == Side::kLeft ? tr("Left") : tr("Right"),
                                     IntrinsicsHtml(board->intrinsics, board->distortion))
@@ -286,6 +291,8 @@ void IntrinsicsPage::SelectView(int index) {
 
 void IntrinsicsPage::Recalibrate() { Start(false); }
 
-bool IntrinsicsPage::isComplete() const { return !busy() && state_->camera(side_).board.has_value(); }
+bool IntrinsicsPage::isComplete() const {
+  return !busy() && state_->camera(side_).board.has_value();
+}
 
 }  // namespace lookout::gui

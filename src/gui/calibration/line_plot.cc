@@ -68,13 +68,16 @@ void LinePlot::paintEvent(QPaintEvent*) {
   const auto y_text = [&](double y) {
     return QStringLiteral("%1 %2").arg(std::abs(y) < 1e-12 ? 0.0 : y, 0, 'g', 4).arg(y_unit_);
   };
-  const double left_margin = std::max(fm.horizontalAdvance(y_text(top)), fm.horizontalAdvance(y_text(bottom))) + 8;
+  const double left_margin =
+      std::max(fm.horizontalAdvance(y_text(top)), fm.horizontalAdvance(y_text(bottom))) + 8;
   const QString last_x = QStringLiteral("%1 %2").arg(max_x, 0, 'g', 3).arg(x_unit_);
-  const QRectF plot(left_margin, fm.height(), width() - left_margin - fm.horizontalAdvance(last_x) / 2.0 - 6,
+  const QRectF plot(left_margin, fm.height(),
+                    width() - left_margin - fm.horizontalAdvance(last_x) / 2.0 - 6,
                     height() - 3 * fm.height() - 4);
   const auto to_widget = [&](const QPointF& p) {
-    return QPointF(plot.left() + plot.width() * (p.x() - min_x) / (max_x - min_x),
-                   plot.bottom() - plot.height() * (std::clamp(p.y(), bottom, top) - bottom) / (top - bottom));
+    return QPointF(
+        plot.left() + plot.width() * (p.x() - min_x) / (max_x - min_x),
+        plot.bottom() - plot.height() * (std::clamp(p.y(), bottom, top) - bottom) / (top - bottom));
   };
   const QColor text = palette().color(QPalette::Text);
   const QPen grid(colors.range_ring, 1.0);

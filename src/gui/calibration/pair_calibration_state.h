@@ -38,7 +38,7 @@ struct PairCalibrationInputs {
 
 // One camera's progress through the wizard.
 struct PairCameraState {
-  std::optional<BoardCalibration> board;        // intrinsics page
+  std::optional<BoardCalibration> board;         // intrinsics page
   std::optional<CameraCalibration> calibration;  // surveyed points page: pose (and K)
 };
 

@@ -42,8 +42,9 @@ PointsPage::PointsPage(PairCalibrationState* state, Side side, QWidget* parent)
     : QWizardPage(parent), state_(state), side_(side) {
   const QString camera = side == Side::kLeft ? tr("left") : tr("right");
   setTitle(tr("Surveyed points in the %1 camera").arg(camera));
-  setSubTitle(tr("Select a point in the table, then click it in the image (the magnifier shows "
-                 "the pixels under the cursor); the next point is selected after each click."));
+  setSubTitle(
+      tr("Select a point in the table, then click it in the image (the magnifier shows "
+         "the pixels under the cursor); the next point is selected after each click."));
   auto* layout = new QVBoxLayout(this);
   auto* splitter = new QSplitter(Qt::Horizontal, this);
   image_ = new ClickImageView(splitter);
@@ -63,8 +64,8 @@ PointsPage::PointsPage(PairCalibrationState* state, Side side, QWidget* parent)
   buttons->addStretch(1);
   panel_layout->addLayout(buttons);
   table_ = MakePointTable(
-      {tr("Name"), tr("X m"), tr("Y m"), tr("Z m"), tr("u px"), tr("v px"), tr("Residual px")},
-      560, panel);
+      {tr("Name"), tr("X m"), tr("Y m"), tr("Z m"), tr("u px"), tr("v px"), tr("Residual px")}, 560,
+      panel);
   panel_layout->addWidget(table_, 1);
   refine_ = new QCheckBox(tr("Refine each click to the corner (sub-pixel)"), panel);
   refine_->setChecked(true);
@@ -116,7 +117,8 @@ void PointsPage::initializePage() {
       image_bgr_ = ReadRecordingFrame(in.recording_dir.toStdString(), in.landmark_frame)[s];
     } else {
       image_bgr_ = cv::imread(in.landmark_images[s].toStdString(), cv::IMREAD_COLOR);
-      if (image_bgr_.empty()) throw std::runtime_error(in.landmark_images[s].toStdString() + ": not an image");
+      if (image_bgr_.empty())
+        throw std::runtime_error(in.landmark_images[s].toStdString() + ": not an image");
     }
     image_->SetImage(MatToQImage(image_bgr_));
     SetMessage({}, false);
@@ -183,8 +185,12 @@ void PointsPage::FillTable() {
     table_->setItem(r, kColumnName, name);
     for (int a = 0; a < 3; ++a)
       table_->setItem(r, 1 + a, Cell(QString::number(row.point.position_m[a], 'f', 3), true));
-    table_->setItem(r, kColumnU, Cell(row.placed ? QString::number(row.point.pixel.x(), 'f', 2) : QString(), true));
-    table_->setItem(r, kColumnV, Cell(row.placed ? QString::number(row.point.pixel.y(), 'f', 2) : QString(), true));
+    table_->setItem(
+        r, kColumnU,
+        Cell(row.placed ? QString::number(row.point.pixel.x(), 'f', 2) : QString(), true));
+    table_->setItem(
+        r, kColumnV,
+        Cell(row.placed ? QString::number(row.point.pixel.y(), 'f', 2) : QString(), true));
     QString residual;
     QColor color = palette().color(QPalette::Text);
     if (row.residual) {
@@ -336,11 +342,11 @@ void PointsPage::Recalibrate() {
     for (Row& row : rows_) {
       if (row.placed && k < residuals.size()) row.residual = residuals[k++];
     }
-    result_->setText(tr("<b>%1 camera</b><br>%2<br>%3")
-                         .arg(side_ == Side::kLeft ? tr("Left") : tr("Right"),
-                              IntrinsicsHtml(calibration->camera.intrinsics,
-                                             calibration->camera.distortion),
-                              PoseHtml(*calibration)));
+    result_->setText(
+        tr("<b>%1 camera</b><br>%2<br>%3")
+            .arg(side_ == Side::kLeft ? tr("Left") : tr("Right"),
+                 IntrinsicsHtml(calibration->camera.intrinsics, calibration->camera.distortion),
+                 PoseHtml(*calibration)));
   } else {
     result_->clear();
   }
@@ -366,7 +372,7 @@ void PointsPage::UpdateMarks() {
     mark.label = QString::fromStdString(row.point.name);
     if (row.placed) {
       mark.image_px = QPointF(row.point.pixel.x(), row.point.pixel.y());
-      mark.color = !row.residual          ? colors.horizon
+      mark.color = !row.residual           ? colors.horizon
                    : row.residual->outlier ? colors.target_lost
                                            : colors.target_box;
       if (row.residual) {
@@ -420,7 +426,9 @@ void PointsPage::ClearSelectedPixel() {
   Recalibrate();
 }
 
-void PointsPage::SetMessage(const QString& text, bool error) { ShowPageMessage(message_, text, error); }
+void PointsPage::SetMessage(const QString& text, bool error) {
+  ShowPageMessage(message_, text, error);
+}
 
 QString PointsPage::message() const { return message_->text(); }
 

@@ -56,9 +56,9 @@ class PointsPage : public QWizardPage {
 
  private:
   struct Row {
-    SurveyedPoint point;        // position; pixel valid when placed
+    SurveyedPoint point;  // position; pixel valid when placed
     bool placed = false;
-    bool refined = false;       // RefineCorner moved it onto a corner
+    bool refined = false;  // RefineCorner moved it onto a corner
     std::optional<PointResidual> residual;
   };
 
@@ -79,7 +79,8 @@ class PointsPage : public QWizardPage {
   cv::Mat image_bgr_;
   std::vector<Row> rows_;
   bool filling_ = false;
-  QString click_warning_;  // about the last click (no corner found there)  // the table is being filled: its edits are not the user's
+  QString click_warning_;  // about the last click (no corner found there)  // the table is being
+                           // filled: its edits are not the user's
 
   ClickImageView* image_ = nullptr;
   QTableWidget* table_ = nullptr;

@@ -25,8 +25,9 @@ namespace lookout::gui {
 RigResultPage::RigResultPage(PairCalibrationState* state, QWidget* parent)
     : QWizardPage(parent), state_(state) {
   setTitle(tr("Stereo rig"));
-  setSubTitle(tr("Both cameras in the ship frame, and what the calibration means for the range "
-                 "of a distant target."));
+  setSubTitle(
+      tr("Both cameras in the ship frame, and what the calibration means for the range "
+         "of a distant target."));
   setFinalPage(true);
   auto* layout = new QVBoxLayout(this);
   auto* name_row = new QHBoxLayout;
@@ -68,8 +69,9 @@ RigResultPage::RigResultPage(PairCalibrationState* state, QWidget* parent)
   auto* buttons = new QHBoxLayout;
   save_ = new QPushButton(tr("Save rig…"), this);
   apply_ = new QPushButton(tr("Apply to the open recording"), this);
-  apply_->setToolTip(tr("Saves the rig if needed; the main window then processes the open "
-                        "recording, and those opened later, with it"));
+  apply_->setToolTip(
+      tr("Saves the rig if needed; the main window then processes the open "
+         "recording, and those opened later, with it"));
   message_ = new QLabel(this);
   message_->setObjectName(QStringLiteral("message"));
   message_->setWordWrap(true);
@@ -113,11 +115,10 @@ void RigResultPage::initializePage() {
   apply_->setEnabled(rig_.has_value());
   if (!rig_ || !report_) return;
 
-  cameras_->setText(tr("<b>Left camera</b><br>%1<br>%2<br><br><b>Right camera</b><br>%3<br>%4")
-                        .arg(IntrinsicsHtml(rig_->left.intrinsics, rig_->left.distortion),
-                             PoseHtml(*left),
-                             IntrinsicsHtml(rig_->right.intrinsics, rig_->right.distortion),
-                             PoseHtml(*right)));
+  cameras_->setText(
+      tr("<b>Left camera</b><br>%1<br>%2<br><br><b>Right camera</b><br>%3<br>%4")
+          .arg(IntrinsicsHtml(rig_->left.intrinsics, rig_->left.distortion), PoseHtml(*left),
+               IntrinsicsHtml(rig_->right.intrinsics, rig_->right.distortion), PoseHtml(*right)));
   const RigCalibrationReport& r = *report_;
   summary_->setText(tr("<b>Baseline %1 m</b>, height %2 m above the waterline<br>"
                        "right from left: φx %3°, φy %4°, φz %5°<br>"
@@ -135,9 +136,10 @@ void RigResultPage::initializePage() {
   const double ranges_nm[] = {0.5, 1.0, 2.0};
   for (int i = 0; i < 3; ++i) {
     const auto at = RangeErrorAt(r, ranges_nm[i] * kNauticalMileM);
-    const QStringList cells = {tr("%1 NM").arg(ranges_nm[i]), QString::number(at.calibration_m, 'f', 1),
-                               QString::number(at.matching_m, 'f', 1),
-                               tr("%1 (%2 %)").arg(at.total_m, 0, 'f', 1).arg(100.0 * at.total_m / at.range_m, 0, 'f', 1)};
+    const QStringList cells = {
+        tr("%1 NM").arg(ranges_nm[i]), QString::number(at.calibration_m, 'f', 1),
+        QString::number(at.matching_m, 'f', 1),
+        tr("%1 (%2 %)").arg(at.total_m, 0, 'f', 1).arg(100.0 * at.total_m / at.range_m, 0, 'f', 1)};
     for (int c = 0; c < 4; ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
@@ -145,10 +147,9 @@ void RigResultPage::initializePage() {
     }
   }
   const DisplayColors& colors = ColorsFor(CurrentPalette());
-  std::vector<LinePlot::Series> series = {
-      {tr("calibration"), colors.cpa, {}, Qt::DashLine},
-      {tr("matching"), colors.salient_falling, {}, Qt::DotLine},
-      {tr("total"), colors.target, {}, Qt::SolidLine}};
+  std::vector<LinePlot::Series> series = {{tr("calibration"), colors.cpa, {}, Qt::DashLine},
+                                          {tr("matching"), colors.salient_falling, {}, Qt::DotLine},
+                                          {tr("total"), colors.target, {}, Qt::SolidLine}};
   for (int i = 0; i <= 40; ++i) {
     const double nm = 2.0 * i / 40.0;
     const auto at = RangeErrorAt(r, nm * kNauticalMileM);
@@ -160,9 +161,10 @@ void RigResultPage::initializePage() {
 }
 
 void RigResultPage::ChooseAndSave() {
-  const QString path = QFileDialog::getSaveFileName(
-      this, tr("Save the rig calibration"), QDir::home().filePath(QStringLiteral("calibration.yaml")),
-      tr("Rig files (*.yaml);;All files (*)"));
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Save the rig calibration"),
+                                   QDir::home().filePath(QStringLiteral("calibration.yaml")),
+                                   tr("Rig files (*.yaml);;All files (*)"));
   if (!path.isEmpty()) SaveTo(path);
 }
 

@@ -23,7 +23,8 @@ namespace lookout::gui {
 SourcePage::SourcePage(PairCalibrationState* state, QWidget* parent)
     : QWizardPage(parent), state_(state) {
   setTitle(tr("Images"));
-  setSubTitle(tr("Where each camera's board images and its view of the surveyed points come from."));
+  setSubTitle(
+      tr("Where each camera's board images and its view of the surveyed points come from."));
   auto* layout = new QVBoxLayout(this);
 
   auto* source = new QGroupBox(tr("Source"), this);
@@ -51,9 +52,10 @@ SourcePage::SourcePage(PairCalibrationState* state, QWidget* parent)
   folder_form->setContentsMargins(24, 0, 0, 0);
   for (int side = 0; side < 2; ++side) {
     const QString name = side == 0 ? tr("left") : tr("right");
-    QWidget* board_row = MakeFolderRow(&board_folder_[side], true, tr("Board images, %1 camera").arg(name));
-    QWidget* landmark_row =
-        MakeFolderRow(&landmark_image_[side], false, tr("Surveyed points image, %1 camera").arg(name));
+    QWidget* board_row =
+        MakeFolderRow(&board_folder_[side], true, tr("Board images, %1 camera").arg(name));
+    QWidget* landmark_row = MakeFolderRow(&landmark_image_[side], false,
+                                          tr("Surveyed points image, %1 camera").arg(name));
     folder_form->addRow(tr("Board images, %1:").arg(name), board_row);
     folder_form->addRow(tr("Points image, %1:").arg(name), landmark_row);
     folder_widgets_ << board_row << landmark_row;
@@ -100,8 +102,8 @@ SourcePage::SourcePage(PairCalibrationState* state, QWidget* parent)
   auto* board = new QGroupBox(tr("Calibration board"), this);
   auto* board_form = new QFormLayout(board);
   board_form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
-  use_board_ = new QCheckBox(tr("Intrinsics from board images (else from the surveyed points alone)"),
-                             board);
+  use_board_ = new QCheckBox(
+      tr("Intrinsics from board images (else from the surveyed points alone)"), board);
   use_board_->setChecked(true);
   board_form->addRow(use_board_);
   board_kind_ = new QComboBox(board);
@@ -118,7 +120,8 @@ SourcePage::SourcePage(PairCalibrationState* state, QWidget* parent)
   square_mm_->setDecimals(1);
   square_mm_->setSuffix(tr(" mm"));
   square_mm_->setValue(BoardSpec{}.square_m * 1000.0);
-  for (QWidget* w : std::initializer_list<QWidget*>{board_cols_, board_rows_, square_mm_}) w->setMinimumWidth(110);
+  for (QWidget* w : std::initializer_list<QWidget*>{board_cols_, board_rows_, square_mm_})
+    w->setMinimumWidth(110);
   board_form->addRow(tr("Kind:"), board_kind_);
   board_form->addRow(tr("Columns:"), board_cols_);
   board_form->addRow(tr("Rows:"), board_rows_);
@@ -166,7 +169,8 @@ void SourcePage::UpdateEnabled() {
   for (QWidget* w : recording_widgets_) w->setEnabled(!folders);
   for (QWidget* w : board_widgets_) w->setEnabled(use_board_->isChecked());
   // Board image folders mean nothing without a board.
-  for (QLineEdit* edit : board_folder_) edit->parentWidget()->setEnabled(folders && use_board_->isChecked());
+  for (QLineEdit* edit : board_folder_)
+    edit->parentWidget()->setEnabled(folders && use_board_->isChecked());
   emit completeChanged();
 }
 
@@ -211,8 +215,8 @@ PairCalibrationInputs SourcePage::Collect() const {
   in.max_views = max_views_->value();
   in.landmark_frame = landmark_frame_->value();
   in.use_board = use_board_->isChecked();
-  in.board.kind = board_kind_->currentIndex() == 1 ? BoardSpec::Kind::kCharuco
-                                                   : BoardSpec::Kind::kChessboard;
+  in.board.kind =
+      board_kind_->currentIndex() == 1 ? BoardSpec::Kind::kCharuco : BoardSpec::Kind::kChessboard;
   in.board.cols = board_cols_->value();
   in.board.rows = board_rows_->value();
   in.board.square_m = square_mm_->value() / 1000.0;

@@ -3,17 +3,16 @@
 // a synthetic ChArUco board.
 #include "core/calib/board_calibration.h"
 
+#include "core/util/check.h"
+
 #include <filesystem>
 
-#include <gtest/gtest.h>
-
 #include "../shared_data.h"
+#include <gtest/gtest.h>
 #include <opencv2/aruco/charuco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
@@ -41,8 +40,11 @@ double OpenCVMonoRms(const std::vector<cv::Mat>& images, double* fx) {
     for (int c = 0; c < 9; ++c) board.emplace_back(c * 0.025f, r * 0.025f, 0.f);
   for (const cv::Mat& im : images) {
     std::vector<cv::Point2f> found;
-    if (!cv::findChessboardCorners(im, {9, 6}, found, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) continue;
-    cv::cornerSubPix(im, found, {11, 11}, {-1, -1}, {cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01});
+    if (!cv::findChessboardCorners(im, {9, 6}, found,
+                                   cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE))
+      continue;
+    cv::cornerSubPix(im, found, {11, 11}, {-1, -1},
+                     {cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01});
     corners.push_back(found);
     object.push_back(board);
   }
@@ -88,8 +90,9 @@ TEST_F(OpenCVStereoChessboard, IssueGoals) {
     for (const BoardView& v : mono[s]->views) rejected += v.rejected;
     std::cout << (s ? "right" : "left") << ": RMS " << mono[s]->rms_px << " px over "
               << mono[s]->views_used << " views (" << rejected << " rejected), fx "
-              << mono[s]->intrinsics.alpha_u << "; OpenCV's calibrateCamera (flags 0, all views) RMS "
-              << rms_cv[s] << " px, fx " << fx_cv[s] << "\n";
+              << mono[s]->intrinsics.alpha_u
+              << "; OpenCV's calibrateCamera (flags 0, all views) RMS " << rms_cv[s] << " px, fx "
+              << fx_cv[s] << "\n";
     EXPECT_LE(mono[s]->rms_px, 0.45);
   }
   EXPECT_NEAR(cal.left.intrinsics.alpha_u, 536.0, 0.01 * 536.0);
@@ -104,7 +107,8 @@ TEST_F(OpenCVStereoChessboard, RejectsMismatchedImageCounts) {
     CalibrateStereoBoard(left_, fewer, board_, size_);
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("13 left and 12 right images"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("13 left and 12 right images"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -116,7 +120,8 @@ TEST_F(OpenCVStereoChessboard, WrongBoardSizeIsFoundNowhere) {
     CalibrateBoard(views, wrong, size_);
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("not found in any of the 13 images"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not found in any of the 13 images"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -134,8 +139,8 @@ TEST(BoardSpec, ParsesAndNamesBadText) {
 // come back within a tenth of a pixel, and the calibration finds fx.
 TEST(CharucoBoard, CalibratesFromSyntheticViews) {
   const BoardSpec board = BoardSpec::Parse("charuco:7x5", 0.04);
-  auto charuco = cv::aruco::CharucoBoard::create(7, 5, 0.04f, 0.028f,
-      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_5X5_100));
+  auto charuco = cv::aruco::CharucoBoard::create(
+      7, 5, 0.04f, 0.028f, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_5X5_100));
   cv::Mat flat;
   charuco->draw(cv::Size(1360, 1000), flat, 50, 1);  // 180 px per square, 50 px margin
   // Drawn 4-5x finer than the camera sees it: blur so the warp does not alias.
@@ -145,7 +150,8 @@ TEST(CharucoBoard, CalibratesFromSyntheticViews) {
   std::vector<BoardView> views;
   double corner_err2 = 0;
   int corners = 0;
-  const double angles[][3] = {{0, 0, 0}, {0.4, 0, 0.1}, {-0.4, 0.2, 0}, {0, 0.5, -0.2}, {0.3, -0.4, 0.3}, {-0.2, -0.3, 0.1}};
+  const double angles[][3] = {{0, 0, 0},      {0.4, 0, 0.1},    {-0.4, 0.2, 0},
+                              {0, 0.5, -0.2}, {0.3, -0.4, 0.3}, {-0.2, -0.3, 0.1}};
   for (const auto& a : angles) {
     cv::Mat rvec = (cv::Mat_<double>(3, 1) << a[0], a[1], a[2]);
     cv::Mat rm;
@@ -164,7 +170,8 @@ TEST(CharucoBoard, CalibratesFromSyntheticViews) {
     t.copyTo(rt.col(2));
     const cv::Mat h = k * rt * m_from_px;
     cv::Mat image;
-    cv::warpPerspective(flat, image, h, cv::Size(640, 480), cv::INTER_LINEAR, cv::BORDER_CONSTANT, 128);
+    cv::warpPerspective(flat, image, h, cv::Size(640, 480), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+                        128);
     BoardView v = DetectBoard(image, board);
     ASSERT_TRUE(v.found) << v.reason;
     std::vector<cv::Point2f> truth;

@@ -1,12 +1,12 @@
 #pragma once
 
+#include "core/calib/surveyed_points.h"
+#include "core/geometry/rig.h"
+
 #include <random>
 #include <vector>
 
 #include <Eigen/Dense>
-
-#include "core/calib/surveyed_points.h"
-#include "core/geometry/rig.h"
 
 namespace lookout::testing {
 
@@ -37,7 +37,8 @@ inline std::vector<SurveyedPoint> HarbourLandmarks(const RigCamera& camera, int 
   while (static_cast<int>(points.size()) < count) {
     // Log-uniform distance, so near and far marks are both well represented.
     const double range = 30.0 * std::pow(50.0, unit(rng));
-    const Eigen::Vector2d px(20 + unit(rng) * (in.width_px - 40), 20 + unit(rng) * (in.height_px - 40));
+    const Eigen::Vector2d px(20 + unit(rng) * (in.width_px - 40),
+                             20 + unit(rng) * (in.height_px - 40));
     const Eigen::Vector3d ray = cam.Unproject(px);
     const Eigen::Vector3d p = camera.position_ship_m + range * ray;
     if (p.y() < 0.5 || p.y() > 60.0) continue;  // on the surface or up to a tall mast
@@ -88,7 +89,8 @@ namespace lookout::testing {
 // Error (deg) of the horizontal direction of the ray through the image centre: the yaw that
 // ranging depends on. φy alone trades against u0 in a calibration that estimates both.
 inline double CenterBearingErrorDeg(const RigCamera& truth, const RigCamera& calibrated) {
-  const Eigen::Vector2d c((truth.intrinsics.width_px - 1) / 2.0, (truth.intrinsics.height_px - 1) / 2.0);
+  const Eigen::Vector2d c((truth.intrinsics.width_px - 1) / 2.0,
+                          (truth.intrinsics.height_px - 1) / 2.0);
   const Eigen::Vector3d a = truth.InShip().Unproject(c), b = calibrated.InShip().Unproject(c);
   return std::abs(std::atan2(b.x(), b.z()) - std::atan2(a.x(), a.z())) * 180.0 / M_PI;
 }

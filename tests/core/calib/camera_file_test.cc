@@ -1,17 +1,18 @@
 #include "core/calib/camera_file.h"
 
+#include "core/util/check.h"
+
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
-#include "core/util/check.h"
-
 namespace lookout {
 namespace {
 
 TEST(CameraFile, RoundTripsAndNamesMissingFields) {
-  const std::string path = (std::filesystem::temp_directory_path() / "lookout_camera_test.yaml").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "lookout_camera_test.yaml").string();
   CameraFile f;
   f.camera.intrinsics = Intrinsics::FromHfov(1920, 1080, 20.0);
   f.camera.distortion.model = DistortionModel::kOpenCV;

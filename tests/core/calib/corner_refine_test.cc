@@ -27,7 +27,8 @@ TEST(RefineCorner, FindsTheCheckerCentreFromAClickNearby) {
   const Eigen::Vector2d truth(80.37, 61.81);
   const cv::Mat image = Checker(truth, 0.26);
   double worst = 0;
-  for (const Eigen::Vector2d& off : {Eigen::Vector2d(1.5, -1.0), Eigen::Vector2d(-2.0, 2.0), Eigen::Vector2d(0, 0)}) {
+  for (const Eigen::Vector2d& off :
+       {Eigen::Vector2d(1.5, -1.0), Eigen::Vector2d(-2.0, 2.0), Eigen::Vector2d(0, 0)}) {
     const auto p = RefineCorner(image, truth + off);
     ASSERT_TRUE(p.has_value());
     worst = std::max(worst, (*p - truth).norm());

@@ -1,11 +1,11 @@
 // DLT (Eq. 2-15 to 2-17) and its decomposition (Eq. 2-23 to 2-30) against a known camera.
 #include "core/calib/dlt.h"
 
-#include <gtest/gtest.h>
-
 #include "core/geometry/rotation.h"
 #include "core/util/check.h"
+
 #include "calib_test_support.h"
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -77,7 +77,8 @@ TEST(SolveDlt, RejectsDegeneratePointSets) {
     p.pixel = *truth.left.InShip().Project(p.position_m);
   }
   EXPECT_NE(message(coplanar).find("the points lie in one plane: add points off it"),
-            std::string::npos) << message(coplanar);
+            std::string::npos)
+      << message(coplanar);
   std::vector<SurveyedPoint> duplicate = points;
   duplicate[4].position_m = duplicate[2].position_m;
   EXPECT_NE(message(duplicate).find("'L3' and 'L5' have the same 3D position"), std::string::npos)
@@ -86,7 +87,8 @@ TEST(SolveDlt, RejectsDegeneratePointSets) {
   nan[6].pixel.x() = std::nan("");
   EXPECT_NE(message(nan).find("point 'L7' has a NaN"), std::string::npos) << message(nan);
   std::vector<SurveyedPoint> line = points;
-  for (size_t i = 0; i < line.size(); ++i) line[i].position_m = Eigen::Vector3d(1.0 * i, 2.0 * i, 50.0 + i);
+  for (size_t i = 0; i < line.size(); ++i)
+    line[i].position_m = Eigen::Vector3d(1.0 * i, 2.0 * i, 50.0 + i);
   EXPECT_NE(message(line).find("one line"), std::string::npos) << message(line);
 }
 

@@ -3,12 +3,12 @@
 // 1.5x the matching-limited error (Eq. 4-7, δ = 0.1 px).
 #include "core/calib/point_calibration.h"
 
-#include <gtest/gtest.h>
-
-#include "calib_test_support.h"
 #include "core/calib/rig_calibration.h"
 #include "core/geometry/error_model.h"
 #include "core/util/check.h"
+
+#include "calib_test_support.h"
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -88,16 +88,20 @@ void CheckGoals(int points, bool pose_only, unsigned seed0, int parameters) {
   for (int i = 0; i < trials; ++i) {
     const Trial t = CalibrateBoth(truth, points, seed0 + i, pose_only);
     worst_bearing = std::max({worst_bearing, t.bearing_err_deg[0], t.bearing_err_deg[1]});
-    bearing2 += (t.bearing_err_deg[0] * t.bearing_err_deg[0] + t.bearing_err_deg[1] * t.bearing_err_deg[1]) / (2 * trials);
+    bearing2 += (t.bearing_err_deg[0] * t.bearing_err_deg[0] +
+                 t.bearing_err_deg[1] * t.bearing_err_deg[1]) /
+                (2 * trials);
     worst_yaw = std::max({worst_yaw, t.yaw_err_deg[0], t.yaw_err_deg[1]});
     range2 += t.range_err_2km_m * t.range_err_2km_m / trials;
     rms_sum += t.rms_px / trials;
-    const double predicted = t.report.at_2nm.calibration_m * std::pow(2000 / t.report.at_2nm.range_m, 2);
+    const double predicted =
+        t.report.at_2nm.calibration_m * std::pow(2000 / t.report.at_2nm.range_m, 2);
     predicted2 += predicted * predicted / trials;
   }
   std::cout << (pose_only ? "PnP (K known), " : "DLT + refinement, ") << points
             << " points/camera, 0.3 px: RMS " << rms_sum << " px; pointing yaw error RMS "
-            << std::sqrt(bearing2) << " deg, worst " << worst_bearing << " deg (phi_y alone " << worst_yaw << " deg); range error at 2 km "
+            << std::sqrt(bearing2) << " deg, worst " << worst_bearing << " deg (phi_y alone "
+            << worst_yaw << " deg); range error at 2 km "
             << "from calibration RMS " << std::sqrt(range2) << " m (predicted "
             << std::sqrt(predicted2) << " m) vs matching-limited " << matching << " m\n";
   // 2n residuals, p parameters: the 2-D RMS is √2 σ √(1 - p / 2n).
@@ -112,7 +116,9 @@ void CheckGoals(int points, bool pose_only, unsigned seed0, int parameters) {
   EXPECT_LT(std::sqrt(predicted2), 2.0 * std::sqrt(range2));
 }
 
-TEST(CalibrateCameraFromPoints, IssueGoalsWithSurveyedPointsOnly) { CheckGoals(40, false, 100, 10); }
+TEST(CalibrateCameraFromPoints, IssueGoalsWithSurveyedPointsOnly) {
+  CheckGoals(40, false, 100, 10);
+}
 
 TEST(CalibratePoseFromPoints, IssueGoalsWithKnownIntrinsics) { CheckGoals(40, true, 300, 6); }
 

@@ -1,10 +1,10 @@
 // The dissertation's iterative distortion estimate (Eq. 2-31 to 2-37, ch. 2.5.3).
 #include "core/calib/radial_distortion.h"
 
-#include <gtest/gtest.h>
+#include "core/calib/point_calibration.h"
 
 #include "calib_test_support.h"
-#include "core/calib/point_calibration.h"
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -39,8 +39,8 @@ TEST(CalibrateWithRadialDistortion, ConvergesToTheSimulatorsK1K2) {
   for (unsigned seed : {9u, 10u, 11u}) {
     const std::vector<SurveyedPoint> pts = HarbourLandmarks(truth.left, 60, 0.0, seed);
     const RadialDistortionResult r = CalibrateWithRadialDistortion(pts);
-    std::cout << "k1 " << r.distortion.k1 << " k2 " << r.distortion.k2 << " after "
-              << r.iterations << " iterations, RMS " << r.rms_history_px.front() << " -> "
+    std::cout << "k1 " << r.distortion.k1 << " k2 " << r.distortion.k2 << " after " << r.iterations
+              << " iterations, RMS " << r.rms_history_px.front() << " -> "
               << r.rms_history_px.back() << " px\n";
     EXPECT_TRUE(r.converged);
     EXPECT_NEAR(r.distortion.k1, -0.2, 0.05 * 0.2) << "seed " << seed;

@@ -1,14 +1,6 @@
 // End to end on a simulated calibration session (core/sim/calibration_session.h): board images
 // -> intrinsics; landmark clicks 1 px off, refined -> surveyed points -> each camera's pose;
 // the rig against the simulator's truth. The figures are the goals.
-#include <unistd.h>
-
-#include <filesystem>
-
-#include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
-
-#include "calib_test_support.h"
 #include "core/calib/board_calibration.h"
 #include "core/calib/corner_refine.h"
 #include "core/calib/point_calibration.h"
@@ -18,6 +10,13 @@
 #include "core/sim/calibration_session.h"
 #include "core/sim/scenario.h"
 
+#include <filesystem>
+
+#include "calib_test_support.h"
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <unistd.h>
+
 namespace lookout {
 namespace {
 
@@ -26,8 +25,9 @@ namespace fs = std::filesystem;
 fs::path RenderSession(const std::string& scenario_name, int views) {
   const fs::path dir = fs::temp_directory_path() /
                        ("lookout_session_calib_" + scenario_name + "_" + std::to_string(getpid()));
-  const Scenario scenario = LoadScenario(std::string(LOOKOUT_SOURCE_DIR) +
-                                         "/resources/scenarios/calibration/" + scenario_name + ".yaml");
+  const Scenario scenario =
+      LoadScenario(std::string(LOOKOUT_SOURCE_DIR) + "/resources/scenarios/calibration/" +
+                   scenario_name + ".yaml");
   CalibrationSessionSpec spec;
   spec.views = views;
   spec.landmarks = 40;
@@ -51,7 +51,10 @@ void CalibrateSessionAndCheck(const fs::path* dir_) {
   const StereoRig truth = LoadRig((*dir_ / "rig_truth.yaml").string());
   const int width = truth.left.intrinsics.width_px, height = truth.left.intrinsics.height_px;
   int views_n = 0;
-  while (fs::exists(*dir_ / "board" / ("left_" + std::string(views_n < 10 ? "0" : "") + std::to_string(views_n) + ".png"))) ++views_n;
+  while (fs::exists(
+      *dir_ / "board" /
+      ("left_" + std::string(views_n < 10 ? "0" : "") + std::to_string(views_n) + ".png")))
+    ++views_n;
   const BoardSpec board = BoardSpec::Parse("9x6", 0.09);
   CameraCalibration cal[2];
   for (Side side : {Side::kLeft, Side::kRight}) {
@@ -105,8 +108,8 @@ void CalibrateSessionAndCheck(const fs::path* dir_) {
   const double range_err = testing::CalibrationRangeErrorM(truth, rig, 2000.0);
   std::cout << "rig: baseline " << rig.BaselineM() << " m (truth " << truth.BaselineM()
             << "), range error at 2 km from the calibration " << range_err
-            << " m, matching-limited " << matching.RangeErrorM(2000.0) << " m; reported 1-sigma at 2 NM "
-            << report.at_2nm.calibration_m << " m\n";
+            << " m, matching-limited " << matching.RangeErrorM(2000.0)
+            << " m; reported 1-sigma at 2 NM " << report.at_2nm.calibration_m << " m\n";
   EXPECT_NEAR(rig.BaselineM(), truth.BaselineM(), 0.05);
   EXPECT_LE(range_err, 1.5 * matching.RangeErrorM(2000.0));
 }
@@ -134,7 +137,8 @@ TEST_F(SimulatedSession, SurveyedPointsAloneGiveTheCamera) {
             << cal.camera.distortion.k1 << " k2 " << cal.camera.distortion.k2
             << " (truth -0.08, 0.02), pointing yaw error "
             << testing::CenterBearingErrorDeg(truth.left, cal.camera) << " deg\n";
-  EXPECT_NEAR(cal.camera.distortion.k1, truth.left.distortion.k1, 0.05 * std::abs(truth.left.distortion.k1));
+  EXPECT_NEAR(cal.camera.distortion.k1, truth.left.distortion.k1,
+              0.05 * std::abs(truth.left.distortion.k1));
   EXPECT_LT(cal.rms_px, 0.01);
   EXPECT_LT(testing::CenterBearingErrorDeg(truth.left, cal.camera), 0.001);
 }

@@ -1,10 +1,10 @@
 #include "core/calib/surveyed_points.h"
 
+#include "core/util/check.h"
+
 #include <filesystem>
 
 #include <gtest/gtest.h>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
@@ -20,7 +20,8 @@ std::string ErrorOf(const std::string& csv) {
 
 TEST(SurveyedPoints, ReadsColumnsInAnyOrderWithOptionalNames) {
   const auto p = ParseSurveyedPoints(
-      "# surveyed 2026-12-01\nv_px,u_px,z_m,y_m,x_m,name,note\n1,2,3,4,5,pier end,x\n\n6,7,8,9,10,,\n",
+      "# surveyed 2026-12-01\nv_px,u_px,z_m,y_m,x_m,name,note\n1,2,3,4,5,pier "
+      "end,x\n\n6,7,8,9,10,,\n",
       "points.csv");
   ASSERT_EQ(p.size(), 2u);
   EXPECT_EQ(p[0].name, "pier end");
@@ -36,8 +37,9 @@ TEST(SurveyedPoints, NamesTheFileLineAndColumnOfBadInput) {
                 .find("points.csv:3: column 'z_m': 'x3' is not a number"),
             std::string::npos)
       << ErrorOf("x_m,y_m,z_m,u_px,v_px\n1,2,3,4,5\n1,2,x3,4,5\n");
-  EXPECT_NE(ErrorOf("x_m,y_m,z_m,u_px,v_px\n1,2,3,4\n").find("points.csv:2: column 'v_px' is empty"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf("x_m,y_m,z_m,u_px,v_px\n1,2,3,4\n").find("points.csv:2: column 'v_px' is empty"),
+      std::string::npos);
   EXPECT_THROW(LoadSurveyedPoints("/nonexistent/points.csv"), Error);
 }
 
@@ -50,12 +52,14 @@ TEST(Survey, ReadsPositionsWithoutPixels) {
     ParseSurvey("name,x_m,z_m\npier,1,3\n", "survey.csv");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("survey.csv: column 'y_m' missing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("survey.csv: column 'y_m' missing"), std::string::npos)
+        << e.what();
   }
 }
 
 TEST(SurveyedPoints, SavesWhatItLoads) {
-  const std::string path = (std::filesystem::temp_directory_path() / "lookout_points_test.csv").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "lookout_points_test.csv").string();
   std::vector<SurveyedPoint> p(2);
   p[0] = {"a", {1.25, -2.5, 300.125}, {10.0625, 20.5}};
   p[1] = {"b", {4, 5, 6}, {7, 8}};

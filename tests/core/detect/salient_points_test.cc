@@ -1,18 +1,18 @@
 #include "core/detect/salient_points.h"
 
-#include <gtest/gtest.h>
+#include "core/util/check.h"
 
+#include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
 
 cv::Mat Row(const std::vector<int>& values) {
   cv::Mat m(1, static_cast<int>(values.size()), CV_8UC1);
-  for (size_t i = 0; i < values.size(); ++i) m.at<uchar>(0, static_cast<int>(i)) = cv::saturate_cast<uchar>(values[i]);
+  for (size_t i = 0; i < values.size(); ++i)
+    m.at<uchar>(0, static_cast<int>(i)) = cv::saturate_cast<uchar>(values[i]);
   return m;
 }
 
@@ -25,7 +25,8 @@ std::vector<SalientPoint> PlainSalientPoints(const cv::Mat& row, const SalientOp
   for (int u = 0; u < w; ++u) {
     double sum = 0.0;
     int n = 0;
-    for (int k = std::max(0, u - half); k <= std::min(w - 1, u + half); ++k, ++n) sum += row.at<uchar>(0, k);
+    for (int k = std::max(0, u - half); k <= std::min(w - 1, u + half); ++k, ++n)
+      sum += row.at<uchar>(0, k);
     diff[u] = row.at<uchar>(0, u) - sum / n;
   }
   std::vector<std::pair<int, double>> runs;  // end, area
@@ -68,7 +69,8 @@ TEST(DetectSalientPoints, AgreesWithThePlainAlgorithmOnNoisyLines) {
     const std::vector<SalientPoint> plain = PlainSalientPoints(smooth, o);
     // A run whose area is within rounding of the threshold may go either way: compare the rest.
     auto near_threshold = [&](const SalientPoint& p) {
-      return std::abs(p.area_before - o.min_area) < 0.01 || std::abs(p.area_after - o.min_area) < 0.01;
+      return std::abs(p.area_before - o.min_area) < 0.01 ||
+             std::abs(p.area_after - o.min_area) < 0.01;
     };
     size_t i = 0, j = 0;
     while (i < fast.size() && j < plain.size()) {
@@ -94,7 +96,8 @@ TEST(DetectSalientPoints, AgreesWithThePlainAlgorithmOnNoisyLines) {
 TEST(DetectSalientPoints, StepEdgeGivesOnePointWithItsPolarity) {
   std::vector<int> rising(200, 50);
   for (int u = 100; u < 200; ++u) rising[u] = 150;
-  const std::vector<SalientPoint> points = DetectSalientPoints(Row(rising), SalientOptions{}, cv::Range(0, 1));
+  const std::vector<SalientPoint> points =
+      DetectSalientPoints(Row(rising), SalientOptions{}, cv::Range(0, 1));
   ASSERT_EQ(points.size(), 1u);
   // Intensity meets its centred average midway between the two levels: between 99 and 100.
   EXPECT_NEAR(points[0].u, 99.5, 0.5);
@@ -105,7 +108,8 @@ TEST(DetectSalientPoints, StepEdgeGivesOnePointWithItsPolarity) {
 TEST(DetectSalientPoints, DarkHullOnBrightSkyGivesMinusThenPlus) {
   std::vector<int> row(300, 200);
   for (int u = 120; u < 180; ++u) row[u] = 60;
-  const std::vector<SalientPoint> points = DetectSalientPoints(Row(row), SalientOptions{}, cv::Range(0, 1));
+  const std::vector<SalientPoint> points =
+      DetectSalientPoints(Row(row), SalientOptions{}, cv::Range(0, 1));
   ASSERT_EQ(points.size(), 2u);
   EXPECT_EQ(points[0].polarity, -1);  // bright to dark: the left edge (ch. 6.4)
   EXPECT_EQ(points[1].polarity, +1);

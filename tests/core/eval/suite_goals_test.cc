@@ -1,15 +1,6 @@
 // The tracking issue's goals on the evaluation suite (resources/scenarios/suite), rendered,
 // processed and scored in-process. The clips are cut to keep CI short; the full 90 s runs are
 // scripts/evaluate-suite.sh.
-#include <gtest/gtest.h>
-
-#include <unistd.h>
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <memory>
-
 #include "core/eval/track_evaluation.h"
 #include "core/horizon/hull_points.h"
 #include "core/io/truth_file.h"
@@ -19,14 +10,22 @@
 #include "core/sim/scenario.h"
 #include "core/util/yaml_fields.h"
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 namespace lookout {
 namespace {
 
 namespace fs = std::filesystem;
 
 struct RunOptions {
-  std::string folder = "suite";     // under resources/scenarios
-  bool truth_attitude = true;       // else measured from the images (sea-sky line)
+  std::string folder = "suite";  // under resources/scenarios
+  bool truth_attitude = true;    // else measured from the images (sea-sky line)
 };
 
 // Renders a scenario cut to `duration_s` at `fps`, runs the pipeline with the truth's own
@@ -40,7 +39,8 @@ TrackEvaluation RunScenario(const std::string& name, double duration_s, double f
   scenario.duration_s = duration_s;
   scenario.fps = fps;
   const StereoSimulator simulator(scenario);
-  const fs::path dir = fs::temp_directory_path() / ("lookout_suite_" + name + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("lookout_suite_" + name + std::to_string(getpid()));
   fs::create_directories(dir);
   const std::string truth_path = (dir / "truth.jsonl").string();
   std::vector<StereoFrame> frames;
@@ -122,10 +122,12 @@ TEST(MotionGoals, RollingShipTracksAsWellAsAStillOne) {
   ASSERT_EQ(rolling.targets.size(), 1u);
   ASSERT_EQ(still.targets.size(), 1u);
   ExpectEveryShipTrackedWithin3sNoSwitches(rolling);
-  const double ratio = rolling.targets[0].all.position_rmse_m / still.targets[0].all.position_rmse_m;
-  std::printf("crossing at 1.5 km, attitude from the sea-sky line: position RMSE rolling %.1f m, "
-              "still %.1f m, ratio %.2f\n",
-              rolling.targets[0].all.position_rmse_m, still.targets[0].all.position_rmse_m, ratio);
+  const double ratio =
+      rolling.targets[0].all.position_rmse_m / still.targets[0].all.position_rmse_m;
+  std::printf(
+      "crossing at 1.5 km, attitude from the sea-sky line: position RMSE rolling %.1f m, "
+      "still %.1f m, ratio %.2f\n",
+      rolling.targets[0].all.position_rmse_m, still.targets[0].all.position_rmse_m, ratio);
   EXPECT_LT(ratio, 1.3);
 }
 
@@ -140,10 +142,11 @@ TEST(MotionGoals, HullPointsTakeOutCameraVibration) {
   ExpectEveryShipTrackedWithin3sNoSwitches(shaken);
   const double ratio =
       shaken.targets[0].all.range_error_rms_percent / calm.targets[0].all.range_error_rms_percent;
-  std::printf("cargo 2 km ahead: range error with 0.05 deg vibration and hull points %.2f %%, "
-              "without vibration %.2f %%, ratio %.2f\n",
-              shaken.targets[0].all.range_error_rms_percent,
-              calm.targets[0].all.range_error_rms_percent, ratio);
+  std::printf(
+      "cargo 2 km ahead: range error with 0.05 deg vibration and hull points %.2f %%, "
+      "without vibration %.2f %%, ratio %.2f\n",
+      shaken.targets[0].all.range_error_rms_percent, calm.targets[0].all.range_error_rms_percent,
+      ratio);
   EXPECT_LT(ratio, 1.5);
 }
 

@@ -2,14 +2,14 @@
 // construction: each test builds the error in and checks that exactly it comes out.
 #include "core/eval/track_evaluation.h"
 
+#include "core/util/check.h"
+
 #include <cmath>
 #include <functional>
 #include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
@@ -50,7 +50,8 @@ std::vector<TruthFrame> Truth(const std::vector<Mover>& movers, double duration_
       target.course_deg = m.course_deg;
       target.speed_kn = m.speed_kn;
       const bool seen = t >= m.visible_from_s && t < m.visible_to_s;
-      target.left.state = target.right.state = seen ? TruthViewState::kVisible : TruthViewState::kHidden;
+      target.left.state = target.right.state =
+          seen ? TruthViewState::kVisible : TruthViewState::kHidden;
       frame.targets.push_back(target);
     }
     frames.push_back(frame);
@@ -147,7 +148,8 @@ TEST(EvaluateTracks, NewNumberAfterTheTargetWasHiddenIsNoSwitch) {
   Mover m{"tanker", 500, 1800, 200, 10};
   m.visible_to_s = 8.0;
   auto truth = Truth({m}, 20, 12);
-  for (size_t f = 120; f < truth.size(); ++f) truth[f].targets[0].left.state = TruthViewState::kVisible;
+  for (size_t f = 120; f < truth.size(); ++f)
+    truth[f].targets[0].left.state = TruthViewState::kVisible;
   std::vector<TrackRow> rows;
   AddTrack(truth, 0, 3, 0, 80, &rows);     // tracked while visible, lost when hidden
   AddTrack(truth, 0, 6, 125, 200, &rows);  // a new number once it reappears
@@ -248,7 +250,8 @@ TEST(EvaluateTracks, TimeToFirstTrackCountsFromVisibility) {
   const auto truth = Truth({m}, 20, 10);
   std::vector<TrackRow> rows;
   // Acquiring from 2.5 s, tracking from 4.5 s.
-  for (int f = 25; f < 200; ++f) rows.push_back(RowOn(truth[f], 0, 1, f < 45 ? "acquiring" : "tracking"));
+  for (int f = 25; f < 200; ++f)
+    rows.push_back(RowOn(truth[f], 0, 1, f < 45 ? "acquiring" : "tracking"));
   const TargetEvaluation t = EvaluateTracks(truth, rows, {}).targets[0];
   EXPECT_NEAR(t.first_visible_s, 2.0, 1e-9);
   EXPECT_NEAR(t.first_track_s, 4.5, 1e-9);
@@ -266,7 +269,7 @@ TEST(EvaluateTracks, MissedTargetsAndTheScoringRange) {
   EXPECT_TRUE(e.targets[0].missed);
   EXPECT_FALSE(e.targets[1].missed);
   EXPECT_NEAR(e.targets[1].visible_s, 2.0, 1e-9);
-  EXPECT_FALSE(e.targets[2].missed);           // beyond 3 km: not scored
+  EXPECT_FALSE(e.targets[2].missed);  // beyond 3 km: not scored
   EXPECT_DOUBLE_EQ(e.targets[2].visible_s, 0.0);
   EXPECT_TRUE(std::isnan(e.targets[2].first_visible_s));
   EXPECT_EQ(e.missed_targets, 1);

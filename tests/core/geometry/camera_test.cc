@@ -1,11 +1,10 @@
 #include "core/geometry/camera.h"
 
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
-
 #include "core/geometry/rotation.h"
 #include "core/util/check.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {

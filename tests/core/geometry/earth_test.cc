@@ -1,8 +1,7 @@
 #include "core/geometry/earth.h"
 
-#include <gtest/gtest.h>
-
 #include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {

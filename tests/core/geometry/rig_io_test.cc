@@ -1,11 +1,11 @@
 #include "core/geometry/rig_io.h"
 
-#include <gtest/gtest.h>
+#include "core/util/check.h"
 
 #include <filesystem>
 #include <fstream>
 
-#include "core/util/check.h"
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {

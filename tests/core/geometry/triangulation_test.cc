@@ -1,11 +1,10 @@
 #include "core/geometry/triangulation.h"
 
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
-
 #include "core/geometry/camera.h"
 #include "core/geometry/rotation.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {

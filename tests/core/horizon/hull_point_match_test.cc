@@ -1,15 +1,14 @@
 // Template localisation of hull points on synthetic shifted checkers, options and bad input.
 #include "core/horizon/hull_point_match.h"
 
-#include <gtest/gtest.h>
+#include "core/util/check.h"
 
 #include <cmath>
 #include <cstdio>
 #include <random>
 
+#include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
@@ -64,9 +63,10 @@ TEST(LocateTemplate, SubPixelShiftOfAChecker) {
     }
     ++n;
   }
-  std::printf("synthetic checker, noise 1 grey: parabola rms %.4f px (worst %.4f), "
-              "gauss-newton rms %.4f px (worst %.4f)\n",
-              std::sqrt(sum_sq[0] / n), worst[0], std::sqrt(sum_sq[1] / n), worst[1]);
+  std::printf(
+      "synthetic checker, noise 1 grey: parabola rms %.4f px (worst %.4f), "
+      "gauss-newton rms %.4f px (worst %.4f)\n",
+      std::sqrt(sum_sq[0] / n), worst[0], std::sqrt(sum_sq[1] / n), worst[1]);
   EXPECT_LT(std::sqrt(sum_sq[1] / n), 0.02);
   EXPECT_LT(worst[1], 0.05);
 }

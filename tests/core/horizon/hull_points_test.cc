@@ -2,7 +2,12 @@
 // vibration (0.05° s.d. per angle and camera) on a rolling, pitching ship, four hull markers.
 #include "core/horizon/hull_points.h"
 
-#include <gtest/gtest.h>
+#include "core/geometry/rig_io.h"
+#include "core/io/recording.h"
+#include "core/sim/frame_renderer.h"
+#include "core/sim/simulate.h"
+#include "core/util/check.h"
+#include "core/util/resources.h"
 
 #include <chrono>
 #include <cmath>
@@ -10,16 +15,10 @@
 #include <filesystem>
 #include <map>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include "core/geometry/rig_io.h"
-#include "core/io/recording.h"
-#include "core/sim/frame_renderer.h"
-#include "core/sim/simulate.h"
-#include "core/util/check.h"
-#include "core/util/resources.h"
 
 namespace lookout {
 namespace {
@@ -35,7 +34,8 @@ TruthView ReadTruth(const std::string& truth_json, Side side) {
   const nlohmann::json cam = nlohmann::json::parse(truth_json)["cameras"][SideName(side)];
   TruthView t;
   t.phi_deg = Eigen::Vector3d(cam["phi_deg"][0], cam["phi_deg"][1], cam["phi_deg"][2]);
-  for (const auto& [name, px] : cam["hull_markers"].items()) t.markers[name] = Eigen::Vector2d(px[0], px[1]);
+  for (const auto& [name, px] : cam["hull_markers"].items())
+    t.markers[name] = Eigen::Vector2d(px[0], px[1]);
   return t;
 }
 
@@ -80,21 +80,22 @@ StereoSimulator* HullPointsSim::sim_ = nullptr;
 std::vector<SimulatedFrame>* HullPointsSim::frames_ = nullptr;
 
 struct Figures {
-  Rms pixel_error;      // per point and axis
-  Rms phi_error[3];     // per angle, both cameras
-  Rms relative[3];      // left minus right, per angle
-  Rms uncorrected[3];   // the calibrated φ against the truth
+  Rms pixel_error;     // per point and axis
+  Rms phi_error[3];    // per angle, both cameras
+  Rms relative[3];     // left minus right, per angle
+  Rms uncorrected[3];  // the calibrated φ against the truth
   double update_ms = 0.0;
 };
 
 Figures RunTracker(const std::vector<SimulatedFrame>& frames, HullPointTracker* tracker,
-            const HullPointOptions& options, const StereoRig& rig) {
+                   const HullPointOptions& options, const StereoRig& rig) {
   Figures fig;
   double total_ms = 0.0;
   for (const SimulatedFrame& f : frames) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::array<CameraRotation, 2> rot = tracker->Update(f.frame, options);
-    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    total_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     Eigen::Vector3d error[2];
     for (Side side : {Side::kLeft, Side::kRight}) {
       const int c = static_cast<int>(side);
@@ -126,7 +127,8 @@ void Print(const char* label, const Figures& f) {
               label, f.phi_error[0].value(), f.phi_error[1].value(), f.phi_error[2].value(),
               f.uncorrected[0].value(), f.uncorrected[1].value(), f.uncorrected[2].value());
   std::printf("%s: left-right rms x %.5f y (relative yaw) %.5f z %.5f deg; Update %.3f ms/frame\n",
-              label, f.relative[0].value(), f.relative[1].value(), f.relative[2].value(), f.update_ms);
+              label, f.relative[0].value(), f.relative[1].value(), f.relative[2].value(),
+              f.update_ms);
 }
 
 TEST_F(HullPointsSim, RecoversEachCamerasRotationUnderVibration) {
@@ -164,7 +166,8 @@ void Cover(cv::Mat* image, const std::map<std::string, Eigen::Vector2d>& markers
            const std::vector<std::string>& names) {
   for (const std::string& name : names) {
     const Eigen::Vector2d px = markers.at(name);
-    cv::rectangle(*image, cv::Rect(static_cast<int>(px.x()) - 18, static_cast<int>(px.y()) - 18, 37, 37),
+    cv::rectangle(*image,
+                  cv::Rect(static_cast<int>(px.x()) - 18, static_cast<int>(px.y()) - 18, 37, 37),
                   cv::Scalar(90, 100, 110), cv::FILLED);
   }
 }
@@ -192,11 +195,14 @@ TEST_F(HullPointsSim, HiddenMarkersKeepTheLastGoodRotation) {
   }
   EXPECT_EQ(found, 1);
   EXPECT_TRUE(rot[1].measured);
-  EXPECT_LT((rot[1].phi_deg - ReadTruth(hidden.truth_json, Side::kRight).phi_deg).cwiseAbs().maxCoeff(), 0.01);
+  EXPECT_LT(
+      (rot[1].phi_deg - ReadTruth(hidden.truth_json, Side::kRight).phi_deg).cwiseAbs().maxCoeff(),
+      0.01);
   // Two hidden: still measured from the other two.
   hidden = (*frames_)[6];
   hidden.frame.left = hidden.frame.left.clone();
-  Cover(&hidden.frame.left, ReadTruth(hidden.truth_json, Side::kLeft).markers, {"bow_port", "bow_starboard"});
+  Cover(&hidden.frame.left, ReadTruth(hidden.truth_json, Side::kLeft).markers,
+        {"bow_port", "bow_starboard"});
   rot = tracker.Update(hidden.frame, options);
   EXPECT_TRUE(rot[0].measured);
   const Eigen::Vector3d err = rot[0].phi_deg - ReadTruth(hidden.truth_json, Side::kLeft).phi_deg;
@@ -215,7 +221,8 @@ TEST_F(HullPointsSim, OneDisplacedPointIsLeftOut) {
   HullPointTracker tracker(rig, TemplatesOf(*sim_));
   Rms phi;
   for (int f = 0; f < 10; ++f) {
-    const std::array<CameraRotation, 2> rot = tracker.Update((*frames_)[f].frame, HullPointOptions{});
+    const std::array<CameraRotation, 2> rot =
+        tracker.Update((*frames_)[f].frame, HullPointOptions{});
     for (Side side : {Side::kLeft, Side::kRight}) {
       const CameraRotation& r = rot[static_cast<int>(side)];
       ASSERT_TRUE(r.measured);
@@ -234,7 +241,8 @@ TEST_F(HullPointsSim, OneDisplacedPointIsLeftOut) {
 TEST_F(HullPointsSim, LoadsTemplatesFromARecording) {
   Scenario s = *scenario_;
   s.targets.clear();
-  const std::string dir = (std::filesystem::temp_directory_path() / "lookout_hull_points_rec").string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / "lookout_hull_points_rec").string();
   std::filesystem::remove_all(dir);
   SimulateOptions sim_options;
   sim_options.max_frames = 1;

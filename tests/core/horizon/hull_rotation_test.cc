@@ -1,9 +1,9 @@
 // The rotation of a camera to the ship from hull points (Eq. 7-1, 7-2), on exact projections.
 #include "core/horizon/hull_rotation.h"
 
-#include <gtest/gtest.h>
-
 #include <random>
+
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -19,8 +19,7 @@ RigCamera TestCamera() {
   return cam;
 }
 
-const std::vector<Eigen::Vector3d> kPoints = {
-    {-12, 8, 60}, {-4, 10, 55}, {4, 10, 55}, {12, 8, 60}};
+const std::vector<Eigen::Vector3d> kPoints = {{-12, 8, 60}, {-4, 10, 55}, {4, 10, 55}, {12, 8, 60}};
 
 std::vector<Eigen::Vector2d> Seen(RigCamera cam, const Eigen::Vector3d& phi_deg) {
   cam.phi_deg = phi_deg;

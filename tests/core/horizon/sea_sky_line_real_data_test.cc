@@ -3,10 +3,6 @@
 // Each test prints what it measured, so the figures can be quoted.
 #include "core/horizon/sea_sky_line.h"
 
-#include <gtest/gtest.h>
-
-#include "../shared_data.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "../shared_data.h"
+#include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -28,7 +26,9 @@ double Median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
 }
-double Max(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+double Max(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+}
 
 using testing::SharedData;
 
@@ -70,13 +70,15 @@ TEST(SeaSkyLineRealData, WasrUsvImuHorizon) {
     }
     const double slope = -std::tan(line.theta_deg * CV_PI / 180.0);
     double sum = 0.0;
-    for (int u = 0; u < image.cols; ++u) sum += std::abs(line.v_px + slope * (u - u0) - (ref_b + ref_a * u));
+    for (int u = 0; u < image.cols; ++u)
+      sum += std::abs(line.v_px + slope * (u - u0) - (ref_b + ref_a * u));
     const double row_error = sum / image.cols;
     const double angle_error = std::abs(line.theta_deg - (-std::atan(ref_a) * 180.0 / CV_PI));
-    std::printf("%s: theta %+.2f deg v %.1f px (IMU %+.2f deg, %.1f px) mean row error %.2f px, angle "
-                "error %.2f deg, confidence %.2f\n",
-                name, line.theta_deg, line.v_px, -std::atan(ref_a) * 180.0 / CV_PI, ref_b + ref_a * u0,
-                row_error, angle_error, line.confidence);
+    std::printf(
+        "%s: theta %+.2f deg v %.1f px (IMU %+.2f deg, %.1f px) mean row error %.2f px, angle "
+        "error %.2f deg, confidence %.2f\n",
+        name, line.theta_deg, line.v_px, -std::atan(ref_a) * 180.0 / CV_PI, ref_b + ref_a * u0,
+        row_error, angle_error, line.confidence);
     EXPECT_NE(i, 5) << "a line in the Venice canal";
     row_errors.push_back(row_error);
     angle_errors.push_back(angle_error);
@@ -86,8 +88,9 @@ TEST(SeaSkyLineRealData, WasrUsvImuHorizon) {
     mean_row += row_errors[k] / row_errors.size();
     mean_angle += angle_errors[k] / angle_errors.size();
   }
-  std::printf("WaSR sea images: %zu of 5 found, mean row error %.2f px, mean angle error %.2f deg\n",
-              row_errors.size(), mean_row, mean_angle);
+  std::printf(
+      "WaSR sea images: %zu of 5 found, mean row error %.2f px, mean angle error %.2f deg\n",
+      row_errors.size(), mean_row, mean_angle);
   // What holds today (see the figures above): 06, the open sea, within the aims of 5 px and 1
   // deg; 01 and 04 (harbours, the line hidden behind quays and boats) rejected as occluded;
   // 03 found on the hills' skyline above the shore, not at the waterline the IMU gives.
@@ -103,7 +106,8 @@ TEST(SeaSkyLineRealData, WasrOpenSeaWithinAims) {
   const SeaSkyLine line = detector.Detect(image, {});
   ASSERT_TRUE(line.found) << line.reason;
   // SOURCE.md's line for 06: y = 0.0002 x + 226.1.
-  const double ref_theta = -std::atan(0.0002) * 180.0 / CV_PI, ref_v = 226.1 + 0.0002 * (image.cols - 1) / 2.0;
+  const double ref_theta = -std::atan(0.0002) * 180.0 / CV_PI,
+               ref_v = 226.1 + 0.0002 * (image.cols - 1) / 2.0;
   EXPECT_LE(std::abs(line.v_px - ref_v), 5.0);
   EXPECT_LE(std::abs(line.theta_deg - ref_theta), 1.0);
 }
@@ -111,12 +115,15 @@ TEST(SeaSkyLineRealData, WasrOpenSeaWithinAims) {
 // Real GoPro stereo pairs of the sea from the shore (WASS): the two cameras see one horizon.
 TEST(SeaSkyLineRealData, WassStereoLeftRightAgree) {
   const std::string dir = SharedData("wass-lowcost-stereo-sea");
-  if (dir.empty()) GTEST_SKIP() << "wass-lowcost-stereo-sea not found in " << LOOKOUT_SHARED_DATA_DIR;
+  if (dir.empty())
+    GTEST_SKIP() << "wass-lowcost-stereo-sea not found in " << LOOKOUT_SHARED_DATA_DIR;
   cv::Mat k[2], dist[2];
   for (int c = 0; c < 2; ++c) {
-    cv::FileStorage in(dir + "/config/intrinsics_0" + std::to_string(c) + ".xml", cv::FileStorage::READ);
+    cv::FileStorage in(dir + "/config/intrinsics_0" + std::to_string(c) + ".xml",
+                       cv::FileStorage::READ);
     in["intrinsics_penne"] >> k[c];
-    cv::FileStorage d(dir + "/config/distortion_0" + std::to_string(c) + ".xml", cv::FileStorage::READ);
+    cv::FileStorage d(dir + "/config/distortion_0" + std::to_string(c) + ".xml",
+                      cv::FileStorage::READ);
     d["intrinsics_penne"] >> dist[c];
     ASSERT_FALSE(k[c].empty() || dist[c].empty());
   }
@@ -139,16 +146,21 @@ TEST(SeaSkyLineRealData, WassStereoLeftRightAgree) {
       rows[c].push_back(lines[c].v_px);
     }
     differences.push_back(std::abs(lines[0].theta_deg - lines[1].theta_deg));
-    std::printf("pair %d: left theta %+.3f deg v %.2f px, right theta %+.3f deg v %.2f px, |difference| %.3f deg\n",
-                f, lines[0].theta_deg, lines[0].v_px, lines[1].theta_deg, lines[1].v_px, differences.back());
+    std::printf(
+        "pair %d: left theta %+.3f deg v %.2f px, right theta %+.3f deg v %.2f px, |difference| "
+        "%.3f deg\n",
+        f, lines[0].theta_deg, lines[0].v_px, lines[1].theta_deg, lines[1].v_px,
+        differences.back());
   }
   // The rig stands still on the shore: frame to frame, each camera's line should not move.
   for (int c = 0; c < 2; ++c) {
     const auto [t_lo, t_hi] = std::minmax_element(thetas[c].begin(), thetas[c].end());
     const auto [v_lo, v_hi] = std::minmax_element(rows[c].begin(), rows[c].end());
-    std::printf("cam%d over 5 frames: theta spread %.3f deg, row spread %.2f px\n", c, *t_hi - *t_lo, *v_hi - *v_lo);
+    std::printf("cam%d over 5 frames: theta spread %.3f deg, row spread %.2f px\n", c,
+                *t_hi - *t_lo, *v_hi - *v_lo);
   }
-  std::printf("left-right angle difference: median %.3f max %.3f deg\n", Median(differences), Max(differences));
+  std::printf("left-right angle difference: median %.3f max %.3f deg\n", Median(differences),
+              Max(differences));
   // Measured 0.32 deg, the same in every pair to 0.03 deg: the two GoPros are mounted 2.5 deg
   // apart and their relative roll is not known here (no extrinsics), so the 0.2 deg aim cannot
   // be told from a mounting roll. Asserted: the difference is steady and each line still.

@@ -2,7 +2,9 @@
 // Each test prints the errors it measured, so they can be quoted.
 #include "core/horizon/sea_sky_line.h"
 
-#include <gtest/gtest.h>
+#include "core/geometry/horizon_geometry.h"
+#include "core/sim/frame_renderer.h"
+#include "core/util/check.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,13 +12,10 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include "core/geometry/horizon_geometry.h"
-#include "core/sim/frame_renderer.h"
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
@@ -34,8 +33,8 @@ Truth LeftTruth(const SimulatedFrame& frame) {
 
 // A 720x480 scene with sun glitter, waves and sensor noise; roll and pitch at their amplitude
 // at t = 0 (phase 90).
-Scenario SeaScenario(double roll_deg, double pitch_deg, double height_m, double sun_azimuth_deg = 40.0,
-                     double glitter = 1.0) {
+Scenario SeaScenario(double roll_deg, double pitch_deg, double height_m,
+                     double sun_azimuth_deg = 40.0, double glitter = 1.0) {
   char yaml[1024];
   std::snprintf(yaml, sizeof(yaml),
                 "duration_s: 3\nfps: 10\nseed: 11\n"
@@ -57,7 +56,9 @@ double Median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
 }
-double Max(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+double Max(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+}
 
 struct Errors {
   std::vector<double> position_px, angle_deg;
@@ -71,9 +72,11 @@ struct Errors {
     angle_deg.push_back(std::abs(line.theta_deg - truth.theta_deg));
   }
   void Print(const char* label) const {
-    std::printf("%-34s n=%2zu missed=%d  position median %.3f max %.3f px  angle median %.4f max %.4f deg\n",
-                label, position_px.size(), missed, Median(position_px), Max(position_px),
-                Median(angle_deg), Max(angle_deg));
+    std::printf(
+        "%-34s n=%2zu missed=%d  position median %.3f max %.3f px  angle median %.4f max %.4f "
+        "deg\n",
+        label, position_px.size(), missed, Median(position_px), Max(position_px), Median(angle_deg),
+        Max(angle_deg));
   }
 };
 
@@ -138,7 +141,8 @@ TEST(SeaSkyLineDetector, SimulatedHorizonToSubPixel) {
         hough_only.Add(hough.Detect(frame.frame.left, coarse), truth);
       }
       char label[96];
-      std::snprintf(label, sizeof(label), "height %2.0f m pitch %+2.0f deg roll +-15", height, pitch);
+      std::snprintf(label, sizeof(label), "height %2.0f m pitch %+2.0f deg roll +-15", height,
+                    pitch);
       condition.Print(label);
     }
   }
@@ -150,7 +154,6 @@ TEST(SeaSkyLineDetector, SimulatedHorizonToSubPixel) {
   EXPECT_LE(Max(all.position_px), 1.5);
   EXPECT_LE(Max(all.angle_deg), 0.2);
 }
-
 
 // A 300 m cargo ship broadside at 1 km to starboard hides over a third of the line on one side:
 // a plain fit to the columns' edges would tilt towards its hull; the robust fit does not.
@@ -172,7 +175,8 @@ TEST(SeaSkyLineDetector, ShipOnTheHorizonDoesNotTiltTheLine) {
     const SimulatedFrame frame = sim.Render(0);
     const nlohmann::json truth_json = nlohmann::json::parse(frame.truth_json);
     const auto box = truth_json["targets"][0]["views"]["left"]["box_px"];
-    hidden_share = (std::min(719.0, box[2].get<double>()) - std::max(0.0, box[0].get<double>())) / 720.0;
+    hidden_share =
+        (std::min(719.0, box[2].get<double>()) - std::max(0.0, box[0].get<double>())) / 720.0;
     SeaSkyLineDetector detector(sim.scene().rig().left.intrinsics.u0);
     const SeaSkyLine line = detector.Detect(frame.frame.left, {});
     ASSERT_TRUE(line.found) << line.reason;
@@ -254,8 +258,8 @@ TEST(SeaSkyLineDetector, NoHorizonWhenOnlySeaOrFogIsInView) {
   // made here from a sea frame: washed out towards grey, blurred until no edge is left, noise.
   const StereoSimulator sim(SeaScenario(0.0, 0.0, 20.0));
   cv::Mat fog;
-  cv::addWeighted(sim.Render(0).frame.left, 0.15, cv::Mat(480, 720, CV_8UC3, cv::Scalar::all(200)), 0.85,
-                  0.0, fog);
+  cv::addWeighted(sim.Render(0).frame.left, 0.15, cv::Mat(480, 720, CV_8UC3, cv::Scalar::all(200)),
+                  0.85, 0.0, fog);
   cv::GaussianBlur(fog, fog, cv::Size(0, 0), 20.0);
   cv::Mat noise(fog.size(), CV_16SC3);
   cv::randn(noise, cv::Scalar::all(0), cv::Scalar::all(1.5));

@@ -1,10 +1,10 @@
 #include "core/horizon/ship_attitude.h"
 
+#include "core/geometry/horizon_geometry.h"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
-
-#include "core/geometry/horizon_geometry.h"
 
 namespace lookout {
 namespace {
@@ -38,7 +38,7 @@ TEST(AttitudeFromLineClosedForm, MatchesEquations713And714ByHand) {
   camera.intrinsics.v0 = 240.0;
   SeaSkyLine line;
   line.found = true;
-  line.theta_deg = 5.0;     // counter-clockwise on screen
+  line.theta_deg = 5.0;      // counter-clockwise on screen
   line.v_px = 240.0 + 50.0;  // 50 px below the centre row
   const Attitude a = AttitudeFromLineClosedForm(camera, 20.0, line);
   // Eq. (7-13): atan(αu tan θH / αv) = atan(1.1 tan 5°) = 5.497075°, starboard down.
@@ -50,7 +50,7 @@ TEST(AttitudeFromLineClosedForm, MatchesEquations713And714ByHand) {
 TEST(AttitudeFromLineClosedForm, LevelShipSeesTheDippedHorizonAsLevel) {
   const StereoRig rig = DissertationRig();
   const Attitude a = AttitudeFromLineClosedForm(rig.left, rig.HeightM(), SeenLine(rig.left, {}));
-  EXPECT_NEAR(a.roll_deg, 0.0, 1e-4);  // the off-centre camera: its "down" leans 4 m / R
+  EXPECT_NEAR(a.roll_deg, 0.0, 1e-4);   // the off-centre camera: its "down" leans 4 m / R
   EXPECT_NEAR(a.pitch_deg, 0.0, 2e-4);  // the dip is exact on the optical axis
 }
 
@@ -60,8 +60,8 @@ TEST(EstimateAttitude, RecoversRollAndPitchExactlyWithDistortionAndMisalignment)
   rig.right.phi_deg = Eigen::Vector3d(-0.2, 0.5, -0.35);
   rig.right.distortion = Distortion{DistortionModel::kOpenCV, -0.12, 0.02, 0.0, 0.0, 0.0};
   double worst_closed_form_deg = 0.0;
-  for (const Attitude truth : {Attitude{0.0, 0.0}, Attitude{15.0, 3.0}, Attitude{-12.0, -4.0},
-                               Attitude{6.0, 5.0}}) {
+  for (const Attitude truth :
+       {Attitude{0.0, 0.0}, Attitude{15.0, 3.0}, Attitude{-12.0, -4.0}, Attitude{6.0, 5.0}}) {
     const SeaSkyLine left = SeenLine(rig.left, truth), right = SeenLine(rig.right, truth);
     ASSERT_TRUE(left.found && right.found);
     const AttitudeEstimate both = EstimateAttitude(rig, left, right);
@@ -84,8 +84,9 @@ TEST(EstimateAttitude, RecoversRollAndPitchExactlyWithDistortionAndMisalignment)
     EXPECT_NEAR(one.attitude.pitch_deg, truth.pitch_deg, 1e-4);
     // The closed form, with φ "small enough", is near but not exact.
     const Attitude closed = AttitudeFromLineClosedForm(rig.left, rig.HeightM(), left);
-    worst_closed_form_deg = std::max({worst_closed_form_deg, std::abs(closed.roll_deg - truth.roll_deg),
-                                      std::abs(closed.pitch_deg - truth.pitch_deg)});
+    worst_closed_form_deg =
+        std::max({worst_closed_form_deg, std::abs(closed.roll_deg - truth.roll_deg),
+                  std::abs(closed.pitch_deg - truth.pitch_deg)});
   }
   std::printf("closed form (Eq. 7-13, 7-14) worst error with 0.4 deg misalignment: %.3f deg\n",
               worst_closed_form_deg);

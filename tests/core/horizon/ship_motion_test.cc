@@ -2,7 +2,8 @@
 // simulator's truth.
 #include "core/horizon/ship_motion.h"
 
-#include <gtest/gtest.h>
+#include "core/sim/frame_renderer.h"
+#include "core/sim/scenario.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/sim/frame_renderer.h"
-#include "core/sim/scenario.h"
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -36,9 +36,10 @@ AttitudeErrors RollingShipErrors(double sun_azimuth_deg) {
       "own_ship: {speed_kn: 10, roll: {amplitude_deg: 15, period_s: 8},"
       " pitch: {amplitude_deg: 5, period_s: 12, phase_deg: 40}}\n"
       "environment: {sea_state: 4, glitter: 0.7, sun: {elevation_deg: 30, azimuth_deg: " +
-          std::to_string(sun_azimuth_deg) + "}}\n"
-      "targets: [{name: ferry, type: ferry, length_m: 120, start: {x_m: -200, z_m: 1800},"
-      " course_deg: 90, speed_kn: 14}]\n",
+          std::to_string(sun_azimuth_deg) +
+          "}}\n"
+          "targets: [{name: ferry, type: ferry, length_m: 120, start: {x_m: -200, z_m: 1800},"
+          " course_deg: 90, speed_kn: 14}]\n",
       "rolling.yaml");
   const StereoSimulator sim(scenario);
   ShipMotionEstimator estimator(sim.scene().rig(), nullptr);
@@ -49,8 +50,8 @@ AttitudeErrors RollingShipErrors(double sun_azimuth_deg) {
     const SimulatedFrame frame = sim.Render(f);
     const ShipMotion m = estimator.Estimate(frame.frame, std::nullopt, options);
     EXPECT_EQ(m.source, AttitudeSource::kHorizon)
-        << "frame " << f << ": left " << (m.lines[0].found ? "found" : m.lines[0].reason) << ", right "
-        << (m.lines[1].found ? "found" : m.lines[1].reason);
+        << "frame " << f << ": left " << (m.lines[0].found ? "found" : m.lines[0].reason)
+        << ", right " << (m.lines[1].found ? "found" : m.lines[1].reason);
     if (m.source != AttitudeSource::kHorizon) continue;
     EXPECT_EQ(m.estimate.cameras_used, 2) << "frame " << f;
     const Attitude truth = sim.scene().AttitudeAt(frame.frame.left_time_s);
@@ -63,9 +64,10 @@ AttitudeErrors RollingShipErrors(double sun_azimuth_deg) {
   if (e.frames == 0) return e;
   e.median_roll = Median(roll_err);
   e.median_pitch = Median(pitch_err);
-  std::printf("attitude from the sea-sky line, %d frames, roll 15 deg, pitch 5 deg, sun %.0f deg off "
-              "the bow: roll error median %.4f worst %.4f deg, pitch error median %.4f worst %.4f deg\n",
-              e.frames, sun_azimuth_deg, e.median_roll, e.worst_roll, e.median_pitch, e.worst_pitch);
+  std::printf(
+      "attitude from the sea-sky line, %d frames, roll 15 deg, pitch 5 deg, sun %.0f deg off "
+      "the bow: roll error median %.4f worst %.4f deg, pitch error median %.4f worst %.4f deg\n",
+      e.frames, sun_azimuth_deg, e.median_roll, e.worst_roll, e.median_pitch, e.worst_pitch);
   return e;
 }
 

@@ -32,10 +32,12 @@ cv::Mat Checker(cv::Point centre, int half, bool repeated) {
 
 TEST(CheckTemplateDistinctiveness, TellsACornerFromARepeatedPatternAndAFlatPatch) {
   const cv::Rect rect(100 - 8, 100 - 8, 17, 17);
-  const TemplateDistinctiveness corner = CheckTemplateDistinctiveness(Checker({100, 100}, 12, false), rect);
+  const TemplateDistinctiveness corner =
+      CheckTemplateDistinctiveness(Checker({100, 100}, 12, false), rect);
   EXPECT_TRUE(corner.distinct) << corner.reason;
   EXPECT_LT(corner.second_peak, 0.7);
-  const TemplateDistinctiveness repeated = CheckTemplateDistinctiveness(Checker({100, 100}, 12, true), rect);
+  const TemplateDistinctiveness repeated =
+      CheckTemplateDistinctiveness(Checker({100, 100}, 12, true), rect);
   EXPECT_FALSE(repeated.distinct);
   EXPECT_GT(repeated.second_peak, 0.9);
   // The nearest repeat of 6 px squares: one diagonal step (6, 6), or 12 px along an axis.

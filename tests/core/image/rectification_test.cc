@@ -2,9 +2,8 @@
 
 #include <cmath>
 
-#include <gtest/gtest.h>
-
 #include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -46,7 +45,8 @@ TEST(StereoRectification, RectifiedImageShowsAPointAtItsRectifiedPixel) {
   for (int v = 0; v < original.rows; ++v) {
     for (int u = 0; u < original.cols; ++u) {
       const double r2 = (u - at.x()) * (u - at.x()) + (v - at.y()) * (v - at.y());
-      original.at<cv::Vec3b>(v, u) = cv::Vec3b::all(cv::saturate_cast<uchar>(250 * std::exp(-r2 / 18.0)));
+      original.at<cv::Vec3b>(v, u) =
+          cv::Vec3b::all(cv::saturate_cast<uchar>(250 * std::exp(-r2 / 18.0)));
     }
   }
   const cv::Mat rectified = rect.Rectify(Side::kLeft, original);
@@ -73,7 +73,8 @@ TEST(StereoRectification, TurnedCameraIsRectifiedIntoTheCalibratedView) {
   for (Side side : {Side::kLeft, Side::kRight}) {
     RigCamera turned = rig.camera(side);
     turned.phi_deg += Eigen::Vector3d(0.3, -0.2, 0.4);
-    const Eigen::Matrix3d turn = turned.CameraFromShip() * rig.camera(side).CameraFromShip().transpose();
+    const Eigen::Matrix3d turn =
+        turned.CameraFromShip() * rig.camera(side).CameraFromShip().transpose();
     // An image whose value is a known smooth function of the pixel: remap is then exact to
     // its 1/32 px sampling grid.
     cv::Mat original(h, w, CV_32FC1);
@@ -87,16 +88,19 @@ TEST(StereoRectification, TurnedCameraIsRectifiedIntoTheCalibratedView) {
                                      Eigen::Vector3d(40, 30, 3000)}) {
       // Where the turned camera really saw the point, and where the calibration expects it.
       const Eigen::Vector2d seen = *turned.InShip().Project(p);
-      const Eigen::Vector2d expected = rect.ToRectified(side, *rig.camera(side).InShip().Project(p));
-      ASSERT_TRUE(expected.y() > 1 && expected.y() < h - 2 && expected.x() > 1 && expected.x() < w - 2);
+      const Eigen::Vector2d expected =
+          rect.ToRectified(side, *rig.camera(side).InShip().Project(p));
+      ASSERT_TRUE(expected.y() > 1 && expected.y() < h - 2 && expected.x() > 1 &&
+                  expected.x() < w - 2);
       const float value = out.at<float>(static_cast<int>(std::lround(expected.y())),
                                         static_cast<int>(std::lround(expected.x())));
       // The rectified pixel's value names the original pixel it came from; undo the rounding.
       const Eigen::Vector2d rounded(std::lround(expected.x()), std::lround(expected.y()));
       const Eigen::Vector2d original_of_rounded =
           seen + (rect.ToOriginal(side, rounded) - rect.ToOriginal(side, expected));
-      worst_px = std::max(worst_px, std::abs(value - (0.5 * original_of_rounded.x() +
-                                                      0.25 * original_of_rounded.y())) / 0.5);
+      worst_px = std::max(
+          worst_px,
+          std::abs(value - (0.5 * original_of_rounded.x() + 0.25 * original_of_rounded.y())) / 0.5);
     }
     // Without the turn the error would be ~7 px (0.4 deg at 2000 px focal length).
     EXPECT_LT(worst_px, 0.1) << SideName(side);

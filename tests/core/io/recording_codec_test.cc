@@ -3,13 +3,12 @@
 #include "core/io/recording.h"
 #include "core/util/check.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <ostream>
-#include <unistd.h>
 
+#include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
+#include <unistd.h>
 
 namespace lookout {
 namespace {
@@ -26,7 +25,8 @@ cv::Mat SceneImage(int index, int side) {
           sky ? cv::Vec3b(200 - r, 170 - r / 2, 140) : cv::Vec3b(90 + (c * 7 + r * 3) % 23, 70, 40);
     }
   }
-  cv::rectangle(image, cv::Rect(40 + index * 2 + side * 5, 40, 30, 12), cv::Scalar(30, 30, 200), -1);
+  cv::rectangle(image, cv::Rect(40 + index * 2 + side * 5, 40, 30, 12), cv::Scalar(30, 30, 200),
+                -1);
   return image;
 }
 

@@ -1,16 +1,16 @@
 #include "core/io/track_csv.h"
 
+#include "core/util/check.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include "core/util/check.h"
+#include <unistd.h>
 
 namespace lookout {
 namespace {
@@ -132,7 +132,8 @@ TEST(TrackCsv, BadStateAndIdAreNamed) {
 TEST(TrackCsv, WrongFieldCountAndHeaderAreNamed) {
   EXPECT_THAT(ErrorOf(std::string(kHeader) + "\n0,0.0,1,lost,1,2,3\n"),
               HasSubstr("bad.csv: line 2: 7 fields, expected 14"));
-  EXPECT_THAT(ErrorOf("frame,time_s,u_px\n"), HasSubstr("bad.csv: line 1: expected the tracks header"));
+  EXPECT_THAT(ErrorOf("frame,time_s,u_px\n"),
+              HasSubstr("bad.csv: line 1: expected the tracks header"));
   EXPECT_THAT(ErrorOf(""), HasSubstr("line 1"));
 }
 

@@ -1,16 +1,16 @@
 #include "core/io/truth_file.h"
 
+#include "core/sim/frame_renderer.h"
+#include "core/util/check.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include "core/sim/frame_renderer.h"
-#include "core/util/check.h"
+#include <unistd.h>
 
 namespace lookout {
 namespace {
@@ -98,11 +98,10 @@ TEST(ReadTruthFrames, BadValuesAreNamed) {
   EXPECT_THAT(ErrorOf(R"({"frame": 0, "time_s": "soon"})"),
               HasSubstr("line 1: time_s: must be a number, got \"soon\""));
   EXPECT_THAT(ErrorOf("{\"frame\": 0,\n"), HasSubstr("bad.jsonl: line 1: not valid JSON"));
-  EXPECT_THAT(
-      ErrorOf(R"({"frame": 0, "time_s": 0, "own_ship": {"speed_kn": 5}, "targets": [)"
-              R"({"name": "a", "type": "cargo", "length_m": 100, "position_m": [0, 900],)"
-              R"( "range_m": 900, "bearing_deg": 0, "course_deg": 90, "speed_kn": 10}]})"),
-      HasSubstr("targets[0].position_m: must be a list of 3 numbers"));
+  EXPECT_THAT(ErrorOf(R"({"frame": 0, "time_s": 0, "own_ship": {"speed_kn": 5}, "targets": [)"
+                      R"({"name": "a", "type": "cargo", "length_m": 100, "position_m": [0, 900],)"
+                      R"( "range_m": 900, "bearing_deg": 0, "course_deg": 90, "speed_kn": 10}]})"),
+              HasSubstr("targets[0].position_m: must be a list of 3 numbers"));
 }
 
 TEST(ReadTruthAttitudes, MissingFileIsNamed) {

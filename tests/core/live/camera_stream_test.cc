@@ -1,11 +1,10 @@
 #include "core/live/camera_stream.h"
 
-#include "fake_camera.h"
-
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <thread>
+
+#include "fake_camera.h"
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -40,13 +39,14 @@ TEST(CameraStream, StampsImagesWithTheLiveClockAndMeasuresTheRate) {
   plan.fps = 25.0;
   std::atomic<int> images{0};
   std::atomic<double> last_time{-1.0};
-  CameraStream stream("left", "fake", testing::FakeOpener(plan, &state, epoch),
-                      [&](TimedImage&& image) {
-                        EXPECT_GT(image.time_s, last_time.load());
-                        last_time = image.time_s;
-                        ++images;
-                      },
-                      FastRetry(), epoch);
+  CameraStream stream(
+      "left", "fake", testing::FakeOpener(plan, &state, epoch),
+      [&](TimedImage&& image) {
+        EXPECT_GT(image.time_s, last_time.load());
+        last_time = image.time_s;
+        ++images;
+      },
+      FastRetry(), epoch);
   std::this_thread::sleep_for(std::chrono::milliseconds(2200));
   const CameraStatus status = stream.status();
   EXPECT_EQ(status.state, CameraState::kStreaming);
@@ -64,8 +64,9 @@ TEST(CameraStream, RetriesAFailedOpenWithBackOff) {
   FakeCameraPlan plan;
   plan.fail_opens = 2;
   std::atomic<int> images{0};
-  CameraStream stream("right", "fake", testing::FakeOpener(plan, &state, epoch),
-                      [&](TimedImage&&) { ++images; }, FastRetry(), epoch);
+  CameraStream stream(
+      "right", "fake", testing::FakeOpener(plan, &state, epoch), [&](TimedImage&&) { ++images; },
+      FastRetry(), epoch);
   ASSERT_TRUE(WaitFor([&] { return stream.status().state == CameraState::kLost; }));
   EXPECT_NE(stream.status().error.find("fake camera: not there"), std::string::npos);
   ASSERT_TRUE(WaitFor([&] { return images.load() > 3; }));
@@ -82,8 +83,9 @@ TEST(CameraStream, ReconnectsAStreamThatStops) {
   FakeCameraState state;
   FakeCameraPlan plan;
   std::atomic<int> images{0};
-  CameraStream stream("left", "fake", testing::FakeOpener(plan, &state, epoch),
-                      [&](TimedImage&&) { ++images; }, FastRetry(), epoch);
+  CameraStream stream(
+      "left", "fake", testing::FakeOpener(plan, &state, epoch), [&](TimedImage&&) { ++images; },
+      FastRetry(), epoch);
   ASSERT_TRUE(WaitFor([&] { return images.load() >= 5; }));
   const double unplugged_at = std::chrono::duration<double>(Clock::now() - epoch).count();
   state.unplugged = true;

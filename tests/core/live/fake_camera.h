@@ -15,9 +15,9 @@ namespace lookout::testing {
 
 struct FakeCameraPlan {
   double fps = 20.0;
-  double phase_s = 0.0;        // images come at epoch + phase + k / fps
-  int fail_opens = 0;          // the first this many opens throw
-  int images_per_open = -1;    // the stream ends after this many images (-1: never)
+  double phase_s = 0.0;      // images come at epoch + phase + k / fps
+  int fail_opens = 0;        // the first this many opens throw
+  int images_per_open = -1;  // the stream ends after this many images (-1: never)
   int rows = 48, cols = 64;
 };
 
@@ -39,12 +39,14 @@ class FakeGrabber : public FrameGrabber {
     }
     // The next image on the fake camera's own clock (a quarter period late still counts, so
     // cameras started a moment apart begin with the same image).
-    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_).count();
+    const double now =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_).count();
     int64_t k = static_cast<int64_t>(std::ceil((now - plan_.phase_s) * plan_.fps - 0.25));
     if (k <= last_k_) k = last_k_ + 1;
     last_k_ = k;
-    std::this_thread::sleep_until(epoch_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                               std::chrono::duration<double>(plan_.phase_s + k / plan_.fps)));
+    std::this_thread::sleep_until(
+        epoch_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(plan_.phase_s + k / plan_.fps)));
     *bgr = cv::Mat(plan_.rows, plan_.cols, CV_8UC3, cv::Scalar::all(static_cast<double>(k % 256)));
     ++delivered_;
     return true;

@@ -1,13 +1,14 @@
 #include "core/live/live_recorder.h"
+
 #include "core/geometry/rig_io.h"
 #include "core/util/check.h"
-
-#include <gtest/gtest.h>
 
 #include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <thread>
+
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 namespace lookout {
@@ -97,7 +98,8 @@ TEST_F(LiveRecorderTest, StopsCleanlyWhenTheDiskFillsUp) {
   SubmitPaced(&recorder, 25, 20);
   const RecorderStatus status = recorder.status();
   EXPECT_FALSE(status.recording);
-  EXPECT_NE(status.stopped_because.find("nearly full"), std::string::npos) << status.stopped_because;
+  EXPECT_NE(status.stopped_because.find("nearly full"), std::string::npos)
+      << status.stopped_because;
   EXPECT_NE(status.stopped_because.find(dir()), std::string::npos) << status.stopped_because;
   EXPECT_NE(status.stopped_because.find("50 MB free"), std::string::npos) << status.stopped_because;
   // Space is checked once a recorded second: frames 20..29 may still have gone in.

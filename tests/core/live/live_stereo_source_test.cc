@@ -1,10 +1,9 @@
 #include "core/live/live_stereo_source.h"
 
-#include "fake_camera.h"
-
-#include <gtest/gtest.h>
-
 #include <thread>
+
+#include "fake_camera.h"
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {

@@ -1,6 +1,6 @@
 #include "core/live/source_spec.h"
-#include "core/live/frame_grabber.h"
 
+#include "core/live/frame_grabber.h"
 #include "core/util/check.h"
 
 #include <gtest/gtest.h>
@@ -37,7 +37,8 @@ TEST(SourceSpec, BadSpecsSayWhatIsWrong) {
   EXPECT_NE(ErrorOf([] { ParseSourceSpec(""); }).find("empty"), std::string::npos);
   EXPECT_NE(ErrorOf([] { ParseSourceSpec("camera1"); }).find("'camera1': unknown kind"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { ParseSourceSpec("v4l2://video0"); }).find("device path"), std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParseSourceSpec("v4l2://video0"); }).find("device path"),
+            std::string::npos);
   EXPECT_NE(ErrorOf([] { ParseSourceSpec("v4l2:///dev/video0?exposure=3"); }).find("exposure"),
             std::string::npos);
   EXPECT_NE(ErrorOf([] { ParseSourceSpec("v4l2:///dev/video0?width=big"); }).find("number"),
@@ -53,8 +54,9 @@ TEST(FrameGrabber, AMissingDeviceIsNamed) {
 }
 
 TEST(FrameGrabber, AMissingFileAndANonVideoAreNamed) {
-  EXPECT_NE(ErrorOf([] { OpenGrabber(ParseSourceSpec("file:/nonexistent/left.mkv"), {}); })
-                .find("no such file /nonexistent/left.mkv"),
+  EXPECT_NE(ErrorOf([] {
+              OpenGrabber(ParseSourceSpec("file:/nonexistent/left.mkv"), {});
+            }).find("no such file /nonexistent/left.mkv"),
             std::string::npos);
   const std::string not_video =
       ErrorOf([] { OpenGrabber(ParseSourceSpec("file:/etc/hostname"), {}); });
@@ -71,7 +73,9 @@ TEST(FrameGrabber, AnRtspServerThatIsNotThereIsNamed) {
 
 TEST(FrameGrabber, AGstreamerPipelineIsACamera) {
   auto grabber = OpenGrabber(
-      ParseSourceSpec("gst:videotestsrc is-live=true num-buffers=3 ! video/x-raw,width=64,height=48"), {});
+      ParseSourceSpec(
+          "gst:videotestsrc is-live=true num-buffers=3 ! video/x-raw,width=64,height=48"),
+      {});
   cv::Mat image;
   int images = 0;
   while (grabber->Grab(&image)) {

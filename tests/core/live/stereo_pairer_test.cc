@@ -1,8 +1,8 @@
 #include "core/live/stereo_pairer.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {

@@ -3,16 +3,15 @@
 // saw, and its disparity compared with that surface point's.
 #include "core/pipeline/measurement.h"
 
-#include <gtest/gtest.h>
+#include "core/eval/measurement_score.h"
+#include "core/geometry/error_model.h"
+#include "core/sim/frame_renderer.h"
+#include "core/util/check.h"
 
 #include <cmath>
 
 #include <Eigen/Dense>
-
-#include "core/geometry/error_model.h"
-#include "core/sim/frame_renderer.h"
-#include "core/eval/measurement_score.h"
-#include "core/util/check.h"
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -20,12 +19,15 @@ namespace {
 Scenario TwoShips(double glitter) {
   Scenario s = ParseScenario(
       "duration_s: 1\nfps: 10\nseed: 11\n"
-      "rig: {baseline_m: 8.14, height_m: 20, camera: {width_px: 720, height_px: 480, hfov_deg: 43}}\n"
+      "rig: {baseline_m: 8.14, height_m: 20, camera: {width_px: 720, height_px: 480, hfov_deg: "
+      "43}}\n"
       "own_ship: {speed_kn: 10}\n"
       "environment: {sun: {elevation_deg: 35, azimuth_deg: 140}, sea_state: 3, clouds: 0.2}\n"
       "targets:\n"
-      "  - {name: near, type: ferry, length_m: 110, start: {x_m: -120, z_m: 1000}, course_deg: 80, speed_kn: 12}\n"
-      "  - {name: far, type: cargo, length_m: 190, start: {x_m: 180, z_m: 2000}, course_deg: 260, speed_kn: 14}\n",
+      "  - {name: near, type: ferry, length_m: 110, start: {x_m: -120, z_m: 1000}, course_deg: 80, "
+      "speed_kn: 12}\n"
+      "  - {name: far, type: cargo, length_m: 190, start: {x_m: 180, z_m: 2000}, course_deg: 260, "
+      "speed_kn: 14}\n",
       "two_ships.yaml");
   s.environment.glitter = glitter;
   if (glitter > 0.5) {  // the sun low ahead: its glitter path runs through the view
@@ -50,8 +52,8 @@ Score Measure(const Scenario& scenario, int frames, const MeasurementOptions& op
     const SimulatedFrame frame = sim.Render(f);
     const FrameResult result = measurement.ProcessFrame(
         frame.frame, sim.scene().AttitudeAt(frame.frame.left_time_s), options);
-    const std::vector<PointTruth> truths = ScorePoints(
-        sim.scene(), measurement.rectification(), result, f, options.match.window_px / 2);
+    const std::vector<PointTruth> truths = ScorePoints(sim.scene(), measurement.rectification(),
+                                                       result, f, options.match.window_px / 2);
     for (size_t i = 0; i < truths.size(); ++i) {
       const PointTruth& truth = truths[i];
       if (!truth.on_target) {
@@ -77,8 +79,9 @@ TEST(StereoMeasurement, DisparityAndRangeErrorOnSimulatedShips) {
     ASSERT_GE(score.n[k], 10) << "too few points on target " << k;
     const double disparity_rms = std::sqrt(score.disparity_sq[k] / score.n[k]);
     const double range_rms = std::sqrt(score.range_sq_percent[k] / score.n[k]);
-    std::printf("target at %.0f m: %d points, disparity RMS %.3f px, range RMS %.2f %% (theory %.2f %%)\n",
-                ranges[k], score.n[k], disparity_rms, range_rms, model.RangeErrorPercent(ranges[k]));
+    std::printf(
+        "target at %.0f m: %d points, disparity RMS %.3f px, range RMS %.2f %% (theory %.2f %%)\n",
+        ranges[k], score.n[k], disparity_rms, range_rms, model.RangeErrorPercent(ranges[k]));
     EXPECT_LT(disparity_rms, 0.1);
     EXPECT_LT(range_rms, 1.5 * model.RangeErrorPercent(ranges[k]));
   }
@@ -100,11 +103,14 @@ TEST(StereoMeasurement, FewVerifiedPointsOnGlitter) {
 Scenario BoatInGlitter() {
   return ParseScenario(
       "duration_s: 1\nfps: 10\nseed: 7\n"
-      "rig: {baseline_m: 8.14, height_m: 20, camera: {width_px: 720, height_px: 480, hfov_deg: 43}}\n"
+      "rig: {baseline_m: 8.14, height_m: 20, camera: {width_px: 720, height_px: 480, hfov_deg: "
+      "43}}\n"
       "own_ship: {speed_kn: 12}\n"
-      "environment: {sun: {elevation_deg: 25, azimuth_deg: 15}, sea_state: 3, glitter: 0.5, clouds: 0.35}\n"
+      "environment: {sun: {elevation_deg: 25, azimuth_deg: 15}, sea_state: 3, glitter: 0.5, "
+      "clouds: 0.35}\n"
       "targets:\n"
-      "  - {name: fishing boat, type: fishing, length_m: 22, start: {x_m: 150, z_m: 600}, course_deg: 200, speed_kn: 7}\n",
+      "  - {name: fishing boat, type: fishing, length_m: 22, start: {x_m: 150, z_m: 600}, "
+      "course_deg: 200, speed_kn: 7}\n",
       "boat_in_glitter.yaml");
 }
 
@@ -116,9 +122,11 @@ TEST(StereoMeasurement, MeasuresASmallBoatAgainstSunGlitter) {
   const Score with = Measure(BoatInGlitter(), kFrames, MeasurementOptions());
   const double rms = std::sqrt(with.disparity_sq[0] / std::max(1, with.n[0]));
   const double range_rms = std::sqrt(with.range_sq_percent[0] / std::max(1, with.n[0]));
-  std::printf("boat in glitter: %d points without the glare cost, %d with (%d off target), disparity "
-              "RMS %.3f px, range RMS %.2f %%\n", without.n[0], with.n[0], with.off_target, rms, range_rms);
-  EXPECT_LT(without.n[0], kFrames);  // under one point a frame: the boat is not seen
+  std::printf(
+      "boat in glitter: %d points without the glare cost, %d with (%d off target), disparity "
+      "RMS %.3f px, range RMS %.2f %%\n",
+      without.n[0], with.n[0], with.off_target, rms, range_rms);
+  EXPECT_LT(without.n[0], kFrames);   // under one point a frame: the boat is not seen
   EXPECT_GE(with.n[0], 3 * kFrames);  // enough for the tracker to hold it
   EXPECT_EQ(with.off_target, 0);
   // Glints bloom into the boat's outline differently in each view: a few tenths of a pixel,

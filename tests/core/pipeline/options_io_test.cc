@@ -2,9 +2,9 @@
 // the tracking: and motion: sections; messages name the file, line and key.
 #include "core/pipeline/options_io.h"
 
-#include <gtest/gtest.h>
-
 #include "core/util/check.h"
+
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -64,14 +64,18 @@ TEST(PipelineOptionsFile, ReadsEveryMeasurementKeyBesideTheSections) {
 
 TEST(PipelineOptionsFile, NamesTheFileLineAndKey) {
   EXPECT_NE(ErrorOf("min_height_m: 1\nmatch:\n  window_px: 41\n").find("o.yaml:3: match.window_px"),
-            std::string::npos) << ErrorOf("min_height_m: 1\nmatch:\n  window_px: 41\n");
-  EXPECT_NE(ErrorOf("match: {windw_px: 7}\n").find("match.windw_px: unknown key"), std::string::npos)
+            std::string::npos)
+      << ErrorOf("min_height_m: 1\nmatch:\n  window_px: 41\n");
+  EXPECT_NE(ErrorOf("match: {windw_px: 7}\n").find("match.windw_px: unknown key"),
+            std::string::npos)
       << ErrorOf("match: {windw_px: 7}\n");
-  EXPECT_NE(ErrorOf("channel: blue\n").find("o.yaml:1: channel"), std::string::npos) << ErrorOf("channel: blue\n");
+  EXPECT_NE(ErrorOf("channel: blue\n").find("o.yaml:1: channel"), std::string::npos)
+      << ErrorOf("channel: blue\n");
   // An even window is within the range but not valid: the stage's Check() says so.
   EXPECT_NE(ErrorOf("match: {window_px: 8}\n").find("o.yaml: match.window_px"), std::string::npos)
       << ErrorOf("match: {window_px: 8}\n");
-  EXPECT_NE(ErrorOf("tracking: {confirm_hits: 0}\n").find("o.yaml:1: tracking.confirm_hits"), std::string::npos);
+  EXPECT_NE(ErrorOf("tracking: {confirm_hits: 0}\n").find("o.yaml:1: tracking.confirm_hits"),
+            std::string::npos);
 }
 
 TEST(PipelineOptionsFile, FormatsWhatItReads) {

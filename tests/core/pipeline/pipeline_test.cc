@@ -1,14 +1,13 @@
 // The whole chain on simulator frames: manual acquisition (ch. 3.4) follows a ship.
 #include "core/pipeline/pipeline.h"
 
-#include <gtest/gtest.h>
+#include "core/sim/frame_renderer.h"
+#include "core/sim/scenario.h"
 
 #include <cmath>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-
-#include "core/sim/frame_renderer.h"
-#include "core/sim/scenario.h"
 
 namespace lookout {
 namespace {
@@ -31,7 +30,8 @@ TEST(Pipeline, ManualTargetFollowsASimulatedShip) {
   SimulatedFrame first = sim.Render(0);
   pipeline.ProcessFrame(first.frame, own_ship(first.frame), options);
   const auto box = nlohmann::json::parse(first.truth_json)["targets"][0]["views"]["left"]["box_px"];
-  const Eigen::Vector2d pick(box[0].get<double>() + 1.0, 0.5 * (box[1].get<double>() + box[3].get<double>()));
+  const Eigen::Vector2d pick(box[0].get<double>() + 1.0,
+                             0.5 * (box[1].get<double>() + box[3].get<double>()));
   const int id = pipeline.AcquireManualTarget(pick);
   ASSERT_GT(id, 0) << "pick at " << pick.transpose();
 
@@ -83,9 +83,11 @@ TEST(Pipeline, TargetsCoastWhileOneCameraIsLost) {
   }
   ASSERT_FALSE(result.targets.empty());
   const SimulatedFrame picked = sim.Render(24);
-  const auto box = nlohmann::json::parse(picked.truth_json)["targets"][0]["views"]["left"]["box_px"];
-  const int manual = pipeline.AcquireManualTarget(
-      {0.5 * (box[0].get<double>() + box[2].get<double>()), 0.5 * (box[1].get<double>() + box[3].get<double>())});
+  const auto box =
+      nlohmann::json::parse(picked.truth_json)["targets"][0]["views"]["left"]["box_px"];
+  const int manual =
+      pipeline.AcquireManualTarget({0.5 * (box[0].get<double>() + box[2].get<double>()),
+                                    0.5 * (box[1].get<double>() + box[3].get<double>())});
   ASSERT_GT(manual, 0);
   const std::vector<Target> before = result.targets;
   for (int f = 25; f < 30; ++f) {
@@ -107,7 +109,8 @@ TEST(Pipeline, TargetsCoastWhileOneCameraIsLost) {
   const double truth_range =
       nlohmann::json::parse(sim.Render(39).truth_json)["targets"][0]["range_m"].get<double>();
   bool near_truth = false;
-  for (const Target& t : result.targets) near_truth |= std::abs(t.range_m - truth_range) < 0.05 * truth_range;
+  for (const Target& t : result.targets)
+    near_truth |= std::abs(t.range_m - truth_range) < 0.05 * truth_range;
   EXPECT_TRUE(near_truth) << "truth " << truth_range << " m";
 }
 

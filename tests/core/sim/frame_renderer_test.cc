@@ -2,14 +2,13 @@
 // geometry says, to a fraction of a pixel, or nothing measured on them later means anything.
 #include "core/sim/frame_renderer.h"
 
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
-#include <nlohmann/json.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "core/geometry/earth.h"
 #include "core/geometry/horizon_geometry.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace lookout {
 namespace {
@@ -55,8 +54,10 @@ TEST(StereoSimulator, VerticalEdgeAtItsSubPixelPosition) {
     const double horizon_v = ExpectedHorizon(camera).v_px;
     for (int sign : {-1, 1}) {
       // The front vertical edge on this side, from the waterline to the top.
-      const Eigen::Vector3d bottom = pose.position_world + pose.world_from_local * Eigen::Vector3d(sign * 5.0, 0.0, -5.0);
-      const Eigen::Vector3d top = pose.position_world + pose.world_from_local * Eigen::Vector3d(sign * 5.0, 70.0, -5.0);
+      const Eigen::Vector3d bottom =
+          pose.position_world + pose.world_from_local * Eigen::Vector3d(sign * 5.0, 0.0, -5.0);
+      const Eigen::Vector3d top =
+          pose.position_world + pose.world_from_local * Eigen::Vector3d(sign * 5.0, 70.0, -5.0);
       const Eigen::Vector2d pb = *camera.Project(bottom), pt = *camera.Project(top);
       for (int v = static_cast<int>(pt.y()) + 3; v < horizon_v - 4; v += 3) {
         const double f = (v - pb.y()) / (pt.y() - pb.y());
@@ -64,7 +65,8 @@ TEST(StereoSimulator, VerticalEdgeAtItsSubPixelPosition) {
         const int u = static_cast<int>(std::lround(u_true));
         // Background 5 px outside, face 5 px inside. The lens blur spreads the edge but keeps
         // its integral: the face's share of the seven pixels around it places the edge.
-        const float outside = gray.at<float>(v, u + 5 * sign), inside = gray.at<float>(v, u - 5 * sign);
+        const float outside = gray.at<float>(v, u + 5 * sign),
+                    inside = gray.at<float>(v, u - 5 * sign);
         double covered = 0.0;
         for (int k = u - 3; k <= u + 3; ++k) {
           covered += (gray.at<float>(v, k) - outside) / (inside - outside);
@@ -117,8 +119,10 @@ TEST(StereoSimulator, HorizonAtTheAnalyticDip) {
       const Camera camera = sim.scene().CameraAt(Side::kLeft, 0, 0.0);
       // The analytic dip itself: at u0 with no roll the line lies dip * alpha below v0.
       if (roll == 0.0) {
-        EXPECT_NEAR(ExpectedHorizon(camera).v_px,
-                    camera.intrinsics().v0 + std::tan(HorizonDipRad(height)) * camera.intrinsics().alpha_v, 1e-6);
+        EXPECT_NEAR(
+            ExpectedHorizon(camera).v_px,
+            camera.intrinsics().v0 + std::tan(HorizonDipRad(height)) * camera.intrinsics().alpha_v,
+            1e-6);
       }
       for (int u = 40; u < gray.cols - 40; u += 40) {
         const std::optional<double> v_true = HorizonRowAt(camera, u);
@@ -176,7 +180,8 @@ TEST(StereoSimulator, ReferencePointsObeyTheEpipolarGeometry) {
 TEST(StereoSimulator, SameSeedSameImagesOtherSeedOthers) {
   Scenario s = ParseScenario(
       "duration_s: 1\nseed: 5\nenvironment: {glitter: 1, sea_state: 4}\n"
-      "targets: [{start: {x_m: 20, z_m: 900}, course_deg: 90, speed_kn: 10}]\n", "seed.yaml");
+      "targets: [{start: {x_m: 20, z_m: 900}, course_deg: 90, speed_kn: 10}]\n",
+      "seed.yaml");
   const SimulatedFrame a = StereoSimulator(s).Render(3);
   const SimulatedFrame b = StereoSimulator(s).Render(3);
   EXPECT_EQ(cv::norm(a.frame.left, b.frame.left, cv::NORM_INF), 0.0);
@@ -197,7 +202,8 @@ TEST(StereoSimulator, GlitterDiffersBetweenTheViews) {
   const SimulatedFrame frame = sim.Render(0);
   cv::Mat left_bright, right_bright;
   cv::inRange(frame.frame.left, cv::Scalar(235, 235, 235), cv::Scalar(255, 255, 255), left_bright);
-  cv::inRange(frame.frame.right, cv::Scalar(235, 235, 235), cv::Scalar(255, 255, 255), right_bright);
+  cv::inRange(frame.frame.right, cv::Scalar(235, 235, 235), cv::Scalar(255, 255, 255),
+              right_bright);
   // Where glints are sparse (outside the solid sun path), a glint in the left view is rarely
   // at the same pixel in the right one: independent views coincide at about the local density.
   cv::Mat density;

@@ -2,23 +2,22 @@
 // and drawn where the ground truth says, to a small fraction of a pixel.
 #include "core/sim/hull_markers.h"
 
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
-
-#include <Eigen/Dense>
-#include <nlohmann/json.hpp>
-#include <opencv2/core/utility.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 #include "core/geometry/rig_io.h"
 #include "core/io/recording.h"
 #include "core/sim/frame_renderer.h"
 #include "core/sim/simulate.h"
 #include "core/util/check.h"
 #include "core/util/resources.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 namespace lookout {
 namespace {
@@ -69,8 +68,8 @@ struct LineCheck {
 
 // Measures the edge along each row (or column) 4 px and more off the centre, against the
 // projected line; fits a line to the measurements.
-LineCheck MeasureLine(const cv::Mat& gray, const Eigen::Vector2d& centre, const Eigen::Vector2d& line,
-                      bool vertical, int half_board) {
+LineCheck MeasureLine(const cv::Mat& gray, const Eigen::Vector2d& centre,
+                      const Eigen::Vector2d& line, bool vertical, int half_board) {
   LineCheck check;
   Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
   Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
@@ -80,7 +79,8 @@ LineCheck MeasureLine(const cv::Mat& gray, const Eigen::Vector2d& centre, const 
       const int j = c0 + sign * k;  // the row (vertical line) or column
       const double predicted = line(0) + line(1) * j;
       const int i = static_cast<int>(std::lround(predicted));
-      const double measured = vertical ? EdgePosition(gray, j, i, true, 6) : EdgePosition(gray, i, j, false, 6);
+      const double measured =
+          vertical ? EdgePosition(gray, j, i, true, 6) : EdgePosition(gray, i, j, false, 6);
       check.worst_px = std::max(check.worst_px, std::abs(measured - predicted));
       const Eigen::Vector2d r(1.0, j);
       a += r * r.transpose();
@@ -106,12 +106,15 @@ TEST(HullMarkers, ParsedStrictlyWithNamedErrors) {
     return "";
   };
   EXPECT_NE(error_of("rig: {hull_markers: [{name: a, position_ship_m: [0, 8, 60], size: 2}]}\n")
-                .find("rig.hull_markers[0].size"), std::string::npos);
+                .find("rig.hull_markers[0].size"),
+            std::string::npos);
   EXPECT_NE(error_of("rig: {hull_markers: [{name: a, position_ship_m: [0, 8]}]}\n")
-                .find("rig.hull_markers[0].position_ship_m"), std::string::npos);
+                .find("rig.hull_markers[0].position_ship_m"),
+            std::string::npos);
   EXPECT_NE(error_of("rig: {hull_markers: [{name: a, position_ship_m: [0, 8, 60]},"
                      " {name: a, position_ship_m: [5, 8, 60]}]}\n")
-                .find("rig.hull_markers[1].name"), std::string::npos);
+                .find("rig.hull_markers[1].name"),
+            std::string::npos);
   // None by default: no hull points, so calibrations stay as they were.
   EXPECT_TRUE(ScenarioRig(ParseScenario("seed: 3\n", "none.yaml")).hull_points.empty());
 }
@@ -161,11 +164,13 @@ TEST(HullMarkers, DrawnWhereTheTruthSays) {
         RigCamera real = sim.scene().rig().camera(side);
         real.phi_deg = phi;
         EXPECT_LT((*real.InShip().Project(m.position_ship_m) - truth_px).norm(), 1e-6);
-        const int half_board = static_cast<int>(
-            0.5 * real.intrinsics.alpha_u * m.size_m / (m.position_ship_m.z() - real.position_ship_m.z()));
+        const int half_board = static_cast<int>(0.5 * real.intrinsics.alpha_u * m.size_m /
+                                                (m.position_ship_m.z() - real.position_ship_m.z()));
         // Each edge of the checker's cross where the vibrating camera puts it...
-        const LineCheck vertical = MeasureLine(gray, truth_px, ProjectedLine(real, m, true), true, half_board);
-        const LineCheck horizontal = MeasureLine(gray, truth_px, ProjectedLine(real, m, false), false, half_board);
+        const LineCheck vertical =
+            MeasureLine(gray, truth_px, ProjectedLine(real, m, true), true, half_board);
+        const LineCheck horizontal =
+            MeasureLine(gray, truth_px, ProjectedLine(real, m, false), false, half_board);
         worst_edge = std::max({worst_edge, vertical.worst_px, horizontal.worst_px});
         // ...and where the two measured lines meet, the centre.
         double u = truth_px.x(), v = truth_px.y();
@@ -182,8 +187,10 @@ TEST(HullMarkers, DrawnWhereTheTruthSays) {
     }
   }
   EXPECT_LT(worst_edge, 0.05);
-  std::printf("hull markers drawn: centre error rms %.4f px, worst %.4f px over %d views;"
-              " worst edge row %.4f px\n", std::sqrt(sum_sq / n), worst, n, worst_edge);
+  std::printf(
+      "hull markers drawn: centre error rms %.4f px, worst %.4f px over %d views;"
+      " worst edge row %.4f px\n",
+      std::sqrt(sum_sq / n), worst, n, worst_edge);
 }
 
 TEST(HullMarkers, SameSeedSameImages) {
@@ -198,7 +205,8 @@ TEST(HullMarkers, RecordingHoldsTemplatesNextToTheCalibration) {
   cv::setNumThreads(2);
   Scenario s = MarkerScenario();
   s.targets.clear();
-  const std::string dir = (std::filesystem::temp_directory_path() / "lookout_hull_markers_rec").string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / "lookout_hull_markers_rec").string();
   std::filesystem::remove_all(dir);
   SimulateOptions options;
   options.max_frames = 1;
@@ -207,7 +215,8 @@ TEST(HullMarkers, RecordingHoldsTemplatesNextToTheCalibration) {
   ASSERT_EQ(rig.hull_points.size(), 4u);
   for (size_t k = 0; k < rig.hull_points.size(); ++k) {
     for (Side side : {Side::kLeft, Side::kRight}) {
-      const HullPoint::View& view = side == Side::kLeft ? rig.hull_points[k].left : rig.hull_points[k].right;
+      const HullPoint::View& view =
+          side == Side::kLeft ? rig.hull_points[k].left : rig.hull_points[k].right;
       const cv::Mat t = cv::imread(dir + "/" + view.template_file, cv::IMREAD_UNCHANGED);
       ASSERT_FALSE(t.empty()) << view.template_file;
       // The inner 60 % of a ~30 px board, centred on the calibrated pixel.

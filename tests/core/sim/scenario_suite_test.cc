@@ -1,6 +1,10 @@
 // The evaluation suite (resources/scenarios/suite): every file loads, runs on the dissertation's
 // rig, lasts long enough for the settled metrics, and keeps its ships in view within 0.5-3 km.
-#include <gtest/gtest.h>
+#include "core/geometry/rotation.h"
+#include "core/sim/scenario.h"
+#include "core/sim/scene.h"
+#include "core/util/resources.h"
+#include "core/util/yaml_fields.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,11 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/geometry/rotation.h"
-#include "core/sim/scenario.h"
-#include "core/sim/scene.h"
-#include "core/util/resources.h"
-#include "core/util/yaml_fields.h"
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -31,10 +31,12 @@ std::vector<fs::path> SuiteFiles() {
 TEST(ScenarioSuite, EveryFileLoadsOnTheDissertationsRig) {
   const std::vector<fs::path> files = SuiteFiles();
   EXPECT_GE(files.size(), 8u);
-  const std::string readme = ReadTextFile(ResourcePath("scenarios/suite/README.md"), "suite README");
+  const std::string readme =
+      ReadTextFile(ResourcePath("scenarios/suite/README.md"), "suite README");
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
-    const Scenario s = ParseScenario(ReadTextFile(file.string(), "scenario"), file.filename().string());
+    const Scenario s =
+        ParseScenario(ReadTextFile(file.string(), "scenario"), file.filename().string());
     EXPECT_EQ(s.rig.camera.width_px, 720);
     EXPECT_EQ(s.rig.camera.height_px, 480);
     EXPECT_DOUBLE_EQ(s.rig.camera.hfov_deg, 43.0);
@@ -58,9 +60,12 @@ TEST(ScenarioSuite, ShipsStayInViewWithinThreeKilometres) {
       for (double t = 0.0; t <= s.duration_s; t += 1.0) {
         const VesselPose pose = scene.VesselAt(i, t);
         const double range_m = std::hypot(pose.position_world.x(), pose.position_world.z());
-        const double bearing_deg = RadToDeg(std::atan2(pose.position_world.x(), pose.position_world.z()));
-        ASSERT_GE(range_m, 500.0) << file.filename() << " " << s.targets[i].name << " at " << t << " s";
-        ASSERT_LE(range_m, 3000.0) << file.filename() << " " << s.targets[i].name << " at " << t << " s";
+        const double bearing_deg =
+            RadToDeg(std::atan2(pose.position_world.x(), pose.position_world.z()));
+        ASSERT_GE(range_m, 500.0) << file.filename() << " " << s.targets[i].name << " at " << t
+                                  << " s";
+        ASSERT_LE(range_m, 3000.0)
+            << file.filename() << " " << s.targets[i].name << " at " << t << " s";
         ASSERT_LT(std::abs(bearing_deg), half_view_deg)
             << file.filename() << " " << s.targets[i].name << " at " << t << " s";
       }

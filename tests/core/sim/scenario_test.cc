@@ -1,9 +1,9 @@
 #include "core/sim/scenario.h"
 
-#include <gtest/gtest.h>
-
 #include "core/util/check.h"
 #include "core/util/resources.h"
+
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -54,8 +54,8 @@ TEST(Scenario, OutOfRangeValueIsNamed) {
 }
 
 TEST(Scenario, BadTargetFieldIsNamedWithItsIndex) {
-  const std::string message = ErrorOf(
-      "targets:\n  - {start: {x_m: 0, z_m: 100}}\n  - {start: {x_m: 0}, speed_kn: 3}\n");
+  const std::string message =
+      ErrorOf("targets:\n  - {start: {x_m: 0, z_m: 100}}\n  - {start: {x_m: 0}, speed_kn: 3}\n");
   EXPECT_NE(message.find("targets[1].start.z_m"), std::string::npos) << message;
 }
 
@@ -65,7 +65,8 @@ TEST(Scenario, NonNumberIsNamed) {
 }
 
 TEST(Scenario, FixedObstacleCannotMove) {
-  const std::string message = ErrorOf("targets: [{type: buoy, start: {x_m: 0, z_m: 90}, speed_kn: 2}]\n");
+  const std::string message =
+      ErrorOf("targets: [{type: buoy, start: {x_m: 0, z_m: 90}, speed_kn: 2}]\n");
   EXPECT_NE(message.find("targets[0].speed_kn"), std::string::npos) << message;
 }
 

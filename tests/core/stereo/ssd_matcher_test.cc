@@ -1,12 +1,11 @@
 #include "core/stereo/ssd_matcher.h"
 
-#include <gtest/gtest.h>
+#include "core/util/check.h"
 
 #include <cmath>
 
+#include <gtest/gtest.h>
 #include <opencv2/core.hpp>
-
-#include "core/util/check.h"
 
 namespace lookout {
 namespace {
@@ -16,9 +15,9 @@ constexpr double kFocal = 1000.0, kBaseline = 10.0;
 
 MatchOptions Options() {
   MatchOptions o;
-  o.min_range_m = 200.0;   // 50 px
+  o.min_range_m = 200.0;    // 50 px
   o.max_range_m = 20000.0;  // 0.5 px
-  o.min_row_support = 0;     // single points here; row support has its own test
+  o.min_row_support = 0;    // single points here; row support has its own test
   return o;
 }
 
@@ -26,7 +25,8 @@ MatchOptions Options() {
 // lens spread of sigma: the integral of the normal CDF over the pixel.
 double StepCover(int u, double a, double sigma) {
   const auto g = [](double t) {  // antiderivative of the normal CDF
-    return t * 0.5 * std::erfc(-t / std::sqrt(2.0)) + std::exp(-0.5 * t * t) / std::sqrt(2.0 * M_PI);
+    return t * 0.5 * std::erfc(-t / std::sqrt(2.0)) +
+           std::exp(-0.5 * t * t) / std::sqrt(2.0 * M_PI);
   };
   return sigma * (g((u + 0.5 - a) / sigma) - g((u - 0.5 - a) / sigma));
 }
@@ -39,12 +39,12 @@ cv::Mat BoxImage(double edge, double width = 40.0) {
     for (int u = 0; u < image.cols; ++u) {
       const double cover = StepCover(u, edge, 0.7) - StepCover(u, edge + width, 0.7);
       const bool on_rows = v >= 20 && v < 60;
-      const double sky = 190.0 + 0.1 * (u - edge);  // shifts with the box: a pure shift
+      const double sky = 190.0 + 0.1 * (u - edge);      // shifts with the box: a pure shift
       const double hull = 60.0 + 25.0 * ((v / 6) % 2);  // horizontal stripes on the hull
       const double value = on_rows ? cover * hull + (1.0 - cover) * sky : sky;
-      image.at<cv::Vec3b>(v, u) = cv::Vec3b(cv::saturate_cast<uchar>(value * 1.05),
-                                            cv::saturate_cast<uchar>(value),
-                                            cv::saturate_cast<uchar>(value * 0.9));
+      image.at<cv::Vec3b>(v, u) =
+          cv::Vec3b(cv::saturate_cast<uchar>(value * 1.05), cv::saturate_cast<uchar>(value),
+                    cv::saturate_cast<uchar>(value * 0.9));
     }
   }
   return image;
@@ -91,11 +91,13 @@ TEST(MatchSalientPoints, SsdIsEq32ForEveryWindowSize) {
     o.window_px = window;
     o.max_relative_ssd = 4.0;
     const int half = window / 2;
-    const MatchResult r = MatchSalientPoints(left, right, PointsAt(120.0, {30}, +1), o, kFocal, kBaseline);
+    const MatchResult r =
+        MatchSalientPoints(left, right, PointsAt(120.0, {30}, +1), o, kFocal, kBaseline);
     ASSERT_EQ(r.matches.size(), 1u) << "window " << window;
     const cv::Range range = DisparityRange(o, kFocal, kBaseline);
     double best = 1e300;
-    for (int d = std::max(range.start, 0); d < range.end; ++d) best = std::min(best, BruteSsd(left, 120, right, 120 - d, 30, half));
+    for (int d = std::max(range.start, 0); d < range.end; ++d)
+      best = std::min(best, BruteSsd(left, 120, right, 120 - d, 30, half));
     EXPECT_EQ(r.matches[0].ssd, best) << "window " << window;
     EXPECT_NEAR(r.matches[0].disparity_px, 17.0, 0.05) << "window " << window;
   }
@@ -111,20 +113,23 @@ TEST(MatchSalientPoints, RejectsAWindowWhoseOnlyEdgeRunsAlongTheScanLine) {
     cv::Mat image(80, 320, CV_8UC3, cv::Scalar(200, 200, 200));  // sky
     for (int v = 40; v < 80; ++v) {
       for (int u = hull_start; u < 320; ++u) {
-        image.at<cv::Vec3b>(v, u) = cv::Vec3b::all(cv::saturate_cast<uchar>(60 + shade * (u - hull_start)));
+        image.at<cv::Vec3b>(v, u) =
+            cv::Vec3b::all(cv::saturate_cast<uchar>(60 + shade * (u - hull_start)));
       }
     }
     return image;
   };
   const cv::Mat left = hull_image(100, 0.0), right = hull_image(90, 0.5);
-  const MatchResult r = MatchSalientPoints(left, right, PointsAt(112.0, {40}, -1), Options(), kFocal, kBaseline);
+  const MatchResult r =
+      MatchSalientPoints(left, right, PointsAt(112.0, {40}, -1), Options(), kFocal, kBaseline);
   EXPECT_TRUE(r.matches.empty()) << "matched at disparity " << r.matches[0].disparity_px;
   EXPECT_EQ(r.stats.flat, 1);
 }
 
 TEST(MatchPlanned, PlansOnTheLeftImageAloneAndMatchesAsOneStep) {
   const cv::Mat left = BoxImage(100.3), right = BoxImage(88.0);
-  std::vector<SalientPoint> points = PointsAt(100.0, {1, 30, 40, 50}, -1);  // row 1: window off the image
+  std::vector<SalientPoint> points =
+      PointsAt(100.0, {1, 30, 40, 50}, -1);  // row 1: window off the image
   points.push_back({140.0f, 40, +1, 100.f, 100.f});
   points.push_back({318.0f, 40, +1, 100.f, 100.f});  // at the right edge
   const MatchOptions o = Options();
@@ -161,8 +166,8 @@ TEST(MatchSalientPoints, RecoversASubPixelShiftOfAnEdge) {
   double worst = 0.0, worst_whole = 0.0, worst_refined = 0.0;
   for (double truth : {12.0, 12.13, 12.25, 12.5, 12.71, 12.9, 23.37}) {
     const cv::Mat left = BoxImage(150.3), right = BoxImage(150.3 - truth);
-    for (SubpixelMethod method : {SubpixelMethod::kNone, SubpixelMethod::kParabola,
-                                  SubpixelMethod::kParabolaGradient}) {
+    for (SubpixelMethod method :
+         {SubpixelMethod::kNone, SubpixelMethod::kParabola, SubpixelMethod::kParabolaGradient}) {
       MatchOptions options = Options();
       options.subpixel = method;
       const MatchResult r = MatchSalientPoints(left, right, PointsAt(150.0, {30, 40, 50}, -1),
@@ -190,9 +195,11 @@ cv::Mat GlitterHullImage(double edge, double width, unsigned seed) {
   for (int v = 0; v < image.rows; ++v) {
     for (int u = 0; u < image.cols; ++u) {
       const double sea = rng.uniform(0.0, 1.0) < 0.33 ? 255.0 : 185.0;
-      const double cover = v >= 20 && v < 60 ? StepCover(u, edge, 0.7) - StepCover(u, edge + width, 0.7) : 0.0;
+      const double cover =
+          v >= 20 && v < 60 ? StepCover(u, edge, 0.7) - StepCover(u, edge + width, 0.7) : 0.0;
       const double hull = 55.0 + 20.0 * ((v / 6) % 2);
-      image.at<cv::Vec3b>(v, u) = cv::Vec3b::all(cv::saturate_cast<uchar>(cover * hull + (1.0 - cover) * sea));
+      image.at<cv::Vec3b>(v, u) =
+          cv::Vec3b::all(cv::saturate_cast<uchar>(cover * hull + (1.0 - cover) * sea));
     }
   }
   return image;
@@ -200,9 +207,11 @@ cv::Mat GlitterHullImage(double edge, double width, unsigned seed) {
 
 TEST(MatchSalientPoints, MatchesAHullAgainstGlitterThatDiffersBetweenTheViews) {
   const double truth = 14.3;
-  const cv::Mat left = GlitterHullImage(150.4, 30.0, 1), right = GlitterHullImage(150.4 - truth, 30.0, 2);
+  const cv::Mat left = GlitterHullImage(150.4, 30.0, 1),
+                right = GlitterHullImage(150.4 - truth, 30.0, 2);
   std::vector<SalientPoint> hull = PointsAt(150.0, {24, 28, 32, 36, 40, 44, 48, 52, 56}, -1);
-  const std::vector<SalientPoint> far_edge = PointsAt(180.0, {24, 28, 32, 36, 40, 44, 48, 52, 56}, +1);
+  const std::vector<SalientPoint> far_edge =
+      PointsAt(180.0, {24, 28, 32, 36, 40, 44, 48, 52, 56}, +1);
   hull.insert(hull.end(), far_edge.begin(), far_edge.end());
   MatchOptions options = Options();
   options.glare_min_dark_share = 1.0;  // the plain SSD: every template is too saturated
@@ -226,8 +235,8 @@ TEST(MatchSalientPoints, MatchesAHullAgainstGlitterThatDiffersBetweenTheViews) {
   EXPECT_LT(rms, 0.25);
 
   // The glitter alone, above the hull, has nothing dark: its templates stay rejected.
-  const MatchResult sea = MatchSalientPoints(left, right, PointsAt(165.0, {4, 8, 12, 16}, +1), Options(),
-                                             kFocal, kBaseline);
+  const MatchResult sea = MatchSalientPoints(left, right, PointsAt(165.0, {4, 8, 12, 16}, +1),
+                                             Options(), kFocal, kBaseline);
   EXPECT_TRUE(sea.matches.empty());
   EXPECT_EQ(sea.stats.saturated, 4);
 }
@@ -239,14 +248,17 @@ TEST(MatchSalientPoints, ReverseCheckRejectsARepeatedTextureFalseMatch) {
   cv::Mat left = BoxImage(100.0, 20.0);
   const cv::Mat copy = BoxImage(130.0, 20.0);
   for (int v = 20; v < 60; ++v) {
-    for (int u = 128; u < 160; ++u) left.at<cv::Vec3b>(v, u) = copy.at<cv::Vec3b>(v, u) + cv::Vec3b::all(4);
+    for (int u = 128; u < 160; ++u)
+      left.at<cv::Vec3b>(v, u) = copy.at<cv::Vec3b>(v, u) + cv::Vec3b::all(4);
   }
   const cv::Mat right = BoxImage(90.0, 20.0);  // the true hull, disparity 10
   MatchOptions options = Options();
-  const MatchResult true_edge = MatchSalientPoints(left, right, PointsAt(100.0, {40}, -1), options, kFocal, kBaseline);
+  const MatchResult true_edge =
+      MatchSalientPoints(left, right, PointsAt(100.0, {40}, -1), options, kFocal, kBaseline);
   ASSERT_EQ(true_edge.matches.size(), 1u);
   EXPECT_NEAR(true_edge.matches[0].disparity_px, 10.0, 0.05);
-  const MatchResult copy_edge = MatchSalientPoints(left, right, PointsAt(130.0, {40}, -1), options, kFocal, kBaseline);
+  const MatchResult copy_edge =
+      MatchSalientPoints(left, right, PointsAt(130.0, {40}, -1), options, kFocal, kBaseline);
   EXPECT_TRUE(copy_edge.matches.empty());
   EXPECT_EQ(copy_edge.stats.reverse_failed, 1);
 }
@@ -261,7 +273,8 @@ TEST(MatchSalientPoints, RejectsPeriodicTextureAsAmbiguous) {
       right.at<cv::Vec3b>(v, u) = cv::Vec3b::all(r);
     }
   }
-  const MatchResult r = MatchSalientPoints(left, right, PointsAt(160.0, {30}, +1), Options(), kFocal, kBaseline);
+  const MatchResult r =
+      MatchSalientPoints(left, right, PointsAt(160.0, {30}, +1), Options(), kFocal, kBaseline);
   EXPECT_TRUE(r.matches.empty());
   EXPECT_EQ(r.stats.ambiguous, 1);
 }
@@ -281,10 +294,12 @@ TEST(MatchSalientPoints, RowSupportKeepsEdgesAndDropsLoners) {
 
 TEST(MatchSalientPoints, RejectsFlatRegionsAndBorders) {
   const cv::Mat flat(60, 320, CV_8UC3, cv::Scalar::all(128));
-  const MatchResult r = MatchSalientPoints(flat, flat, PointsAt(160.0, {30}, +1), Options(), kFocal, kBaseline);
+  const MatchResult r =
+      MatchSalientPoints(flat, flat, PointsAt(160.0, {30}, +1), Options(), kFocal, kBaseline);
   EXPECT_EQ(r.stats.flat, 1);
   // So near the left edge that no disparity keeps its window inside the right image.
-  const MatchResult edge = MatchSalientPoints(flat, flat, PointsAt(5.0, {30}, +1), Options(), kFocal, kBaseline);
+  const MatchResult edge =
+      MatchSalientPoints(flat, flat, PointsAt(5.0, {30}, +1), Options(), kFocal, kBaseline);
   EXPECT_EQ(edge.stats.near_border, 1);
 }
 

@@ -1,9 +1,9 @@
 #include "core/track/cluster_tracks.h"
 
-#include <gtest/gtest.h>
-
 #include "core/track/tracker.h"
+
 #include "track_fixtures.h"
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -58,7 +58,7 @@ TEST(ClusterTracks, RemovedAfterKMisses) {
   tracks.Update(&none, t + 0.1, options);
   EXPECT_EQ(tracks.tracks().size(), 1u);  // two misses: kept
   tracks.Update(&none, t + 0.2, options);
-  EXPECT_TRUE(tracks.tracks().empty());   // the third removes it
+  EXPECT_TRUE(tracks.tracks().empty());  // the third removes it
 }
 
 TEST(ClusterTracks, FarJumpStartsANewCandidate) {
@@ -84,7 +84,8 @@ TEST(ClusterTracks, ButterworthSmoothsTheDisparity) {
     for (auto& p : points) p.match.disparity_px += frame % 2 ? 0.05f : -0.05f;
     auto clusters = Clusters(points);
     tracks.Update(&clusters, 0.1 * frame, options);
-    if (frame > 20) worst = std::max(worst, std::abs(tracks.tracks()[0].disparity_filtered - 7.4399));
+    if (frame > 20)
+      worst = std::max(worst, std::abs(tracks.tracks()[0].disparity_filtered - 7.4399));
   }
   EXPECT_LT(worst, 0.005);  // a 5 Hz alternation through a 0.5 Hz cut-off: -40 dB
 }

@@ -1,9 +1,9 @@
 #include "core/track/clustering.h"
 
-#include <gtest/gtest.h>
-
 #include "core/track/tracker.h"
+
 #include "track_fixtures.h"
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -13,8 +13,8 @@ using testing::PointAt;
 
 TEST(ClusterPoints, NearbyPointsMergeIntoTheirRunningMean) {
   // Fig. 6-2: three points within the thresholds form one cluster at their mean.
-  const std::vector<MeasuredPoint> points = {PointAt(0.0, 5.0, 1000.0, 1), PointAt(1.0, 6.0, 1000.0, 1),
-                                             PointAt(2.0, 7.0, 1000.0, 1)};
+  const std::vector<MeasuredPoint> points = {
+      PointAt(0.0, 5.0, 1000.0, 1), PointAt(1.0, 6.0, 1000.0, 1), PointAt(2.0, 7.0, 1000.0, 1)};
   const auto clusters = ClusterPoints(points, kFocalPx, ClusterOptions{});
   ASSERT_EQ(clusters.size(), 1u);
   EXPECT_EQ(clusters[0].cluster.points, 3);
@@ -31,10 +31,12 @@ TEST(ClusterPoints, GlareMatchesCountASixteenthOfAPlainOne) {
   points[2].match.glare = points[3].match.glare = true;
   const auto clusters = ClusterPoints(points, kFocalPx, ClusterOptions{});
   ASSERT_EQ(clusters.size(), 1u);
-  EXPECT_NEAR(clusters[0].cluster.world_m.z(), (2 * 1000.0 + 2 * 1010.0 / 16) / (2 + 2.0 / 16), 1e-6);
+  EXPECT_NEAR(clusters[0].cluster.world_m.z(), (2 * 1000.0 + 2 * 1010.0 / 16) / (2 + 2.0 / 16),
+              1e-6);
   // Glare points alone place their cluster as they are.
   const std::vector<MeasuredPoint> glare_only(points.begin() + 2, points.end());
-  EXPECT_NEAR(ClusterPoints(glare_only, kFocalPx, ClusterOptions{}).at(0).cluster.world_m.z(), 1010.0, 1e-6);
+  EXPECT_NEAR(ClusterPoints(glare_only, kFocalPx, ClusterOptions{}).at(0).cluster.world_m.z(),
+              1010.0, 1e-6);
 }
 
 TEST(ClusterPoints, SplitsByDistanceDisparityAndPolarity) {
@@ -54,8 +56,8 @@ TEST(ClusterPoints, SplitsByDistanceDisparityAndPolarity) {
 TEST(ClusterPoints, DropsClustersBelowMinPoints) {
   ClusterOptions options;
   options.min_points = 2;
-  const std::vector<MeasuredPoint> points = {PointAt(0.0, 5.0, 1000.0, 1), PointAt(0.5, 5.5, 1000.0, 1),
-                                             PointAt(200.0, 5.0, 1000.0, 1)};
+  const std::vector<MeasuredPoint> points = {
+      PointAt(0.0, 5.0, 1000.0, 1), PointAt(0.5, 5.5, 1000.0, 1), PointAt(200.0, 5.0, 1000.0, 1)};
   const auto clusters = ClusterPoints(points, kFocalPx, options);
   ASSERT_EQ(clusters.size(), 1u);
   EXPECT_EQ(clusters[0].cluster.points, 2);

@@ -49,7 +49,8 @@ TEST(ConstantVelocityKalman, RecoversConstantVelocityFromNoisyFixes) {
 TEST(ConstantVelocityKalman, MahalanobisOfTheInnovation) {
   ConstantVelocityKalman kf;
   kf.Init(Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity(), 1.0);
-  EXPECT_NEAR(kf.Mahalanobis2(Eigen::Vector2d(3, 0), Eigen::Matrix2d::Identity() * 3.0), 9.0 / 4.0, 1e-12);
+  EXPECT_NEAR(kf.Mahalanobis2(Eigen::Vector2d(3, 0), Eigen::Matrix2d::Identity() * 3.0), 9.0 / 4.0,
+              1e-12);
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 #pragma once
 
+#include "core/pipeline/frame_result.h"
+
 #include <cmath>
 #include <vector>
-
-#include "core/pipeline/frame_result.h"
 
 namespace lookout::testing {
 
@@ -20,7 +20,8 @@ inline MeasuredPoint PointAt(double x_m, double height_m, double z_m, int polari
   p.bearing_deg = std::fmod(std::atan2(x_m, z_m) * 180.0 / M_PI + 360.0, 360.0);
   p.match.polarity = polarity;
   p.match.disparity_px = static_cast<float>(kFocalPx * kBaselineM / z_m);
-  p.left_px = Eigen::Vector2d(360.0 + kFocalPx * x_m / z_m, 240.0 - kFocalPx * (height_m - 20.0) / z_m);
+  p.left_px =
+      Eigen::Vector2d(360.0 + kFocalPx * x_m / z_m, 240.0 - kFocalPx * (height_m - 20.0) / z_m);
   p.match.u = static_cast<int>(std::lround(p.left_px.x()));
   p.match.v = static_cast<int>(std::lround(p.left_px.y()));
   return p;
@@ -34,7 +35,8 @@ inline std::vector<MeasuredPoint> ShipPoints(double x_m, double z_m, double leng
   for (int e = 0; e <= edges; ++e) {
     const double along = -0.5 * length_m + length_m * e / edges;
     const int polarity = e == 0 ? -1 : (e == edges ? 1 : (e % 2 ? 1 : -1));
-    for (double h = 3.0; h <= 12.0; h += 1.5) points.push_back(PointAt(x_m + along, h, z_m, polarity));
+    for (double h = 3.0; h <= 12.0; h += 1.5)
+      points.push_back(PointAt(x_m + along, h, z_m, polarity));
   }
   return points;
 }

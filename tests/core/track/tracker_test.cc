@@ -1,11 +1,11 @@
 #include "core/track/tracker.h"
 
+#include "core/util/units.h"
+
 #include <random>
 
-#include <gtest/gtest.h>
-
-#include "core/util/units.h"
 #include "track_fixtures.h"
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -45,8 +45,8 @@ TEST(Tracker, CrossingShipBecomesOneTargetWithItsMotion) {
   EXPECT_NEAR(target.velocity_rel_mps.y(), 0.0, 0.05);
   EXPECT_NEAR(target.speed_kn, 5.0 / kKnotMps, 0.1);
   EXPECT_NEAR(target.course_deg, 90.0, 0.5);
-  EXPECT_NEAR(target.cpa_m, 1200.0, 5.0);   // passing ahead, moving across: CPA = its range ahead
-  EXPECT_NEAR(target.tcpa_s, -30.0, 1.0);   // it was dead ahead 30 s ago
+  EXPECT_NEAR(target.cpa_m, 1200.0, 5.0);  // passing ahead, moving across: CPA = its range ahead
+  EXPECT_NEAR(target.tcpa_s, -30.0, 1.0);  // it was dead ahead 30 s ago
   EXPECT_NEAR(target.length_m, 100.0, 20.0);
   EXPECT_GT(target.confidence, 0.9);
   EXPECT_FALSE(target.trail.empty());
@@ -57,7 +57,8 @@ TEST(Tracker, TrueVectorAddsOwnSpeed) {
   // speed ours (000, 10 kn); CPA is its range, as it never comes closer.
   Tracker tracker(kFocalPx, kBaselineM);
   TrackerOutput out;
-  for (int frame = 0; frame <= 300; ++frame) out = Step(tracker, ShipPoints(100.0, 800.0, 20.0), 0.1 * frame, 10.0);
+  for (int frame = 0; frame <= 300; ++frame)
+    out = Step(tracker, ShipPoints(100.0, 800.0, 20.0), 0.1 * frame, 10.0);
   ASSERT_EQ(out.targets.size(), 1u);
   EXPECT_NEAR(out.targets[0].speed_kn, 10.0, 0.1);
   EXPECT_NEAR(std::remainder(out.targets[0].course_deg, 360.0), 0.0, 1.0);
@@ -77,8 +78,9 @@ TEST(Tracker, GlitterThatNeverRepeatsMakesNoTarget) {
       glints.push_back(testing::PointAt(gx + 0.3, 2.5, gz, 1));
     }
     const TrackerOutput out = Step(tracker, glints, 0.1 * frame);
-    ASSERT_TRUE(out.targets.empty()) << "frame " << frame << ": target at " << out.targets[0].range_m
-                                     << " m, " << out.targets[0].bearing_deg << " deg";
+    ASSERT_TRUE(out.targets.empty())
+        << "frame " << frame << ": target at " << out.targets[0].range_m << " m, "
+        << out.targets[0].bearing_deg << " deg";
   }
 }
 
@@ -133,12 +135,14 @@ TEST(Tracker, AcquiringUntilConfirmedWithNoMotionFigures) {
   options.confirm_s = 2.0;
   Tracker tracker(kFocalPx, kBaselineM);
   TrackerOutput out;
-  for (int frame = 0; frame < 10; ++frame) out = Step(tracker, ShipPoints(0.0, 800.0, 40.0), 0.1 * frame, 0.0, options);
+  for (int frame = 0; frame < 10; ++frame)
+    out = Step(tracker, ShipPoints(0.0, 800.0, 40.0), 0.1 * frame, 0.0, options);
   ASSERT_EQ(out.targets.size(), 1u);
   EXPECT_EQ(out.targets[0].state, TrackState::kAcquiring);
   EXPECT_TRUE(std::isnan(out.targets[0].course_deg));
   EXPECT_TRUE(std::isnan(out.targets[0].cpa_m));
-  for (int frame = 10; frame < 30; ++frame) out = Step(tracker, ShipPoints(0.0, 800.0, 40.0), 0.1 * frame, 0.0, options);
+  for (int frame = 10; frame < 30; ++frame)
+    out = Step(tracker, ShipPoints(0.0, 800.0, 40.0), 0.1 * frame, 0.0, options);
   EXPECT_EQ(out.targets[0].state, TrackState::kTracking);
   EXPECT_TRUE(std::isfinite(out.targets[0].cpa_m));
 }
@@ -173,10 +177,12 @@ TEST(Tracker, ManualTargetFollowsItsMeasurementsAndCancels) {
 TEST(Tracker, CancelledTargetIsNotReacquiredFromTheSameClusters) {
   Tracker tracker(kFocalPx, kBaselineM);
   TrackerOutput out;
-  for (int frame = 0; frame < 30; ++frame) out = Step(tracker, ShipPoints(0.0, 1000.0, 50.0), 0.1 * frame);
+  for (int frame = 0; frame < 30; ++frame)
+    out = Step(tracker, ShipPoints(0.0, 1000.0, 50.0), 0.1 * frame);
   ASSERT_EQ(out.targets.size(), 1u);
   tracker.CancelAll();
-  for (int frame = 30; frame < 60; ++frame) out = Step(tracker, ShipPoints(0.0, 1000.0, 50.0), 0.1 * frame);
+  for (int frame = 30; frame < 60; ++frame)
+    out = Step(tracker, ShipPoints(0.0, 1000.0, 50.0), 0.1 * frame);
   EXPECT_TRUE(out.targets.empty());
 }
 

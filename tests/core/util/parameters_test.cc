@@ -1,9 +1,9 @@
 #include "core/util/parameters.h"
 
-#include <gtest/gtest.h>
-
 #include "core/track/tracker.h"
 #include "core/util/check.h"
+
+#include <gtest/gtest.h>
 
 namespace lookout {
 namespace {
@@ -36,7 +36,8 @@ const ParameterTable<Options>& Table() {
 }
 
 TEST(ParameterTable, ReadsNestedYamlAndKeepsDefaults) {
-  const Options o = ParseParameters(Table(), "count: 7\nmode: fast\ninner: {gain: 0.25}\n", "test.yaml");
+  const Options o =
+      ParseParameters(Table(), "count: 7\nmode: fast\ninner: {gain: 0.25}\n", "test.yaml");
   EXPECT_EQ(o.count, 7);
   EXPECT_EQ(o.mode, Mode::kFast);
   EXPECT_DOUBLE_EQ(o.inner.gain, 0.25);
@@ -71,7 +72,8 @@ TEST(ParameterTable, ErrorsNameTheFileLineAndKey) {
   EXPECT_EQ(ErrorOf("count: 2.5\n"), "opts.yaml:1: count: expected an integer, got '2.5'");
   EXPECT_EQ(ErrorOf("mode: medium\n"), "opts.yaml:1: mode: expected a valid value, got 'medium'");
   EXPECT_EQ(ErrorOf("inner:\n  gain: 2\n"), "opts.yaml:2: inner.gain must be in [0, 1], got 2");
-  EXPECT_EQ(ErrorOf("enabled: yes please\n"), "opts.yaml:1: enabled: expected a valid value, got 'yes please'");
+  EXPECT_EQ(ErrorOf("enabled: yes please\n"),
+            "opts.yaml:1: enabled: expected a valid value, got 'yes please'");
 }
 
 TEST(ParameterTable, CheckRejectsNanAndOutOfRange) {
@@ -83,8 +85,9 @@ TEST(ParameterTable, CheckRejectsNanAndOutOfRange) {
 }
 
 TEST(ParameterTable, SectionReadsOnlyItsKeys) {
-  const TrackerOptions t = ParseParameters(TrackerParameters(), "channel: red\ntracking:\n  confirm_hits: 8\n",
-                                           "p.yaml", TrackerOptions{}, "tracking");
+  const TrackerOptions t =
+      ParseParameters(TrackerParameters(), "channel: red\ntracking:\n  confirm_hits: 8\n", "p.yaml",
+                      TrackerOptions{}, "tracking");
   EXPECT_EQ(t.confirm_hits, 8);
 }
 
