@@ -101,8 +101,8 @@ void Accumulate(const Scenario& scenario, int frames, CaseResult* out) {
   for (int f = 0; f < frames; ++f) {
     const int frame_index = f * 3;
     const SimulatedFrame frame = sim.Render(frame_index);
-    const FrameResult result = measurement.ProcessFrame(
-        frame.frame, sim.scene().AttitudeAt(frame.frame.left_time_s), options);
+    const FrameResult result =
+        measurement.Measure(frame.frame, sim.scene().AttitudeAt(frame.frame.left_time_s), options);
     const std::vector<PointTruth> truths = ScorePoints(
         sim.scene(), measurement.rectification(), result, frame_index, options.match.window_px / 2);
     std::vector<int> per_vessel(scenario.targets.size(), 0);

@@ -48,8 +48,7 @@ void BM_Measurement(benchmark::State& state) {
   StageTimes sum;
   size_t i = 0, points = 0, salient = 0;
   for (auto _ : state) {
-    const FrameResult r =
-        measurement.ProcessFrame(f.frames[i++ % f.frames.size()], Attitude{}, options);
+    const FrameResult r = measurement.Measure(f.frames[i++ % f.frames.size()], Attitude{}, options);
     sum.rectify_ms += r.times.rectify_ms;
     sum.preprocess_ms += r.times.preprocess_ms;
     sum.detect_ms += r.times.detect_ms;

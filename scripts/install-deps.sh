@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  build-essential cmake ninja-build ccache pkg-config git
+  build-essential cmake ninja-build ccache pkg-config git clang-format
   # core libraries
   libopencv-dev libopencv-contrib-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
   libcli11-dev libspdlog-dev libfmt-dev
@@ -20,6 +20,13 @@ packages=(
   libgstreamer-plugins-base1.0-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  # geodesy of the navigation layer (src/core/nav/geodesy.cc, issue 18)
+  libgeographiclib-dev
+  # gpsdecode, the independent AIS decoder the nav tests compare against (issue 18)
+  gpsd-clients
+  # the Debian package: dpkg-shlibdeps for its dependencies, lintian and desktop-file-validate
+  # to check it (scripts/check-package.sh)
+  dpkg-dev lintian desktop-file-utils
 )
 
 missing=()

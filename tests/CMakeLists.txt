@@ -1,3 +1,4 @@
+add_subdirectory(structure)
 add_subdirectory(core)
 add_subdirectory(cli)
 add_subdirectory(live)

@@ -1,5 +1,6 @@
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(lookout ${cli_srcs})
 target_link_libraries(lookout PRIVATE lookout::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+lookout_include_root(lookout . cli)
 lookout_target_defaults(lookout)
 install(TARGETS lookout RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,9 +1,10 @@
 #include "cli/command.h"
 #include "core/geometry/rig_io.h"
 #include "core/io/recording.h"
-#include "core/io/truth_file.h"
 #include "core/pipeline/measurement.h"
 #include "core/pipeline/options_io.h"
+#include "core/pipeline/own_ship_setup.h"
+#include "core/pipeline/recording_analyzer.h"
 #include "core/util/check.h"
 
 #include <chrono>
@@ -25,16 +26,12 @@ struct MeasureArgs {
 void RunMeasure(const MeasureArgs& args, const GlobalOptions& global) {
   RecordingReader reader(args.recording);
   const StereoRig rig = LoadRig(reader.CalibrationPath());
+  CheckRigFitsRecording(rig, reader.CalibrationPath(), reader);
   const MeasurementOptions options =
       args.options_file.empty() ? MeasurementOptions{} : LoadMeasurementOptions(args.options_file);
-  std::vector<Attitude> attitudes;
-  if (args.attitude == "truth") {
-    if (!reader.HasTruth()) {
-      throw Error(args.recording +
-                  ": --attitude truth needs truth.jsonl, which this recording lacks");
-    }
-    attitudes = ReadTruthAttitudes(reader.TruthPath());
-  }
+  OwnShipSetup setup;
+  setup.attitude = args.attitude == "truth" ? AttitudeFrom::kTruth : AttitudeFrom::kLevel;
+  const std::unique_ptr<OwnShipSource> own_ship = RecordingOwnShip(reader, setup);
   std::ofstream csv(args.output);
   if (!csv) throw Error(args.output + ": cannot write the points file");
   csv << "frame,time_s,u_px,v_px,disparity_px,polarity,x_m,y_m,z_m,range_m,bearing_deg\n";
@@ -47,9 +44,8 @@ void RunMeasure(const MeasureArgs& args, const GlobalOptions& global) {
   MatchStats sum;
   StereoFrame frame;
   while (frames < total && reader.ReadNext(&frame)) {
-    const Attitude attitude =
-        static_cast<size_t>(frame.index) < attitudes.size() ? attitudes[frame.index] : Attitude{};
-    const FrameResult r = measurement.ProcessFrame(frame, attitude, options);
+    const Attitude attitude = own_ship->At(frame).attitude.value_or(Attitude{});
+    const FrameResult r = measurement.Measure(frame, attitude, options);
     process_ms += r.times.total_ms;
     sum.candidates += r.match_stats.candidates;
     sum.accepted += r.match_stats.accepted;

@@ -1,12 +1,11 @@
 // lookout process: the whole pipeline over a recording, one CSV row per target per frame.
 #include "cli/command.h"
-#include "core/geometry/rig_io.h"
+#include "core/alert/alert_log.h"
 #include "core/horizon/motion_csv.h"
 #include "core/io/recording.h"
 #include "core/io/track_csv.h"
 #include "core/pipeline/options_io.h"
-#include "core/pipeline/pipeline.h"
-#include "core/pipeline/recording_processor.h"
+#include "core/pipeline/recording_analyzer.h"
 #include "core/pipeline/track_rows.h"
 #include "core/util/check.h"
 
@@ -23,52 +22,29 @@ struct ProcessArgs {
   std::string output;
   std::string options_file;
   std::string motion_csv;  // empty: none
+  std::string alerts;      // alert log to write; empty: none
   std::string attitude = "auto";
   double own_speed_kn = -1.0;  // < 0: from the recording's truth when it has one, else 0
   int64_t frames = -1;
 };
 
-// Own ship per frame: speed from the simulator's truth where present; attitude measured from
-// the images (auto), or taken from the truth, or level.
-std::vector<OwnShipState> OwnShipPerFrame(const RecordingReader& reader, const ProcessArgs& args,
-                                          std::string* described) {
-  const bool truth = reader.HasTruth();
-  if (args.attitude == "truth" && !truth) {
-    throw Error(args.recording +
-                ": --attitude truth needs truth.jsonl, which this recording lacks");
-  }
-  std::vector<OwnShipState> states = TruthOwnShip(reader);
-  const bool level = args.attitude == "level";
-  for (OwnShipState& s : states) {
-    if (level) s.attitude = Attitude{};
-    if (args.attitude == "auto") s.attitude.reset();
-  }
-  if (args.own_speed_kn >= 0.0) {
-    for (OwnShipState& s : states) s.speed_kn = args.own_speed_kn;
-  }
-  std::ostringstream d;
-  d << "attitude "
-    << (level                      ? "level (no roll or pitch)"
-        : args.attitude == "truth" ? "from truth.jsonl"
-                                   : "from the sea-sky line and hull points (ch. 7)")
-    << ", own speed "
-    << (args.own_speed_kn >= 0.0 ? std::to_string(args.own_speed_kn) + " kn (--own-speed-kn)"
-        : truth                  ? std::string("from truth.jsonl")
-                                 : std::string("0 kn (no truth; give --own-speed-kn)"));
-  *described = d.str();
-  return states;
+// Own ship as the flags say: attitude measured from the images (auto), from the truth or level;
+// speed given, else the truth's.
+OwnShipSetup OwnShipFromArgs(const ProcessArgs& args) {
+  OwnShipSetup setup;
+  if (args.attitude == "truth") setup.attitude = AttitudeFrom::kTruth;
+  if (args.attitude == "level") setup.attitude = AttitudeFrom::kLevel;
+  if (args.own_speed_kn >= 0.0) setup.speed_kn = args.own_speed_kn;
+  return setup;
 }
 
 void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
   RecordingReader reader(args.recording);
-  const StereoRig rig = LoadRig(reader.CalibrationPath());
-  const PipelineOptions options =
-      args.options_file.empty() ? PipelineOptions{} : LoadPipelineOptions(args.options_file);
-  std::string own_ship_text;
-  const std::vector<OwnShipState> own_ship = OwnShipPerFrame(reader, args, &own_ship_text);
-  OwnShipState fallback;
-  if (args.own_speed_kn >= 0.0) fallback.speed_kn = args.own_speed_kn;
-  if (args.attitude == "level") fallback.attitude = Attitude{};
+  const OwnShipSetup own_ship = OwnShipFromArgs(args);
+  const std::unique_ptr<FrameAnalyzer> analyzer = MakeRecordingAnalyzer(reader, own_ship);
+  analyzer->SetOptions(std::make_shared<const PipelineOptions>(
+      args.options_file.empty() ? PipelineOptions{} : LoadPipelineOptions(args.options_file)));
+  const std::string own_ship_text = RecordingOwnShip(reader, own_ship)->Describe();
 
   std::ofstream csv(args.output);
   if (!csv) throw Error(args.output + ": cannot write the tracks file");
@@ -79,25 +55,33 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
     if (!motion_csv) throw Error(args.motion_csv + ": cannot write the motion file");
     WriteMotionCsvHeader(motion_csv);
   }
-  Pipeline pipeline(rig, MakeHullPointTracker(rig, reader.CalibrationPath()));
   const int64_t total =
       args.frames >= 0 ? std::min(args.frames, reader.frame_count()) : reader.frame_count();
   ProgressBar bar(global, "processing");
   int64_t frames = 0, rows = 0;
   double motion_ms = 0.0, measure_ms = 0.0, track_ms = 0.0;
   std::map<std::string, int64_t> attitude_sources;  // frames per AttitudeSource
-  std::map<int, Target> last_of;  // by number, the last report of each target seen
-  std::map<int, int> lives;       // how many targets carried each number
+  std::ofstream alert_log;
+  if (!args.alerts.empty()) {
+    alert_log.open(args.alerts);
+    if (!alert_log) throw Error(args.alerts + ": cannot write the alert log");
+    WriteAlertLogHeader(alert_log);
+  }
+  std::vector<AlertChange> raised;  // every alert raised, for the summary
+  std::map<int, Target> last_of;    // by number, the last report of each target seen
+  std::map<int, int> lives;         // how many targets carried each number
   StereoFrame frame;
   while (frames < total && reader.ReadNext(&frame)) {
-    const size_t i = static_cast<size_t>(frame.index);
-    const FrameResult r =
-        pipeline.ProcessFrame(frame, i < own_ship.size() ? own_ship[i] : fallback, options);
+    const FrameResult r = analyzer->Analyze(frame);
     motion_ms += r.times.motion_ms;
     measure_ms += r.times.total_ms - r.times.track_ms - r.times.motion_ms;
     track_ms += r.times.track_ms;
     ++attitude_sources[AttitudeSourceName(r.motion.source)];
     if (motion_csv.is_open()) WriteMotionCsvRow(motion_csv, r.frame_index, r.time_s, r.motion);
+    for (const AlertChange& c : r.alert_changes) {
+      if (alert_log.is_open()) WriteAlertLogRow(alert_log, c);
+      if (c.cause == "raised") raised.push_back(c);
+    }
     for (const Target& t : r.targets) {
       WriteTrackCsvRow(csv, ToTrackRow(r, t));
       ++rows;
@@ -111,6 +95,8 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
   if (!csv) throw Error(args.output + ": write failed (disk full?)");
   if (motion_csv.is_open() && !motion_csv.flush())
     throw Error(args.motion_csv + ": write failed (disk full?)");
+  if (alert_log.is_open() && !alert_log.flush())
+    throw Error(args.alerts + ": write failed (disk full?)");
 
   std::ostringstream text;
   text << "processed " << frames << " frames of " << args.recording << " -> " << args.output << " ("
@@ -145,8 +131,21 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
                        {"tcpa_s", number(t.tcpa_s)},
                        {"numbered_targets", lives[id]}});
   }
+  text << "  alerts raised: " << raised.size() << "\n";
+  nlohmann::json alerts = nlohmann::json::array();
+  for (const AlertChange& c : raised) {
+    std::snprintf(line, sizeof(line), "    %6.1f s  %-7s  %s\n", c.time_s,
+                  AlertPriorityName(c.alert.priority), c.alert.text.c_str());
+    text << line;
+    alerts.push_back({{"time_s", c.time_s},
+                      {"alert_id", c.alert.key.identifier},
+                      {"instance", c.alert.key.instance},
+                      {"priority", AlertPriorityName(c.alert.priority)},
+                      {"text", c.alert.text}});
+  }
   Emit(global,
        {{"recording", args.recording},
+        {"alerts", alerts},
         {"output", args.output},
         {"frames", frames},
         {"rows", rows},
@@ -172,6 +171,8 @@ void AddProcessCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option(
       "--motion-csv", args->motion_csv,
       "Also write each frame's attitude, sea-sky lines and hull-point camera rotations (CSV)");
+  sub->add_option("--alerts", args->alerts,
+                  "Also write every change of an alert's state (alerts.csv format)");
   sub->add_option("--attitude", args->attitude,
                   "Own-ship attitude: auto (measured from the sea-sky line and hull points), "
                   "level, truth (simulations)")

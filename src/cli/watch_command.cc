@@ -4,7 +4,7 @@
 #include "cli/live_common.h"
 #include "core/io/track_csv.h"
 #include "core/pipeline/options_io.h"
-#include "core/pipeline/recording_processor.h"
+#include "core/pipeline/recording_analyzer.h"
 #include "core/pipeline/track_rows.h"
 #include "core/util/check.h"
 
@@ -59,9 +59,10 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
   LOOKOUT_CHECK(!args.rig.empty()) << "--rig is needed: the cameras' calibration";
   const PipelineOptions options =
       args.options_file.empty() ? PipelineOptions{} : LoadPipelineOptions(args.options_file);
-  std::unique_ptr<FrameProcessor> processor = MakeLiveProcessor(
-      args.rig, args.attitude == "level" ? AttitudeFrom::kLevel : AttitudeFrom::kImages);
-  processor->SetOptions(std::make_shared<const PipelineOptions>(options));
+  OwnShipSetup own_ship;
+  if (args.attitude == "level") own_ship.attitude = AttitudeFrom::kLevel;
+  std::unique_ptr<FrameAnalyzer> analyzer = MakeLiveAnalyzer(args.rig, own_ship);
+  analyzer->SetOptions(std::make_shared<const PipelineOptions>(options));
   std::ofstream tracks;
   if (!args.tracks.empty()) {
     tracks.open(args.tracks);
@@ -95,7 +96,7 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
     if (!source.NextFor(&frame, std::chrono::milliseconds(100))) continue;
     if (recorder) recorder->Submit(frame);
     try {
-      const FrameResult result = processor->Process(frame);
+      const FrameResult result = analyzer->Analyze(frame);
       ++frames;
       process_ms += result.times.total_ms;
       for (const Target& t : result.targets) {

@@ -1,21 +1,19 @@
 # lookout_core: C++17, OpenCV, Eigen. No Qt at all (GUIDE §1); .ci/run proves it by building
-# this library and its tests with LOOKOUT_BUILD_GUI=OFF, where Qt is never searched for.
-set(core_dirs util geometry image detect stereo sim io live horizon calib track pipeline eval)
-set(core_srcs)
-foreach(dir ${core_dirs})
-  file(GLOB dir_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cc)
-  list(APPEND core_srcs ${dir_srcs})
+# these libraries and their tests with LOOKOUT_BUILD_GUI=OFF, where Qt is never searched for.
+#
+# One static library per folder, lower layers first; each links only the layers named in its
+# folder's CMakeLists.txt, and sees only their headers (cmake/Helpers.cmake, include roots), so
+# an upward #include does not compile. docs/ARCHITECTURE.md lists the layers in this order.
+set(LOOKOUT_CORE_LAYERS
+    util geometry image detect stereo calib io nav horizon sim live track alert pipeline eval)
+# tests/core builds a test binary per layer, in the same order.
+set_property(GLOBAL PROPERTY LOOKOUT_CORE_LAYERS ${LOOKOUT_CORE_LAYERS})
+foreach(layer ${LOOKOUT_CORE_LAYERS})
+  add_subdirectory(${layer})
 endforeach()
 
-lookout_add_library(NAME lookout_core ALIAS lookout::core
-  SRCS ${core_srcs}
-  PUBLIC_LINK ${OpenCV_LIBS} Eigen3::Eigen Threads::Threads yaml-cpp
-  PRIVATE_LINK nlohmann_json::nlohmann_json PkgConfig::LIBAV PkgConfig::GSTREAMER)
-target_include_directories(lookout_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_compile_definitions(lookout_core PRIVATE
-  LOOKOUT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/resources"
-  LOOKOUT_INSTALL_DATA_DIR="${LOOKOUT_DATA_DIR}")
-# The SSD search is the measurement's inner loop: let the compiler vectorise it.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/stereo/ssd_matcher.cc PROPERTIES COMPILE_OPTIONS "-O3")
-# The scan lines vectorise at -O2 with the vectoriser on; -O3 is slower for them (the run split).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/detect/salient_points.cc PROPERTIES COMPILE_OPTIONS "-ftree-vectorize")
+# The umbrella the CLI, the GUI, the tests and the benchmarks link.
+add_library(lookout_core INTERFACE)
+add_library(lookout::core ALIAS lookout_core)
+list(TRANSFORM LOOKOUT_CORE_LAYERS PREPEND lookout_ OUTPUT_VARIABLE layer_targets)
+target_link_libraries(lookout_core INTERFACE ${layer_targets})

@@ -43,7 +43,7 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     plan_view.cc
     playback_bar.cc
     playback_session.cc
-    processing_session.cc
+    analysis_session.cc
     recent_recordings.cc
     screenshot_mode.cc
     status_readout.cc

@@ -1,8 +1,8 @@
 #include "gui/live_session.h"
 
 #include "core/geometry/rig_io.h"
-#include "core/pipeline/frame_processor.h"
-#include "core/pipeline/recording_processor.h"
+#include "core/pipeline/frame_analyzer.h"
+#include "core/pipeline/recording_analyzer.h"
 #include "core/util/check.h"
 
 #include <deque>
@@ -34,11 +34,10 @@ double NominalFps(const std::deque<double>& periods, const LiveStatus& status) {
 
 }  // namespace
 
-LiveSession::LiveSession(const LiveConnection& connection, ProcessorFactory factory,
-                         QObject* parent)
-    : ProcessingSession(parent), connection_(connection), factory_(std::move(factory)) {
+LiveSession::LiveSession(const LiveConnection& connection, AnalyzerFactory factory, QObject* parent)
+    : AnalysisSession(parent), connection_(connection), factory_(std::move(factory)) {
   qRegisterMetaType<LiveSummary>();
-  if (!factory_) factory_ = [](const std::string& rig) { return MakeLiveProcessor(rig); };
+  if (!factory_) factory_ = [](const std::string& rig) { return MakeLiveAnalyzer(rig); };
   SetErrorRepeatInterval(kErrorRepeat);
 }
 
@@ -53,7 +52,7 @@ void LiveSession::SourceMain() {
   LiveOptions options;
   options.left = connection_.left.toStdString();
   options.right = connection_.right.toStdString();
-  std::unique_ptr<FrameProcessor> processor;
+  std::unique_ptr<FrameAnalyzer> analyzer;
   std::unique_ptr<LiveStereoSource> source;
   LiveSummary summary;
   summary.connection = connection_;
@@ -63,7 +62,7 @@ void LiveSession::SourceMain() {
     const Intrinsics rig_camera = LoadRig(rig_path).camera(Side::kLeft).intrinsics;
     summary.width_px = rig_camera.width_px;
     summary.height_px = rig_camera.height_px;
-    processor = factory_(rig_path);
+    analyzer = factory_(rig_path);
     recording_.SetRig(options.left, options.right, rig_path);
     epoch_wall = QDateTime::currentDateTime();
     source = std::make_unique<LiveStereoSource>(options);  // the cameras open on their threads
@@ -73,7 +72,7 @@ void LiveSession::SourceMain() {
     return;
   }
   LiveStereoSource* running = source.get();
-  const bool begun = BeginProcessing(std::move(processor), [&] {
+  const bool begun = BeginAnalysis(std::move(analyzer), [&] {
     source_ = std::move(source);
     epoch_wall_ = epoch_wall;
   });
@@ -82,7 +81,7 @@ void LiveSession::SourceMain() {
     return;
   }
   emit Opened(summary);
-  RunProcessing([this, running] { Pump(running); });
+  RunAnalysis([this, running] { Pump(running); });
 
   // The cameras' and the recorder's threads end here, so no join ever reaches the GUI thread.
   std::unique_ptr<LiveStereoSource> ending;

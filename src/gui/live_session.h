@@ -1,8 +1,8 @@
 #pragma once
 
 #include "core/live/live_stereo_source.h"
+#include "gui/analysis_session.h"
 #include "gui/live_recording.h"
-#include "gui/processing_session.h"
 
 #include <chrono>
 #include <functional>
@@ -15,7 +15,7 @@
 #include <QString>
 
 namespace lookout {
-class FrameProcessor;
+class FrameAnalyzer;
 }  // namespace lookout
 
 namespace lookout::gui {
@@ -37,19 +37,19 @@ struct LiveSummary {
 // Live stereo cameras and their two threads (GUIDE §3, issue 8): the source thread takes
 // frames from a LiveStereoSource (NextFor, so it notices a stop), submits each to the
 // recording when one runs, and hands it to the processing thread through the LatestSlot
-// (newest wins, drops counted); the processing half is ProcessingSession's, as for a recording.
+// (newest wins, drops counted); the processing half is AnalysisSession's, as for a recording.
 // The cameras' and the recorder's threads are stopped and joined on the source thread, so
 // the GUI thread waits for none of them, except in the destructor (at close).
-class LiveSession : public ProcessingSession {
+class LiveSession : public AnalysisSession {
   Q_OBJECT
 
  public:
   // Builds the processing for the rig file; runs on the source thread, may throw.
-  using ProcessorFactory = std::function<std::unique_ptr<FrameProcessor>(const std::string& rig)>;
+  using AnalyzerFactory = std::function<std::unique_ptr<FrameAnalyzer>(const std::string& rig)>;
 
-  // `factory` empty: MakeLiveProcessor (attitude from the images). Start() loads the rig and
+  // `factory` empty: MakeLiveAnalyzer (attitude from the images). Start() loads the rig and
   // starts the cameras on the source thread: Opened() or OpenFailed() follows.
-  LiveSession(const LiveConnection& connection, ProcessorFactory factory = {},
+  LiveSession(const LiveConnection& connection, AnalyzerFactory factory = {},
               QObject* parent = nullptr);
   ~LiveSession() override;
 
@@ -82,7 +82,7 @@ class LiveSession : public ProcessingSession {
   void Pump(LiveStereoSource* source);
 
   const LiveConnection connection_;
-  ProcessorFactory factory_;
+  AnalyzerFactory factory_;
 
   std::unique_ptr<LiveStereoSource> source_;  // guarded by mutex(); replaced on the source thread
   // The wall-clock time of the live clock's zero (LiveStereoSource's epoch, to within the

@@ -1,7 +1,7 @@
 #include "gui/main_window.h"
 
-#include "core/pipeline/frame_processor.h"
-#include "core/pipeline/recording_processor.h"
+#include "core/pipeline/frame_analyzer.h"
+#include "core/pipeline/recording_analyzer.h"
 #include "gui/event_loop_probe.h"
 #include "gui/live_bar.h"
 #include "gui/live_session.h"
@@ -33,9 +33,9 @@
 
 namespace lookout::gui {
 
-MainWindow::MainWindow(PlaybackSession::ProcessorFactory factory, QWidget* parent)
+MainWindow::MainWindow(PlaybackSession::AnalyzerFactory factory, QWidget* parent)
     : QMainWindow(parent), factory_(std::move(factory)) {
-  if (!factory_) factory_ = [](const RecordingReader& r) { return MakeRecordingProcessor(r); };
+  if (!factory_) factory_ = [](const RecordingReader& r) { return MakeRecordingAnalyzer(r); };
   setWindowTitle(tr("Lookout"));
   selection_ = new TargetSelection(this);
   probe_ = new EventLoopProbe(10, this);
@@ -57,8 +57,8 @@ MainWindow::MainWindow(PlaybackSession::ProcessorFactory factory, QWidget* paren
 
 MainWindow::~MainWindow() {
   // Join the worker threads while the window they report to is still whole.
-  for (ProcessingSession* session : findChildren<ProcessingSession*>()) session->RequestStop();
-  for (ProcessingSession* session : findChildren<ProcessingSession*>()) delete session;
+  for (AnalysisSession* session : findChildren<AnalysisSession*>()) session->RequestStop();
+  for (AnalysisSession* session : findChildren<AnalysisSession*>()) delete session;
 }
 
 void MainWindow::CreateWidgets() {
@@ -159,10 +159,10 @@ void MainWindow::ConnectViews() {
 void MainWindow::OpenRecording(const QString& dir) {
   statusBar()->showMessage(tr("Opening %1…").arg(QDir::toNativeSeparators(dir)));
   if (pending_) Retire(pending_);
-  PlaybackSession::ProcessorFactory factory = factory_;
+  PlaybackSession::AnalyzerFactory factory = factory_;
   if (!applied_rig_.isEmpty()) {
     factory = [rig = applied_rig_.toStdString()](const RecordingReader& recording) {
-      return MakeRecordingProcessor(recording, AttitudeFrom::kImages, rig);
+      return MakeRecordingAnalyzer(recording, OwnShipSetup{}, rig);
     };
   }
   auto* session = new PlaybackSession(dir, factory, this);
@@ -202,10 +202,10 @@ void MainWindow::Attach(PlaybackSession* s) {
       queued);
 }
 
-void MainWindow::AttachCommon(ProcessingSession* s) {
+void MainWindow::AttachCommon(AnalysisSession* s) {
   const auto queued = Qt::QueuedConnection;
   connect(
-      s, &ProcessingSession::OpenFailed, this,
+      s, &AnalysisSession::OpenFailed, this,
       [this, s](const QString& message) {
         if (s == pending_) pending_ = nullptr;
         Retire(s);
@@ -213,23 +213,23 @@ void MainWindow::AttachCommon(ProcessingSession* s) {
       },
       queued);
   connect(
-      s, &ProcessingSession::FrameReady, this,
+      s, &AnalysisSession::FrameReady, this,
       [this, s](std::shared_ptr<const DisplayFrame> frame) { OnFrame(s, std::move(frame)); },
       queued);
   connect(
-      s, &ProcessingSession::ErrorOccurred, this,
+      s, &AnalysisSession::ErrorOccurred, this,
       [this, s](const QString& message) {
         if (s == current_) ReportError(message);
       },
       queued);
   connect(
-      s, &ProcessingSession::TargetAcquired, this,
+      s, &AnalysisSession::TargetAcquired, this,
       [this, s](int id, const QPointF& px) {
         if (s == current_) OnTargetAcquired(id, px);
       },
       queued);
   connect(
-      s, &ProcessingSession::Finished, this,
+      s, &AnalysisSession::Finished, this,
       [this, s] {
         s->setProperty("finished", true);
         if (s != current_ && s != pending_) s->deleteLater();
@@ -237,7 +237,7 @@ void MainWindow::AttachCommon(ProcessingSession* s) {
       queued);
 }
 
-void MainWindow::Retire(ProcessingSession* session) {
+void MainWindow::Retire(AnalysisSession* session) {
   if (!session) return;
   if (session == current_) current_ = nullptr;
   if (session == pending_) pending_ = nullptr;
@@ -247,7 +247,7 @@ void MainWindow::Retire(ProcessingSession* session) {
 
 PlaybackSession* MainWindow::playback() const { return qobject_cast<PlaybackSession*>(current_); }
 
-void MainWindow::MakeCurrent(ProcessingSession* session) {
+void MainWindow::MakeCurrent(AnalysisSession* session) {
   Retire(current_);
   current_ = session;
   pending_ = nullptr;
@@ -292,7 +292,7 @@ void MainWindow::OnOpened(PlaybackSession* session, const RecordingSummary& summ
   emit RecordingOpened(summary.dir);
 }
 
-void MainWindow::OnFrame(ProcessingSession* session, std::shared_ptr<const DisplayFrame> frame) {
+void MainWindow::OnFrame(AnalysisSession* session, std::shared_ptr<const DisplayFrame> frame) {
   if (session != current_) return;  // a late frame of a recording being closed
   newest_ = std::move(frame);
   status_->CountFrame();
@@ -407,7 +407,7 @@ void MainWindow::ApplyRig(const QString& rig_path) {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   // Ask the threads to stop now; the destructor joins them (at most one frame's work).
-  for (ProcessingSession* session : findChildren<ProcessingSession*>()) session->RequestStop();
+  for (AnalysisSession* session : findChildren<AnalysisSession*>()) session->RequestStop();
   present_timer_.stop();
   live_timer_.stop();
   QMainWindow::closeEvent(event);

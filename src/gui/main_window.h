@@ -48,8 +48,8 @@ class MainWindow : public QMainWindow {
   static constexpr int kLiveStatusIntervalMs = 250;
 
   // `factory` builds the processing per recording; empty: the recording's own
-  // (MakeRecordingProcessor). Tests pass stand-ins.
-  explicit MainWindow(PlaybackSession::ProcessorFactory factory = {}, QWidget* parent = nullptr);
+  // (MakeRecordingAnalyzer). Tests pass stand-ins.
+  explicit MainWindow(PlaybackSession::AnalyzerFactory factory = {}, QWidget* parent = nullptr);
   ~MainWindow() override;
 
   // Opens a recording directory asynchronously: RecordingOpened() or ErrorReported() follows;
@@ -139,27 +139,27 @@ class MainWindow : public QMainWindow {
   void ConnectViews();
   // The signals every session has (frames, errors, acquisition, the end); Attach() adds a
   // recording's, AttachLive() a live session's.
-  void AttachCommon(ProcessingSession* session);
+  void AttachCommon(AnalysisSession* session);
   void Attach(PlaybackSession* session);
   void AttachLive(LiveSession* session);
   // `session` opened: it replaces the one on screen, whose views are cleared.
-  void MakeCurrent(ProcessingSession* session);
+  void MakeCurrent(AnalysisSession* session);
   void OnOpened(PlaybackSession* session, const RecordingSummary& summary);
   void OnLiveOpened(LiveSession* session, const LiveSummary& summary);
-  void OnFrame(ProcessingSession* session, std::shared_ptr<const DisplayFrame> frame);
+  void OnFrame(AnalysisSession* session, std::shared_ptr<const DisplayFrame> frame);
   void OnTargetAcquired(int id, const QPointF& left_px);
   void Present();
   // Stops `session` and deletes it once its threads have ended.
-  void Retire(ProcessingSession* session);
+  void Retire(AnalysisSession* session);
   // The recording on screen, or null (live, or nothing).
   PlaybackSession* playback() const;
   void SetLiveMode(bool live);
   // The live status timer: status bar, live bar, the video's waiting text, recorder stops.
   void PollLive();
 
-  PlaybackSession::ProcessorFactory factory_;
-  ProcessingSession* current_ = nullptr;  // the recording or the cameras on screen
-  ProcessingSession* pending_ = nullptr;  // being opened
+  PlaybackSession::AnalyzerFactory factory_;
+  AnalysisSession* current_ = nullptr;  // the recording or the cameras on screen
+  AnalysisSession* pending_ = nullptr;  // being opened
   bool fast_ = false;
   bool error_dialogs_ = true;
   bool playing_ = false;

@@ -2,7 +2,7 @@
 
 #include "core/io/recording.h"
 #include "core/io/recording_source.h"
-#include "core/pipeline/frame_processor.h"
+#include "core/pipeline/frame_analyzer.h"
 
 #include <exception>
 #include <string>
@@ -27,8 +27,8 @@ RecordingSummary Summarize(const QString& dir, const RecordingReader& reader) {
 
 }  // namespace
 
-PlaybackSession::PlaybackSession(const QString& dir, ProcessorFactory factory, QObject* parent)
-    : ProcessingSession(parent), dir_(dir), factory_(std::move(factory)) {
+PlaybackSession::PlaybackSession(const QString& dir, AnalyzerFactory factory, QObject* parent)
+    : AnalysisSession(parent), dir_(dir), factory_(std::move(factory)) {
   qRegisterMetaType<RecordingSummary>();
 }
 
@@ -40,10 +40,10 @@ void PlaybackSession::StopSource() {
 
 void PlaybackSession::SourceMain() {
   std::unique_ptr<RecordingSource> source;
-  std::unique_ptr<FrameProcessor> processor;
+  std::unique_ptr<FrameAnalyzer> analyzer;
   try {
     source = std::make_unique<RecordingSource>(dir_.toStdString());
-    processor = factory_(source->reader());
+    analyzer = factory_(source->reader());
   } catch (const std::exception& e) {
     emit OpenFailed(
         tr("Cannot open the recording %1: %2").arg(dir_, QString::fromStdString(e.what())));
@@ -60,7 +60,7 @@ void PlaybackSession::SourceMain() {
   };
   auto playback = std::make_unique<PacedPlayback>(std::move(source), std::move(events));
   PacedPlayback* running = playback.get();
-  const bool begun = BeginProcessing(std::move(processor), [&] {
+  const bool begun = BeginAnalysis(std::move(analyzer), [&] {
     // Under the lock the controls take: none set meanwhile is lost.
     playback->SetPaced(paced_);
     playback->SetLoop(loop_playback_);
@@ -72,7 +72,7 @@ void PlaybackSession::SourceMain() {
     return;
   }
   emit Opened(summary);
-  RunProcessing([this, running] {
+  RunAnalysis([this, running] {
     running->Run([this](PlaybackFrame&& frame) {
       return paced_ ? slot().Put(std::move(frame)) : slot().PutWhenEmpty(std::move(frame));
     });

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "core/io/paced_playback.h"
-#include "gui/processing_session.h"
+#include "gui/analysis_session.h"
 
 #include <atomic>
 #include <functional>
@@ -13,7 +13,7 @@
 #include <QStringList>
 
 namespace lookout {
-class FrameProcessor;
+class FrameAnalyzer;
 class RecordingReader;
 }  // namespace lookout
 
@@ -31,20 +31,20 @@ struct RecordingSummary {
 };
 
 // One open recording and its two threads (GUIDE §3): the playback thread decodes and paces
-// (core PacedPlayback), the processing thread runs the FrameProcessor on the newest frame
-// (ProcessingSession: core ProcessingLoop, through a LatestSlot that counts drops). Results and
+// (core PacedPlayback), the processing thread runs the FrameAnalyzer on the newest frame
+// (AnalysisSession: core AnalysisLoop, through a LatestSlot that counts drops). Results and
 // events leave as signals emitted on those threads: connect them queued. The GUI thread never
 // waits on either thread, except in the destructor, which joins them (at most one frame's work).
-class PlaybackSession : public ProcessingSession {
+class PlaybackSession : public AnalysisSession {
   Q_OBJECT
 
  public:
   // Builds the processing for an opened recording; runs on the playback thread, may throw.
-  using ProcessorFactory =
-      std::function<std::unique_ptr<FrameProcessor>(const RecordingReader& recording)>;
+  using AnalyzerFactory =
+      std::function<std::unique_ptr<FrameAnalyzer>(const RecordingReader& recording)>;
 
   // Start() opens the recording on the playback thread: Opened() or OpenFailed() follows.
-  PlaybackSession(const QString& dir, ProcessorFactory factory, QObject* parent = nullptr);
+  PlaybackSession(const QString& dir, AnalyzerFactory factory, QObject* parent = nullptr);
   ~PlaybackSession() override;
 
   // Controls: thread-safe, applied between frames by the playback thread. Rate, loop and
@@ -76,7 +76,7 @@ class PlaybackSession : public ProcessingSession {
   void WithPlayback(const std::function<void(PacedPlayback&)>& control);
 
   const QString dir_;
-  ProcessorFactory factory_;
+  AnalyzerFactory factory_;
 
   std::unique_ptr<PacedPlayback> playback_;  // guarded by mutex()
   std::atomic<bool> paced_{true};

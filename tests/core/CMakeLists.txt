@@ -1,5 +1,6 @@
 # One test binary per core folder; files are <source>_test.cc mirroring src/core (GUIDE §7).
-foreach(dir util geometry image detect stereo sim io live horizon calib track pipeline eval)
+get_property(layers GLOBAL PROPERTY LOOKOUT_CORE_LAYERS)
+foreach(dir ${layers})
   file(GLOB dir_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
   if(dir_tests)
     lookout_add_test(NAME core_${dir}_test SRCS ${dir_tests} LINK lookout::core nlohmann_json::nlohmann_json yaml-cpp)

@@ -6,7 +6,7 @@
 
 #include "core/calib/surveyed_points.h"
 #include "core/geometry/rig_io.h"
-#include "core/pipeline/frame_processor.h"
+#include "core/pipeline/frame_analyzer.h"
 #include "core/sim/calibration_session.h"
 #include "gui/calibration/camera_pair_wizard.h"
 #include "gui/calibration/click_image_view.h"
@@ -333,7 +333,7 @@ void CalibrationWizardTest::MagnifierAndClickMapToTheImagePixel() {
 }
 
 void CalibrationWizardTest::ToolsMenuOpensTheWizardAndApplyReachesTheWindow() {
-  MainWindow window([](const RecordingReader&) { return std::unique_ptr<FrameProcessor>(); });
+  MainWindow window([](const RecordingReader&) { return std::unique_ptr<FrameAnalyzer>(); });
   window.SetErrorDialogsEnabled(false);
   window.show();
   QVERIFY(QTest::qWaitForWindowExposed(&window));

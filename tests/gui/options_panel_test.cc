@@ -1,11 +1,11 @@
 // The Options panel in a real main window: it lists the tracker's and own-ship motion's keys
 // with their tables' ranges, refuses an out-of-range value naming the key, its applied options
-// reach the processing of the open recording and of one opened later (a stand-in processor
+// reach the processing of the open recording and of one opened later (a stand-in analyzer
 // reports what it ran with), and options files round-trip through Save and Load.
 
 #include "gui/options_panel.h"
 
-#include "core/pipeline/frame_processor.h"
+#include "core/pipeline/frame_analyzer.h"
 #include "core/pipeline/options_io.h"
 #include "gui/main_window.h"
 
@@ -28,18 +28,18 @@ namespace {
 
 constexpr int kTimeoutMs = 30 * 1000;
 
-// What the stand-in processors saw, written on their worker threads.
+// What the stand-in analyzers saw, written on their worker threads.
 struct Seen {
-  std::atomic<int> processors{0};
+  std::atomic<int> analyzers{0};
   std::atomic<int> frames{0};
   std::atomic<int> confirm_hits{-1};        // of the newest frame
-  std::atomic<int> first_confirm_hits{-1};  // of the newest processor's first frame
+  std::atomic<int> first_confirm_hits{-1};  // of the newest analyzer's first frame
 };
 
-class StandIn : public FrameProcessor {
+class StandIn : public FrameAnalyzer {
  public:
-  explicit StandIn(std::shared_ptr<Seen> seen) : seen_(std::move(seen)) { ++seen_->processors; }
-  FrameResult Process(const StereoFrame& frame) override {
+  explicit StandIn(std::shared_ptr<Seen> seen) : seen_(std::move(seen)) { ++seen_->analyzers; }
+  FrameResult Analyze(const StereoFrame& frame) override {
     const std::shared_ptr<const PipelineOptions> options = this->options();
     const int hits = options ? options->tracking.confirm_hits : 0;
     if (first_) seen_->first_confirm_hits = hits;
@@ -91,7 +91,7 @@ class OptionsPanelTest : public QObject {
   void initTestCase();
   void ListsTheTablesKeysWithTheirRanges();
   void RefusesAnOutOfRangeValueNamingTheKey();
-  void AppliedOptionsReachTheProcessor();
+  void AppliedOptionsReachTheAnalyzer();
   void SaveThenLoadRoundTrips();
   void LoadErrorNamesTheFileAndKey();
   void RemembersThatThePanelIsOpen();
@@ -168,7 +168,7 @@ void OptionsPanelTest::RefusesAnOutOfRangeValueNamingTheKey() {
   QVERIFY(spin->hasAcceptableInput());
 }
 
-void OptionsPanelTest::AppliedOptionsReachTheProcessor() {
+void OptionsPanelTest::AppliedOptionsReachTheAnalyzer() {
   QSignalSpy opened(window_.get(), &MainWindow::RecordingOpened);
   window_->OpenRecording(recording_);
   QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kTimeoutMs);
@@ -184,11 +184,11 @@ void OptionsPanelTest::AppliedOptionsReachTheProcessor() {
   QTRY_COMPARE_WITH_TIMEOUT(seen_->confirm_hits.load(), 7, kTimeoutMs);
 
   // A recording opened afterwards starts with them.
-  const int processors = seen_->processors;
+  const int analyzers = seen_->analyzers;
   seen_->first_confirm_hits = -1;
   window_->OpenRecording(recording_);
   QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, kTimeoutMs);
-  QCOMPARE(seen_->processors.load(), processors + 1);
+  QCOMPARE(seen_->analyzers.load(), analyzers + 1);
   window_->Step(1);
   QTRY_COMPARE_WITH_TIMEOUT(seen_->first_confirm_hits.load(), 7, kTimeoutMs);
 }
@@ -255,7 +255,7 @@ void OptionsPanelTest::LoadErrorNamesTheFileAndKey() {
 
 void OptionsPanelTest::RemembersThatThePanelIsOpen() {
   window_->SaveLayout();
-  MainWindow second([](const RecordingReader&) { return std::unique_ptr<FrameProcessor>(); });
+  MainWindow second([](const RecordingReader&) { return std::unique_ptr<FrameAnalyzer>(); });
   QVERIFY(second.findChild<QDockWidget*>(QStringLiteral("options_dock"))->isHidden());
   second.RestoreLayout();
   QVERIFY(!second.findChild<QDockWidget*>(QStringLiteral("options_dock"))->isHidden());

@@ -85,14 +85,20 @@ std::vector<HoughPeak> HoughSeaSkyLines(const HorizonEdges& edges, const cv::Siz
         const int votes = acc[size_t(t) * n_r + r];
         if (votes < min_votes) continue;
         // Cheap test first: most cells are beaten by a neighbour along r.
-        if (acc[size_t(t) * n_r + r - 1] >= votes || acc[size_t(t) * n_r + r + 1] > votes) continue;
-        // A local maximum of its neighbourhood (ties broken towards lower indices).
+        if (acc[size_t(t) * n_r + r - 1] > votes || acc[size_t(t) * n_r + r + 1] > votes) continue;
+        // A local maximum of its neighbourhood. A short line fills the three-cell sums of a
+        // run of angles alike: of those, its own angle gathers most votes in the centre cell;
+        // remaining ties go to lower indices.
+        const int centre_votes = accumulator[p][size_t(t) * n_r + r];
         bool is_max = true;
         for (int tt = std::max(0, t - t_reach); is_max && tt <= std::min(n_theta - 1, t + t_reach);
              ++tt) {
           for (int rr = std::max(1, r - r_reach); rr <= std::min(n_r - 2, r + r_reach); ++rr) {
             const int other = acc[size_t(tt) * n_r + rr];
-            if (other > votes || (other == votes && (tt < t || (tt == t && rr < r)))) {
+            const int other_centre = accumulator[p][size_t(tt) * n_r + rr];
+            const bool earlier = tt < t || (tt == t && rr < r);
+            if (other > votes || (other == votes && (other_centre > centre_votes ||
+                                                     (other_centre == centre_votes && earlier)))) {
               is_max = false;
               break;
             }

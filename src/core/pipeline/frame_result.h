@@ -1,27 +1,20 @@
 #pragma once
 
+#include "core/alert/alert_manager.h"
 #include "core/detect/salient_points.h"
 #include "core/geometry/rotation.h"
 #include "core/horizon/ship_motion.h"
+#include "core/stereo/measured_point.h"
 #include "core/stereo/ssd_matcher.h"
 #include "core/track/target.h"
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
 namespace lookout {
-
-// A verified point measured in 3D.
-struct MeasuredPoint {
-  StereoMatch match;         // in rectified image coordinates
-  Eigen::Vector2d left_px;   // the same point in the original left image
-  Eigen::Vector3d world_m;   // world frame (ch. 7): X starboard, Y up, Z ahead
-  double range_m = 0.0;      // horizontal distance from own ship
-  double height_m = 0.0;     // above the sea surface
-  double bearing_deg = 0.0;  // clockwise from ahead, [0, 360)
-};
 
 // Wall-clock time of each stage of one frame, in milliseconds.
 struct StageTimes {
@@ -46,8 +39,12 @@ struct FrameResult {
   MatchStats match_stats;
   int sea_surface_points = 0;  // verified, but lying on the sea: dropped
   std::vector<MeasuredPoint> points;
-  std::vector<Cluster> clusters;  // this frame's clusters (ch. 6.2)
-  std::vector<Target> targets;    // tracked targets after this frame, by id
+  std::vector<Cluster> clusters;           // this frame's clusters (ch. 6.2)
+  std::vector<Target> targets;             // tracked targets after this frame, by id
+  std::vector<Alert> alerts;               // not normal after this frame, alarms first
+  std::vector<AlertChange> alert_changes;  // since the last frame: for the log and ALF
+  std::optional<AlertPriority> sounding;   // what the display sounds now
+  std::vector<int> alerts_suppressed;      // targets the officer silenced for good
   StageTimes times;
 };
 

@@ -168,8 +168,8 @@ std::optional<MeasuredPoint> StereoMeasurement::MeasurePoint(const Eigen::Vector
   return Locate(m, last_world_from_ship_);
 }
 
-FrameResult StereoMeasurement::ProcessFrame(const StereoFrame& frame, const RigPose& pose,
-                                            const MeasurementOptions& options) {
+FrameResult StereoMeasurement::Measure(const StereoFrame& frame, const RigPose& pose,
+                                       const MeasurementOptions& options) {
   const Attitude& attitude = pose.attitude;
   options.Check();
   StageClock clock;

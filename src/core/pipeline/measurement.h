@@ -72,11 +72,11 @@ class StereoMeasurement {
 
   const StereoRectification& rectification() const { return rectification_; }
 
-  FrameResult ProcessFrame(const StereoFrame& frame, const RigPose& pose,
-                           const MeasurementOptions& options);
-  FrameResult ProcessFrame(const StereoFrame& frame, const Attitude& attitude,
-                           const MeasurementOptions& options) {
-    return ProcessFrame(frame, RigPose{attitude, {}}, options);
+  FrameResult Measure(const StereoFrame& frame, const RigPose& pose,
+                      const MeasurementOptions& options);
+  FrameResult Measure(const StereoFrame& frame, const Attitude& attitude,
+                      const MeasurementOptions& options) {
+    return Measure(frame, RigPose{attitude, {}}, options);
   }
 
   // The last frame's rectified left image (colour) and the rows of it that were rectified.

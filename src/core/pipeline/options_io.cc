@@ -8,8 +8,9 @@ namespace lookout {
 
 MeasurementOptions ParseMeasurementOptions(const std::string& yaml_text, const std::string& label) {
   // The measurement's keys sit at the top level, beside the tracking: and motion: sections.
-  MeasurementOptions o = ParseParameters(MeasurementParameters(), yaml_text, label,
-                                         MeasurementOptions{}, "", {"tracking", "motion"});
+  MeasurementOptions o =
+      ParseParameters(MeasurementParameters(), yaml_text, label, MeasurementOptions{}, "",
+                      {"tracking", "motion", "alerts"});
   // What one field alone cannot tell (odd windows, band order) lives in the stages' Check().
   try {
     o.Check();
@@ -28,6 +29,12 @@ PipelineOptions ParsePipelineOptions(const std::string& yaml_text, const std::st
   o.measurement = ParseMeasurementOptions(yaml_text, label);
   o.tracking = ParseParameters(TrackerParameters(), yaml_text, label, TrackerOptions{}, "tracking");
   o.motion = ParseParameters(MotionParameters(), yaml_text, label, MotionOptions{}, "motion");
+  o.alerts = ParseParameters(AlertParameters(), yaml_text, label, AlertOptions{}, "alerts");
+  try {
+    o.alerts.Check();  // the guard zone's band order
+  } catch (const Error& e) {
+    throw Error(label + ": " + e.what());
+  }
   return o;
 }
 

@@ -11,6 +11,7 @@ void PipelineOptions::Check() const {
   motion.Check();
   measurement.Check();
   tracking.Check();
+  alerts.Check();
 }
 
 struct Pipeline::State {
@@ -22,6 +23,7 @@ struct Pipeline::State {
   ShipMotionEstimator motion;
   StereoMeasurement measurement;
   Tracker tracker;
+  BridgeAlerts alerts;
   std::map<int, TemplateFollower> manual;  // by target number
   MeasurementOptions last_options;
   double last_time_s = 0.0;
@@ -66,12 +68,13 @@ FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipState&
   for (int c = 0; c < 2; ++c) {
     if (motion.cameras[c].has_phi()) pose.phi_deg[c] = motion.cameras[c].phi_deg;
   }
-  FrameResult result = s.measurement.ProcessFrame(frame, pose, options.measurement);
+  FrameResult result = s.measurement.Measure(frame, pose, options.measurement);
   result.times.motion_ms = motion.time_ms;
   result.times.total_ms += motion.time_ms;
   result.motion = std::move(motion);
   const auto start = std::chrono::steady_clock::now();
   Track(s.FollowManual(options.measurement), own_ship, options, &result);
+  RaiseAlerts(frame, options, &result);
   result.times.track_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   result.times.total_ms += result.times.track_ms;
@@ -95,8 +98,26 @@ FrameResult Pipeline::CoastFrame(const StereoFrame& frame, const OwnShipState& o
     manual_unseen.push_back(m);
   }
   Track(manual_unseen, own_ship, options, &result);
+  RaiseAlerts(frame, options, &result);
   s.last_time_s = result.time_s;
   return result;
+}
+
+// The alert stage: conditions of the targets and sensors through the MSC.302(87) states.
+void Pipeline::RaiseAlerts(const StereoFrame& frame, const PipelineOptions& options,
+                           FrameResult* result) {
+  State& s = *state_;
+  SensorStatus sensors;
+  sensors.left_camera = !frame.left.empty();
+  sensors.right_camera = !frame.right.empty();
+  sensors.attitude_measured = result->motion.source == AttitudeSource::kGiven ||
+                              result->motion.source == AttitudeSource::kHorizon;
+  result->alerts = s.alerts.Update(result->time_s, result->targets, sensors, options.alerts);
+  result->alert_changes = s.alerts.TakeChanges();
+  result->sounding = s.alerts.Sounding();
+  for (const Target& t : result->targets) {
+    if (s.alerts.suppressed(t.id)) result->alerts_suppressed.push_back(t.id);
+  }
 }
 
 // The tracker's step on this frame's points and manual measurements (ch. 6.3).
@@ -168,7 +189,12 @@ void Pipeline::CancelAllTargets() {
   state_->manual.clear();
 }
 
+bool Pipeline::ApplyAlertCommand(const AlertCommand& command) {
+  return state_->alerts.Apply(command);
+}
+
 void Pipeline::Reset() {
+  state_->alerts.Reset();
   state_->motion.Reset();
   state_->tracker.Reset();
   state_->manual.clear();

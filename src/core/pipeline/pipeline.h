@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/alert/bridge_alerts.h"
 #include "core/horizon/ship_motion.h"
 #include "core/pipeline/measurement.h"
 #include "core/track/tracker.h"
@@ -17,6 +18,7 @@ struct PipelineOptions {
   MotionOptions motion;
   MeasurementOptions measurement;
   TrackerOptions tracking;
+  AlertOptions alerts;
   void Check() const;
 };
 
@@ -51,6 +53,9 @@ class Pipeline {
   int AcquireManualTarget(const Eigen::Vector2d& left_px);
   void CancelTarget(int id);
   void CancelAllTargets();
+  // Acknowledge, silence, suppress (at the time of the last frame); the next FrameResult shows
+  // the effect. A suppressed target raises no alert until it is dropped (the display marks it).
+  bool ApplyAlertCommand(const AlertCommand& command);
   void Reset();
 
  private:
@@ -58,6 +63,7 @@ class Pipeline {
                          const PipelineOptions& options);
   void Track(const std::vector<ManualMeasurement>& manual, const OwnShipState& own_ship,
              const PipelineOptions& options, FrameResult* result);
+  void RaiseAlerts(const StereoFrame& frame, const PipelineOptions& options, FrameResult* result);
   struct State;
   std::unique_ptr<State> state_;
 };

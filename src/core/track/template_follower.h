@@ -15,9 +15,10 @@ struct TemplateFollowerOptions {
 };
 
 // Follows a picked point of the left image from frame to frame by SSD template search
-// (ch. 3.4, the dissertation's manual tracking), with sub-pixel refinement by parabolas
-// (Eq. 4-10) in both directions. The template is renewed at each found place, so it follows a
-// ship's slowly changing aspect. Images are 8-bit BGR; only rows `valid` of them are read.
+// (ch. 3.4, the dissertation's manual tracking), with sub-pixel refinement by the vertex
+// of the quadratic through the 3x3 SSD around the best place (Eq. 4-10 in two dimensions). The
+// template is renewed at each found place, so it follows a ship's slowly changing aspect. Images
+// are 8-bit BGR; only rows `valid` of them are read.
 class TemplateFollower {
  public:
   explicit TemplateFollower(TemplateFollowerOptions options = {}) : options_(options) {}
@@ -32,7 +33,8 @@ class TemplateFollower {
   bool Grab(const cv::Mat& image, const cv::Range& valid, const cv::Point& centre);
 
   TemplateFollowerOptions options_;
-  cv::Mat template_;  // grey, float
+  cv::Mat template_;           // grey, float
+  cv::Point template_centre_;  // pixel the template was cut around
   Eigen::Vector2d position_ = Eigen::Vector2d::Zero();
 };
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/pipeline/frame_result.h"
+#include "core/stereo/measured_point.h"
 #include "core/track/target.h"
 #include "core/util/parameters.h"
 

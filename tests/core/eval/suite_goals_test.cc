@@ -4,7 +4,8 @@
 #include "core/eval/track_evaluation.h"
 #include "core/horizon/hull_points.h"
 #include "core/io/truth_file.h"
-#include "core/pipeline/pipeline.h"
+#include "core/pipeline/own_ship_setup.h"
+#include "core/pipeline/recording_analyzer.h"
 #include "core/pipeline/track_rows.h"
 #include "core/sim/frame_renderer.h"
 #include "core/sim/scenario.h"
@@ -60,12 +61,13 @@ TrackEvaluation RunScenario(const std::string& name, double duration_s, double f
   if (!rig.hull_points.empty()) {
     hull = std::make_unique<HullPointTracker>(rig, HullTemplates{simulator.RenderHullTemplates()});
   }
-  Pipeline pipeline(rig, std::move(hull));
+  OwnShipSetup own_ship;
+  if (run.truth_attitude) own_ship.attitude = AttitudeFrom::kTruth;
+  const std::unique_ptr<FrameAnalyzer> analyzer =
+      MakePipelineAnalyzer(rig, std::move(hull), TruthOwnShip(truth, attitudes, own_ship), path);
   std::vector<TrackRow> rows;
-  for (size_t f = 0; f < frames.size(); ++f) {
-    OwnShipState own{attitudes[f], truth[f].own_speed_kn};
-    if (!run.truth_attitude) own.attitude.reset();
-    const FrameResult r = pipeline.ProcessFrame(frames[f], own, PipelineOptions{});
+  for (const StereoFrame& frame : frames) {
+    const FrameResult r = analyzer->Analyze(frame);
     for (const Target& t : r.targets) rows.push_back(ToTrackRow(r, t));
   }
   TrackEvaluationOptions options;

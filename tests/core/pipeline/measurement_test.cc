@@ -50,8 +50,8 @@ Score Measure(const Scenario& scenario, int frames, const MeasurementOptions& op
   Score score;
   for (int f = 0; f < frames; ++f) {
     const SimulatedFrame frame = sim.Render(f);
-    const FrameResult result = measurement.ProcessFrame(
-        frame.frame, sim.scene().AttitudeAt(frame.frame.left_time_s), options);
+    const FrameResult result =
+        measurement.Measure(frame.frame, sim.scene().AttitudeAt(frame.frame.left_time_s), options);
     const std::vector<PointTruth> truths = ScorePoints(sim.scene(), measurement.rectification(),
                                                        result, f, options.match.window_px / 2);
     for (size_t i = 0; i < truths.size(); ++i) {
@@ -144,7 +144,7 @@ TEST(StereoMeasurement, RightRowsRectifiedLaterMeasureAsAWholeRectifiedPair) {
   MeasurementOptions options;
   options.adjust_colors = false;  // so that the reference below is the plain rectified pair
   const FrameResult result =
-      lazy.ProcessFrame(frame.frame, sim.scene().AttitudeAt(frame.frame.left_time_s), options);
+      lazy.Measure(frame.frame, sim.scene().AttitudeAt(frame.frame.left_time_s), options);
   ASSERT_FALSE(result.points.empty());
   for (const MeasuredPoint& p : result.points) {
     const auto again = lazy.MeasurePoint(Eigen::Vector2d(p.match.u, p.match.v), options);

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "core/io/paced_playback.h"
-#include "core/pipeline/frame_processor.h"
+#include "core/pipeline/frame_analyzer.h"
 #include "core/util/latest_slot.h"
 
 #include <functional>
@@ -15,15 +15,15 @@ namespace lookout {
 // The processing thread's loop (GUIDE §3), free of Qt: takes frames from a slot, applies the
 // commands posted since the last frame, processes, and hands each result on. The stop check is
 // injected so tests call Run() on their own thread.
-class ProcessingLoop {
+class AnalysisLoop {
  public:
-  using Command = std::function<void(FrameProcessor&)>;
+  using Command = std::function<void(FrameAnalyzer&)>;
   // Called on the processing thread with the frame and what it produced.
   using ResultSink = std::function<void(PlaybackFrame&& frame, FrameResult&& result)>;
   using ErrorSink = std::function<void(const std::string& message)>;
 
-  ProcessingLoop(std::unique_ptr<FrameProcessor> processor, LatestSlot<PlaybackFrame>* input);
-  ~ProcessingLoop();
+  AnalysisLoop(std::unique_ptr<FrameAnalyzer> analyzer, LatestSlot<PlaybackFrame>* input);
+  ~AnalysisLoop();
 
   // Thread-safe: runs `command` on the processing thread before the next frame (at once when
   // idle). Commands run in the order posted.
@@ -37,7 +37,7 @@ class ProcessingLoop {
  private:
   void RunCommands(const ErrorSink& on_error);
 
-  std::unique_ptr<FrameProcessor> processor_;
+  std::unique_ptr<FrameAnalyzer> analyzer_;
   LatestSlot<PlaybackFrame>* input_;
   std::mutex mutex_;
   std::vector<Command> commands_;

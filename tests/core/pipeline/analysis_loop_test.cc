@@ -1,4 +1,4 @@
-#include "core/pipeline/processing_loop.h"
+#include "core/pipeline/analysis_loop.h"
 
 #include "core/pipeline/pipeline.h"
 #include "core/util/check.h"
@@ -15,10 +15,10 @@ namespace lookout {
 namespace {
 
 // Logs what it was asked to do, in order.
-class LoggingProcessor : public FrameProcessor {
+class LoggingAnalyzer : public FrameAnalyzer {
  public:
-  explicit LoggingProcessor(std::vector<std::string>* log) : log_(log) {}
-  FrameResult Process(const StereoFrame& frame) override {
+  explicit LoggingAnalyzer(std::vector<std::string>* log) : log_(log) {}
+  FrameResult Analyze(const StereoFrame& frame) override {
     if (frame.index == 3) throw Error("frame 3 is bad");
     log_->push_back("process " + std::to_string(frame.index));
     FrameResult result;
@@ -42,10 +42,10 @@ PlaybackFrame Frame(int64_t index, bool restart = false) {
   return f;
 }
 
-TEST(ProcessingLoop, ProcessesFramesAndRunsCommandsBetweenThem) {
+TEST(AnalysisLoop, ProcessesFramesAndRunsCommandsBetweenThem) {
   std::vector<std::string> log;
   LatestSlot<PlaybackFrame> slot;
-  ProcessingLoop loop(std::make_unique<LoggingProcessor>(&log), &slot);
+  AnalysisLoop loop(std::make_unique<LoggingAnalyzer>(&log), &slot);
   std::mutex mutex;
   std::vector<int64_t> results;
   std::vector<std::string> errors;
@@ -74,7 +74,7 @@ TEST(ProcessingLoop, ProcessesFramesAndRunsCommandsBetweenThem) {
   ASSERT_TRUE(slot.PutWhenEmpty(Frame(0, true)));
   ASSERT_TRUE(wait_results(1));
   int acquired = 0;
-  loop.Post([&](FrameProcessor& p) { acquired = p.AcquireManualTarget({42.0, 1.0}); });
+  loop.Post([&](FrameAnalyzer& p) { acquired = p.AcquireManualTarget({42.0, 1.0}); });
   ASSERT_TRUE(slot.PutWhenEmpty(Frame(1)));
   ASSERT_TRUE(wait_results(2));
   ASSERT_TRUE(slot.PutWhenEmpty(Frame(3)));  // fails, reported, the loop goes on
@@ -92,16 +92,16 @@ TEST(ProcessingLoop, ProcessesFramesAndRunsCommandsBetweenThem) {
                                            "process 4"}));
 }
 
-TEST(ProcessingLoop, ACommandPostedWhileIdleRunsWithoutAFrame) {
+TEST(AnalysisLoop, ACommandPostedWhileIdleRunsWithoutAFrame) {
   std::vector<std::string> log;
   LatestSlot<PlaybackFrame> slot;
-  ProcessingLoop loop(std::make_unique<LoggingProcessor>(&log), &slot);
+  AnalysisLoop loop(std::make_unique<LoggingAnalyzer>(&log), &slot);
   std::atomic<int> acquired{0};
   std::thread thread([&] {
     loop.Run([] { return false; }, [](PlaybackFrame&&, FrameResult&&) {},
              [](const std::string&) {});
   });
-  loop.Post([&](FrameProcessor& p) { acquired = p.AcquireManualTarget({1.0, 1.0}); });
+  loop.Post([&](FrameAnalyzer& p) { acquired = p.AcquireManualTarget({1.0, 1.0}); });
   for (int i = 0; i < 2000 && acquired == 0; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -111,9 +111,9 @@ TEST(ProcessingLoop, ACommandPostedWhileIdleRunsWithoutAFrame) {
 }
 
 // Reports the tracker's confirm_hits of the options each frame ran with.
-class OptionsProcessor : public FrameProcessor {
+class OptionsAnalyzer : public FrameAnalyzer {
  public:
-  FrameResult Process(const StereoFrame& frame) override {
+  FrameResult Analyze(const StereoFrame& frame) override {
     const std::shared_ptr<const PipelineOptions> options = this->options();
     FrameResult result;
     result.frame_index = options ? options->tracking.confirm_hits : -1;
@@ -128,13 +128,13 @@ std::shared_ptr<const PipelineOptions> WithConfirmHits(int hits) {
   return options;
 }
 
-TEST(FrameProcessor, OptionsSetFromAnotherThreadReachTheNextFrame) {
+TEST(FrameAnalyzer, OptionsSetFromAnotherThreadReachTheNextFrame) {
   LatestSlot<PlaybackFrame> slot;
-  auto owned = std::make_unique<OptionsProcessor>();
-  FrameProcessor* processor = owned.get();
-  EXPECT_EQ(processor->options(), nullptr);
-  processor->SetOptions(WithConfirmHits(2));
-  ProcessingLoop loop(std::move(owned), &slot);
+  auto owned = std::make_unique<OptionsAnalyzer>();
+  FrameAnalyzer* analyzer = owned.get();
+  EXPECT_EQ(analyzer->options(), nullptr);
+  analyzer->SetOptions(WithConfirmHits(2));
+  AnalysisLoop loop(std::move(owned), &slot);
   std::mutex mutex;
   std::vector<int64_t> seen;
   std::thread thread([&] {
@@ -158,13 +158,13 @@ TEST(FrameProcessor, OptionsSetFromAnotherThreadReachTheNextFrame) {
   ASSERT_TRUE(slot.PutWhenEmpty(Frame(0)));
   ASSERT_TRUE(wait_seen(1));
   // Swapped from this thread while the worker runs: the next frame sees the new options.
-  processor->SetOptions(WithConfirmHits(9));
-  processor->SetOptions(nullptr);  // ignored
+  analyzer->SetOptions(WithConfirmHits(9));
+  analyzer->SetOptions(nullptr);  // ignored
   ASSERT_TRUE(slot.PutWhenEmpty(Frame(1)));
   ASSERT_TRUE(wait_seen(2));
   // Many swaps racing the frames: each frame sees one whole set, never a torn one.
   std::thread setter([&] {
-    for (int i = 0; i < 200; ++i) processor->SetOptions(WithConfirmHits(10 + i % 5));
+    for (int i = 0; i < 200; ++i) analyzer->SetOptions(WithConfirmHits(10 + i % 5));
   });
   for (int64_t i = 2; i < 12; ++i) ASSERT_TRUE(slot.PutWhenEmpty(Frame(i)));
   setter.join();

@@ -1,7 +1,7 @@
-#include "gui/processing_session.h"
+#include "gui/analysis_session.h"
 
-#include "core/pipeline/frame_processor.h"
-#include "core/pipeline/processing_loop.h"
+#include "core/pipeline/analysis_loop.h"
+#include "core/pipeline/frame_analyzer.h"
 #include "gui/image_convert.h"
 #include "gui/overlay_geometry.h"
 
@@ -9,48 +9,48 @@
 
 namespace lookout::gui {
 
-ProcessingSession::ProcessingSession(QObject* parent) : QObject(parent) {
+AnalysisSession::AnalysisSession(QObject* parent) : QObject(parent) {
   qRegisterMetaType<std::shared_ptr<const DisplayFrame>>();
 }
 
-ProcessingSession::~ProcessingSession() = default;
+AnalysisSession::~AnalysisSession() = default;
 
-void ProcessingSession::Start() {
+void AnalysisSession::Start() {
   if (source_thread_.joinable()) return;
   source_thread_ = std::thread([this] { SourceMain(); });
 }
 
-void ProcessingSession::StopAndJoin() {
+void AnalysisSession::StopAndJoin() {
   RequestStop();
   if (source_thread_.joinable()) source_thread_.join();
 }
 
-void ProcessingSession::RequestStop() {
+void AnalysisSession::RequestStop() {
   std::lock_guard<std::mutex> lock(mutex_);
   stop_ = true;
   StopSource();
   slot_.Close();  // wakes a source blocked on a full slot and the processing loop
 }
 
-bool ProcessingSession::BeginProcessing(std::unique_ptr<FrameProcessor> processor,
-                                        const std::function<void()>& publish) {
+bool AnalysisSession::BeginAnalysis(std::unique_ptr<FrameAnalyzer> analyzer,
+                                    const std::function<void()>& publish) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (stop_) return false;
-  rectification_ = processor->rectification();
-  processor_ = processor.get();
-  processor_->SetOptions(options_);
-  loop_ = std::make_unique<ProcessingLoop>(std::move(processor), &slot_);
+  rectification_ = analyzer->rectification();
+  analyzer_ = analyzer.get();
+  analyzer_->SetOptions(options_);
+  loop_ = std::make_unique<AnalysisLoop>(std::move(analyzer), &slot_);
   publish();
   return true;
 }
 
-void ProcessingSession::RunProcessing(const std::function<void()>& produce) {
+void AnalysisSession::RunAnalysis(const std::function<void()>& produce) {
   std::thread processing([this] {
     loop_->Run([this] { return stop_.load(); },
                [this](PlaybackFrame&& frame, FrameResult&& result) {
                  Deliver(std::move(frame), std::move(result));
                },
-               [this](const std::string& message) { ReportProcessingError(message); });
+               [this](const std::string& message) { ReportAnalysisError(message); });
   });
   produce();
   stop_ = true;
@@ -58,7 +58,7 @@ void ProcessingSession::RunProcessing(const std::function<void()>& produce) {
   processing.join();
 }
 
-void ProcessingSession::Deliver(PlaybackFrame&& frame, FrameResult&& result) {
+void AnalysisSession::Deliver(PlaybackFrame&& frame, FrameResult&& result) {
   failing_ = false;
   // Conversion and overlay mapping happen here, on the processing thread: the GUI only paints.
   auto display = std::make_shared<DisplayFrame>();
@@ -73,7 +73,7 @@ void ProcessingSession::Deliver(PlaybackFrame&& frame, FrameResult&& result) {
   emit FrameReady(std::move(display));
 }
 
-void ProcessingSession::ReportProcessingError(const std::string& message) {
+void AnalysisSession::ReportAnalysisError(const std::string& message) {
   const auto now = std::chrono::steady_clock::now();
   const bool repeat = failing_ && now - last_error_at_ < error_repeat_;
   failing_ = true;
@@ -82,31 +82,31 @@ void ProcessingSession::ReportProcessingError(const std::string& message) {
   emit ErrorOccurred(tr("Processing %1: %2").arg(label(), QString::fromStdString(message)));
 }
 
-void ProcessingSession::PostCommand(std::function<void(FrameProcessor&)> command) {
+void AnalysisSession::PostCommand(std::function<void(FrameAnalyzer&)> command) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (loop_) loop_->Post(std::move(command));
 }
 
-void ProcessingSession::AcquireTarget(const QPointF& left_px) {
-  PostCommand([this, left_px](FrameProcessor& processor) {
-    const int id = processor.AcquireManualTarget(Eigen::Vector2d(left_px.x(), left_px.y()));
+void AnalysisSession::AcquireTarget(const QPointF& left_px) {
+  PostCommand([this, left_px](FrameAnalyzer& analyzer) {
+    const int id = analyzer.AcquireManualTarget(Eigen::Vector2d(left_px.x(), left_px.y()));
     emit TargetAcquired(id, left_px);
   });
 }
 
-void ProcessingSession::CancelTarget(int id) {
-  PostCommand([id](FrameProcessor& processor) { processor.CancelTarget(id); });
+void AnalysisSession::CancelTarget(int id) {
+  PostCommand([id](FrameAnalyzer& analyzer) { analyzer.CancelTarget(id); });
 }
 
-void ProcessingSession::CancelAllTargets() {
-  PostCommand([](FrameProcessor& processor) { processor.CancelAllTargets(); });
+void AnalysisSession::CancelAllTargets() {
+  PostCommand([](FrameAnalyzer& analyzer) { analyzer.CancelAllTargets(); });
 }
 
-void ProcessingSession::SetOptions(std::shared_ptr<const PipelineOptions> options) {
+void AnalysisSession::SetOptions(std::shared_ptr<const PipelineOptions> options) {
   if (!options) return;
   std::lock_guard<std::mutex> lock(mutex_);
   options_ = options;
-  if (processor_) processor_->SetOptions(std::move(options));
+  if (analyzer_) analyzer_->SetOptions(std::move(options));
 }
 
 }  // namespace lookout::gui

@@ -17,8 +17,8 @@
 #include <QString>
 
 namespace lookout {
-class FrameProcessor;
-class ProcessingLoop;
+class FrameAnalyzer;
+class AnalysisLoop;
 struct PipelineOptions;
 class StereoRectification;
 }  // namespace lookout
@@ -26,17 +26,17 @@ class StereoRectification;
 namespace lookout::gui {
 
 // The half that a recording's and the live cameras' sessions share (GUIDE §3): the processing
-// thread running the core ProcessingLoop on the newest frame of a LatestSlot (which counts
+// thread running the core AnalysisLoop on the newest frame of a LatestSlot (which counts
 // drops), each result turned into a DisplayFrame on that thread, and the display's commands
 // to the pipeline. The derived class's SourceMain() runs on the source thread: it fills the
-// slot and runs RunProcessing(). Signals are emitted on worker threads: connect them queued.
+// slot and runs RunAnalysis(). Signals are emitted on worker threads: connect them queued.
 // The derived destructor calls StopAndJoin(), while what SourceMain() uses still exists.
-class ProcessingSession : public QObject {
+class AnalysisSession : public QObject {
   Q_OBJECT
 
  public:
-  explicit ProcessingSession(QObject* parent = nullptr);
-  ~ProcessingSession() override;
+  explicit AnalysisSession(QObject* parent = nullptr);
+  ~AnalysisSession() override;
 
   // Starts the source thread: the derived class's Opened() or OpenFailed() follows.
   void Start();
@@ -47,7 +47,7 @@ class ProcessingSession : public QObject {
   void AcquireTarget(const QPointF& left_px);
   void CancelTarget(int id);
   void CancelAllTargets();
-  // The pipeline options from the next frame on; may be set before the processor exists (it
+  // The pipeline options from the next frame on; may be set before the analyzer exists (it
   // gets them once built). Thread-safe, never waits on a frame. Null keeps the current ones.
   void SetOptions(std::shared_ptr<const PipelineOptions> options);
 
@@ -61,15 +61,14 @@ class ProcessingSession : public QObject {
   void Finished();
 
  protected:
-  // Source thread: hands `processor` to the processing loop and runs `publish` under the lock
+  // Source thread: hands `analyzer` to the processing loop and runs `publish` under the lock
   // RequestStop() takes, so the source published there is stopped by it. False (and nothing
   // published) when a stop came first.
-  bool BeginProcessing(std::unique_ptr<FrameProcessor> processor,
-                       const std::function<void()>& publish);
-  // Source thread, after BeginProcessing(): runs the processing thread while `produce` fills
+  bool BeginAnalysis(std::unique_ptr<FrameAnalyzer> analyzer, const std::function<void()>& publish);
+  // Source thread, after BeginAnalysis(): runs the processing thread while `produce` fills
   // the slot, then shuts down in order (GUIDE §3): close the slot so the consumer wakes, join.
-  void RunProcessing(const std::function<void()>& produce);
-  // The source thread: opens the source, then BeginProcessing() and RunProcessing(); emits
+  void RunAnalysis(const std::function<void()>& produce);
+  // The source thread: opens the source, then BeginAnalysis() and RunAnalysis(); emits
   // Finished() last.
   virtual void SourceMain() = 0;
   // RequestStop() and join the source thread (at most one frame's work): derived destructors.
@@ -89,13 +88,13 @@ class ProcessingSession : public QObject {
 
  private:
   void Deliver(PlaybackFrame&& frame, FrameResult&& result);
-  void ReportProcessingError(const std::string& message);
-  void PostCommand(std::function<void(FrameProcessor&)> command);
+  void ReportAnalysisError(const std::string& message);
+  void PostCommand(std::function<void(FrameAnalyzer&)> command);
 
-  const StereoRectification* rectification_ = nullptr;  // owned by the processor
+  const StereoRectification* rectification_ = nullptr;  // owned by the analyzer
   mutable std::mutex mutex_;  // guards the pointers below and the derived class's source
-  std::unique_ptr<ProcessingLoop> loop_;
-  FrameProcessor* processor_ = nullptr;             // owned by loop_
+  std::unique_ptr<AnalysisLoop> loop_;
+  FrameAnalyzer* analyzer_ = nullptr;               // owned by loop_
   std::shared_ptr<const PipelineOptions> options_;  // the last SetOptions()
   std::atomic<bool> stop_{false};
 

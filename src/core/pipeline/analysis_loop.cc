@@ -1,4 +1,4 @@
-#include "core/pipeline/processing_loop.h"
+#include "core/pipeline/analysis_loop.h"
 
 #include <chrono>
 #include <exception>
@@ -12,13 +12,13 @@ constexpr std::chrono::milliseconds kStopCheckInterval(200);
 
 }  // namespace
 
-ProcessingLoop::ProcessingLoop(std::unique_ptr<FrameProcessor> processor,
-                               LatestSlot<PlaybackFrame>* input)
-    : processor_(std::move(processor)), input_(input) {}
+AnalysisLoop::AnalysisLoop(std::unique_ptr<FrameAnalyzer> analyzer,
+                           LatestSlot<PlaybackFrame>* input)
+    : analyzer_(std::move(analyzer)), input_(input) {}
 
-ProcessingLoop::~ProcessingLoop() = default;
+AnalysisLoop::~AnalysisLoop() = default;
 
-void ProcessingLoop::Post(Command command) {
+void AnalysisLoop::Post(Command command) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     commands_.push_back(std::move(command));
@@ -26,8 +26,8 @@ void ProcessingLoop::Post(Command command) {
   input_->Interrupt();
 }
 
-void ProcessingLoop::Run(const std::function<bool()>& stop_requested, const ResultSink& on_result,
-                         const ErrorSink& on_error) {
+void AnalysisLoop::Run(const std::function<bool()>& stop_requested, const ResultSink& on_result,
+                       const ErrorSink& on_error) {
   while (!stop_requested()) {
     RunCommands(on_error);
     std::optional<PlaybackFrame> frame = input_->TakeFor(kStopCheckInterval);
@@ -37,8 +37,8 @@ void ProcessingLoop::Run(const std::function<bool()>& stop_requested, const Resu
     }
     RunCommands(on_error);
     try {
-      if (frame->restart) processor_->Reset();
-      FrameResult result = processor_->Process(frame->frame);
+      if (frame->restart) analyzer_->Reset();
+      FrameResult result = analyzer_->Analyze(frame->frame);
       on_result(std::move(*frame), std::move(result));
     } catch (const std::exception& e) {
       on_error(e.what());
@@ -46,7 +46,7 @@ void ProcessingLoop::Run(const std::function<bool()>& stop_requested, const Resu
   }
 }
 
-void ProcessingLoop::RunCommands(const ErrorSink& on_error) {
+void AnalysisLoop::RunCommands(const ErrorSink& on_error) {
   std::vector<Command> commands;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -54,7 +54,7 @@ void ProcessingLoop::RunCommands(const ErrorSink& on_error) {
   }
   for (Command& command : commands) {
     try {
-      command(*processor_);
+      command(*analyzer_);
     } catch (const std::exception& e) {
       on_error(e.what());
     }

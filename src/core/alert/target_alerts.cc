@@ -1,0 +1,184 @@
+#include "core/alert/target_alerts.h"
+
+#include "core/util/check.h"
+#include "core/util/units.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace lookout {
+namespace {
+
+constexpr double kMetresPerNm = 1852.0;
+
+double CpaOf(const Eigen::Vector4d& s) {
+  const Eigen::Vector2d p = s.head<2>(), v = s.tail<2>();
+  const double v2 = v.squaredNorm();
+  if (v2 < 1e-12) return p.norm();
+  const double t = std::max(0.0, -p.dot(v) / v2);
+  return (p + t * v).norm();
+}
+
+std::string CpaText(const Target& t) {
+  char text[80];
+  std::snprintf(text, sizeof(text), "Target %d CPA %.2f NM in %.1f min", t.id,
+                t.cpa_m / kMetresPerNm, t.tcpa_s / 60.0);
+  return text;
+}
+
+}  // namespace
+
+const ParameterTable<TargetAlertOptions>& TargetAlertParameters() {
+  using O = TargetAlertOptions;
+  static const ParameterTable<O> table =
+      ParameterTable<O>()
+          .Double("cpa_limit_m", "CPA alarm when a target will pass closer than this", "m", 10,
+                  10000, [](O& o) -> double& { return o.cpa_limit_m; })
+          .Double("tcpa_limit_s", "... and reaches its CPA within this time", "s", 10, 7200,
+                  [](O& o) -> double& { return o.tcpa_limit_s; })
+          .Double("clear_factor", "A CPA alarm clears once CPA or TCPA exceed the limit x this", "",
+                  1, 3, [](O& o) -> double& { return o.clear_factor; })
+          .Double("max_cpa_sd_share",
+                  "No CPA alarm while the CPA's s.d. exceeds this share of "
+                  "the limit",
+                  "", 0.05, 5, [](O& o) -> double& { return o.max_cpa_sd_share; })
+          .Double("max_range_m", "Targets farther raise no alert", "m", 100, 20000,
+                  [](O& o) -> double& { return o.max_range_m; })
+          .Double("min_speed_kn", "Targets slower over ground raise no CPA alarm (0: all)", "kn", 0,
+                  50, [](O& o) -> double& { return o.min_speed_kn; })
+          .Bool("lost_target", "Warning when a tracked target is no longer measured",
+                [](O& o) -> bool& { return o.lost_target; })
+          .Double("lost_min_tracked_s", "... once it was tracked this long", "s", 0, 600,
+                  [](O& o) -> double& { return o.lost_min_tracked_s; })
+          .Bool("guard_zone", "Warning for a new target inside the guard zone",
+                [](O& o) -> bool& { return o.guard_zone; })
+          .Double("guard_min_range_m", "Guard zone: inner range", "m", 0, 20000,
+                  [](O& o) -> double& { return o.guard_min_range_m; })
+          .Double("guard_max_range_m", "Guard zone: outer range", "m", 0, 20000,
+                  [](O& o) -> double& { return o.guard_max_range_m; })
+          .Double("guard_from_deg", "Guard zone: sector from, clockwise from ahead", "deg", 0, 360,
+                  [](O& o) -> double& { return o.guard_from_deg; })
+          .Double("guard_to_deg", "Guard zone: sector to, clockwise from ahead", "deg", 0, 360,
+                  [](O& o) -> double& { return o.guard_to_deg; });
+  return table;
+}
+
+void TargetAlertOptions::Check() const {
+  CheckParameters(TargetAlertParameters(), *this, "alerts.");
+  LOOKOUT_CHECK(guard_min_range_m < guard_max_range_m)
+      << "alerts.guard_min_range_m (" << guard_min_range_m
+      << " m) must be below alerts.guard_max_range_m (" << guard_max_range_m << " m)";
+}
+
+std::pair<double, double> CpaWithSd(const Target& target) {
+  Eigen::Vector4d s;
+  s << target.xz_m, target.velocity_rel_mps;
+  const double cpa = CpaOf(s);
+  Eigen::RowVector4d jacobian;
+  const double steps[4] = {1.0, 1.0, 0.01, 0.01};  // m, m, m/s, m/s
+  for (int i = 0; i < 4; ++i) {
+    Eigen::Vector4d hi = s, lo = s;
+    hi[i] += steps[i];
+    lo[i] -= steps[i];
+    jacobian[i] = (CpaOf(hi) - CpaOf(lo)) / (2.0 * steps[i]);
+  }
+  const double var = jacobian * target.covariance * jacobian.transpose();
+  return {cpa, std::sqrt(std::max(0.0, var))};
+}
+
+bool InSector(double bearing_deg, double from_deg, double to_deg) {
+  const auto wrap = [](double a) { return std::fmod(std::fmod(a, 360.0) + 360.0, 360.0); };
+  const double width = wrap(to_deg - from_deg);
+  return width == 0.0 || wrap(bearing_deg - from_deg) <= width;
+}
+
+std::vector<AlertCondition> TargetAlerts::Evaluate(const std::vector<Target>& targets,
+                                                   const TargetAlertOptions& o) {
+  std::vector<AlertCondition> active;
+  std::set<Life> alive, cpa_now, guard_now;
+  for (const Target& t : targets) {
+    const Life life{t.id, t.first_seen_s};
+    alive.insert(life);
+    if (t.state == TrackState::kTracking && tracked_since_s_.count(life) == 0) {
+      tracked_since_s_[life] = t.time_s;
+    }
+    if (suppressed_.count(t.id) > 0 || !(t.range_m <= o.max_range_m)) continue;
+
+    // CPA/TCPA: raised on a trusted vector, held through coasting, cleared with hysteresis.
+    const bool was = cpa_alarmed_.count(life) > 0;
+    const bool known = std::isfinite(t.cpa_m) && std::isfinite(t.tcpa_s);
+    bool cpa = false;
+    if (known && was) {
+      cpa = t.tcpa_s > 0.0 && t.cpa_m <= o.cpa_limit_m * o.clear_factor &&
+            t.tcpa_s <= o.tcpa_limit_s * o.clear_factor;
+    } else if (known && t.state == TrackState::kTracking && t.speed_kn >= o.min_speed_kn &&
+               t.tcpa_s > 0.0 && t.cpa_m < o.cpa_limit_m && t.tcpa_s < o.tcpa_limit_s) {
+      cpa = CpaWithSd(t).second <= o.max_cpa_sd_share * o.cpa_limit_m;
+    }
+    if (cpa) {
+      cpa_now.insert(life);
+      active.push_back({{static_cast<int>(AlertKind::kCpaTcpa), t.id},
+                        AlertPriority::kAlarm,
+                        AlertCategory::kA,
+                        CpaText(t)});
+    }
+
+    // Guard zone: a target confirmed inside it is announced once in its life.
+    const bool inside = t.range_m >= o.guard_min_range_m && t.range_m <= o.guard_max_range_m &&
+                        InSector(t.bearing_deg, o.guard_from_deg, o.guard_to_deg);
+    if (o.guard_zone && inside && t.state != TrackState::kAcquiring &&
+        (guard_active_.count(life) > 0 || guard_announced_.count(life) == 0)) {
+      guard_announced_.insert(life);
+      guard_now.insert(life);
+      active.push_back({{static_cast<int>(AlertKind::kGuardZone), t.id},
+                        AlertPriority::kWarning,
+                        AlertCategory::kB,
+                        "New target " + std::to_string(t.id) + " in the guard zone"});
+    }
+
+    // Lost: a target tracked for a while that the cameras no longer measure.
+    const auto since = tracked_since_s_.find(life);
+    if (o.lost_target && t.state == TrackState::kLost && since != tracked_since_s_.end() &&
+        t.time_s - since->second >= o.lost_min_tracked_s) {
+      active.push_back({{static_cast<int>(AlertKind::kLostTarget), t.id},
+                        AlertPriority::kWarning,
+                        AlertCategory::kB,
+                        "Target " + std::to_string(t.id) + " lost"});
+    }
+  }
+  cpa_alarmed_ = std::move(cpa_now);
+  guard_active_ = std::move(guard_now);
+  // Forget the lives that ended (their number may come back as another target).
+  for (auto it = tracked_since_s_.begin(); it != tracked_since_s_.end();) {
+    it = alive.count(it->first) ? std::next(it) : tracked_since_s_.erase(it);
+  }
+  for (auto it = guard_announced_.begin(); it != guard_announced_.end();) {
+    it = alive.count(*it) ? std::next(it) : guard_announced_.erase(it);
+  }
+  for (auto it = suppressed_.begin(); it != suppressed_.end();) {
+    const bool in_use = std::any_of(alive.begin(), alive.end(),
+                                    [&](const Life& life) { return life.first == *it; });
+    it = in_use ? std::next(it) : suppressed_.erase(it);
+  }
+  return active;
+}
+
+void TargetAlerts::Suppress(int target_id, bool suppressed) {
+  if (suppressed) {
+    suppressed_.insert(target_id);
+  } else {
+    suppressed_.erase(target_id);
+  }
+}
+
+void TargetAlerts::Reset() {
+  cpa_alarmed_.clear();
+  guard_announced_.clear();
+  guard_active_.clear();
+  tracked_since_s_.clear();
+  suppressed_.clear();
+}
+
+}  // namespace lookout
