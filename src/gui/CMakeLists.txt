@@ -52,9 +52,22 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     target_table_model.cc
     video_overlays.cc
     video_view.cc
+    ${PROJECT_SOURCE_DIR}/ui/connect_cameras_dialog.ui
+    ${PROJECT_SOURCE_DIR}/ui/calibration/hull_click_page.ui
+    ${PROJECT_SOURCE_DIR}/ui/calibration/hull_source_page.ui
+    ${PROJECT_SOURCE_DIR}/ui/calibration/hull_track_page.ui
+    ${PROJECT_SOURCE_DIR}/ui/calibration/intrinsics_page.ui
+    ${PROJECT_SOURCE_DIR}/ui/calibration/points_page.ui
+    ${PROJECT_SOURCE_DIR}/ui/calibration/rig_result_page.ui
+    ${PROJECT_SOURCE_DIR}/ui/calibration/source_page.ui
   PUBLIC_LINK lookout::core Qt5::Core Qt5::Gui Qt5::Widgets Qt5::Concurrent ${VTK_LIBRARIES}
   PRIVATE_LINK X11::X11 OpenGL::GLX)
-set_target_properties(lookout_gui PROPERTIES AUTOMOC ON)
+# Dialogs and wizard pages are Qt Designer forms in ui/ (GUIDE §1): AUTOUIC finds the form of
+# each #include "ui_<name>.h" on the search paths and generates the header into the build tree.
+set_target_properties(lookout_gui PROPERTIES
+  AUTOMOC ON
+  AUTOUIC ON
+  AUTOUIC_SEARCH_PATHS "${PROJECT_SOURCE_DIR}/ui;${PROJECT_SOURCE_DIR}/ui/calibration")
 target_compile_definitions(lookout_gui PRIVATE LOOKOUT_VERSION="${PROJECT_VERSION}")
 # VTK's object factories (OpenGL2 rendering, FreeType text) register through autoinit.
 vtk_module_autoinit(TARGETS lookout_gui MODULES ${VTK_LIBRARIES})

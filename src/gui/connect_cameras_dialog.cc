@@ -10,21 +10,17 @@
 #include <cmath>
 #include <exception>
 
+#include "ui_connect_cameras_dialog.h"
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFormLayout>
-#include <QGridLayout>
-#include <QGroupBox>
-#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPixmap>
 #include <QPushButton>
 #include <QSettings>
-#include <QVBoxLayout>
 
 namespace lookout::gui {
 namespace {
@@ -45,58 +41,23 @@ QString Warning(const QString& text) {
       .arg(ColorsFor(CurrentPalette()).target_lost.name(), text.toHtmlEscaped());
 }
 
-QString SpecHelp() {
-  return QObject::tr(
-      "<b>Sources</b>: <tt>v4l2:///dev/video0</tt> a USB camera (add "
-      "<tt>?width=1920&amp;height=1080&amp;fps=10</tt> to choose its mode) · "
-      "<tt>rtsp://host:554/stream</tt> an IP camera · <tt>gst:PIPELINE</tt> any GStreamer "
-      "pipeline · <tt>file:/path/left.mkv</tt> a video file, played at its frame rate as if "
-      "it were a camera · <tt>http://</tt>, <tt>udp://</tt>, <tt>rtmp://</tt> or "
-      "<tt>ffmpeg:URL</tt> anything FFmpeg opens.");
-}
-
 }  // namespace
 
 ConnectCamerasDialog::ConnectCamerasDialog(QWidget* parent)
-    : QDialog(parent), pairing_(std::make_shared<ProbePairing>()) {
+    : QDialog(parent),
+      ui_(std::make_unique<Ui::ConnectCamerasDialog>()),
+      pairing_(std::make_shared<ProbePairing>()) {
   qRegisterMetaType<LiveConnection>();
-  setWindowTitle(tr("Connect cameras"));
-  auto* layout = new QVBoxLayout(this);
-  auto* cameras = new QHBoxLayout;
-  cameras->addWidget(MakeCameraBox(Side::kLeft));
-  cameras->addWidget(MakeCameraBox(Side::kRight));
-  layout->addLayout(cameras);
-  auto* help = new QLabel(SpecHelp(), this);
-  help->setWordWrap(true);
-  help->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  layout->addWidget(help);
-
-  auto* form = new QFormLayout;
-  offset_ = new QLabel(this);
-  offset_->setObjectName(QStringLiteral("offset"));
-  form->addRow(tr("Offset:"), offset_);
-  auto* rig_row = new QHBoxLayout;
-  rig_ = new QLineEdit(this);
-  rig_->setPlaceholderText(tr("calibration.yaml of these cameras"));
-  auto* browse = new QPushButton(tr("Browse…"), this);
-  rig_row->addWidget(rig_, 1);
-  rig_row->addWidget(browse);
-  form->addRow(tr("Rig:"), rig_row);
-  rig_info_ = new QLabel(this);
-  form->addRow(QString(), rig_info_);
-  layout->addLayout(form);
-  message_ = new QLabel(this);
-  message_->setObjectName(QStringLiteral("message"));
-  message_->setWordWrap(true);
-  layout->addWidget(message_);
-
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Cancel, this);
-  connect_ = buttons->addButton(tr("Connect"), QDialogButtonBox::AcceptRole);
-  layout->addWidget(buttons);
-  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  ui_->setupUi(this);
+  SetUpCamera(Side::kLeft, ui_->left_spec, ui_->left_test_button, ui_->left_preview,
+              ui_->left_test);
+  SetUpCamera(Side::kRight, ui_->right_spec, ui_->right_test_button, ui_->right_preview,
+              ui_->right_test);
+  connect_ = ui_->buttons->addButton(tr("Connect"), QDialogButtonBox::AcceptRole);
+  connect(ui_->buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   connect(connect_, &QPushButton::clicked, this, &ConnectCamerasDialog::OnConnect);
-  connect(browse, &QPushButton::clicked, this, &ConnectCamerasDialog::ChooseRig);
-  connect(rig_, &QLineEdit::textChanged, this, [this] { LoadRigSize(); });
+  connect(ui_->browse, &QPushButton::clicked, this, &ConnectCamerasDialog::ChooseRig);
+  connect(ui_->rig, &QLineEdit::textChanged, this, [this] { LoadRigSize(); });
 
   QSettings settings;
   SetConnection({settings.value(settings::kLiveLeftSpec).toString(),
@@ -111,32 +72,18 @@ ConnectCamerasDialog::~ConnectCamerasDialog() {
   for (Side side : {Side::kLeft, Side::kRight}) StopTest(side);
 }
 
-QWidget* ConnectCamerasDialog::MakeCameraBox(Side side) {
+void ConnectCamerasDialog::SetUpCamera(Side side, QComboBox* spec, QPushButton* test,
+                                       QLabel* preview, QLabel* info) {
   Camera& camera = cameras_[static_cast<int>(side)];
-  auto* box = new QGroupBox(side == Side::kLeft ? tr("Left camera") : tr("Right camera"), this);
-  auto* grid = new QGridLayout(box);
-  camera.spec = new QComboBox(box);
-  camera.spec->setEditable(true);
-  camera.spec->setInsertPolicy(QComboBox::NoInsert);
-  camera.spec->setMinimumWidth(320);
-  camera.spec->addItems(QSettings().value(settings::kRecentCameraSpecs).toStringList());
-  camera.spec->setCurrentText(QString());
-  camera.test = new QPushButton(tr("Test"), box);
-  camera.test->setToolTip(tr("Open this camera now and show what it gives"));
-  camera.preview = new QLabel(tr("no image"), box);
-  camera.preview->setFixedSize(CameraProbe::kPreviewSize.width, CameraProbe::kPreviewSize.height);
-  camera.preview->setAlignment(Qt::AlignCenter);
-  camera.preview->setFrameShape(QFrame::StyledPanel);
-  camera.info = new QLabel(box);
-  camera.info->setWordWrap(true);
-  camera.info->setMinimumWidth(CameraProbe::kPreviewSize.width);
-  camera.info->setObjectName(side == Side::kLeft ? QStringLiteral("left_test")
-                                                 : QStringLiteral("right_test"));
-  grid->addWidget(camera.spec, 0, 0);
-  grid->addWidget(camera.test, 0, 1);
-  grid->addWidget(camera.preview, 1, 0, 1, 2, Qt::AlignHCenter);
-  grid->addWidget(camera.info, 2, 0, 1, 2);
-  connect(camera.test, &QPushButton::clicked, this, [this, side] {
+  camera.spec = spec;
+  camera.test = test;
+  camera.preview = preview;
+  camera.info = info;
+  spec->addItems(QSettings().value(settings::kRecentCameraSpecs).toStringList());
+  spec->setCurrentText(QString());
+  preview->setFixedSize(CameraProbe::kPreviewSize.width, CameraProbe::kPreviewSize.height);
+  info->setMinimumWidth(CameraProbe::kPreviewSize.width);
+  connect(test, &QPushButton::clicked, this, [this, side] {
     if (cameras_[static_cast<int>(side)].probe) {
       StopTest(side);
       Poll();
@@ -144,23 +91,22 @@ QWidget* ConnectCamerasDialog::MakeCameraBox(Side side) {
       Test(side);
     }
   });
-  connect(camera.spec, &QComboBox::currentTextChanged, this, [this, side] {
+  connect(spec, &QComboBox::currentTextChanged, this, [this, side] {
     StopTest(side);  // the test was of another spec
     Poll();
   });
-  return box;
 }
 
 void ConnectCamerasDialog::SetConnection(const LiveConnection& connection) {
   cameras_[0].spec->setCurrentText(connection.left);
   cameras_[1].spec->setCurrentText(connection.right);
-  rig_->setText(connection.rig_path);
+  ui_->rig->setText(connection.rig_path);
   LoadRigSize();
 }
 
 LiveConnection ConnectCamerasDialog::connection() const {
   return {cameras_[0].spec->currentText().trimmed(), cameras_[1].spec->currentText().trimmed(),
-          rig_->text().trimmed()};
+          ui_->rig->text().trimmed()};
 }
 
 void ConnectCamerasDialog::Test(Side side) {
@@ -222,14 +168,14 @@ void ConnectCamerasDialog::Poll() {
   }
   const PairingStats pairing = pairing_->stats();
   if (streaming[0] && streaming[1] && pairing.pairs >= kMinPairsForOffset) {
-    offset_->setText(tr("right − left %1 ms ± %2 ms (%3 pairs, %4 + %5 unpaired)")
-                         .arg(pairing.offset_s * 1000.0, 0, 'f', 1)
-                         .arg(pairing.offset_spread_s * 1000.0, 0, 'f', 1)
-                         .arg(pairing.pairs)
-                         .arg(pairing.unpaired[0])
-                         .arg(pairing.unpaired[1]));
+    ui_->offset->setText(tr("right − left %1 ms ± %2 ms (%3 pairs, %4 + %5 unpaired)")
+                             .arg(pairing.offset_s * 1000.0, 0, 'f', 1)
+                             .arg(pairing.offset_spread_s * 1000.0, 0, 'f', 1)
+                             .arg(pairing.pairs)
+                             .arg(pairing.unpaired[0])
+                             .arg(pairing.unpaired[1]));
   } else {
-    offset_->setText(tr("– (measured while both cameras are tested)"));
+    ui_->offset->setText(tr("– (measured while both cameras are tested)"));
   }
   UpdateChecks();
 }
@@ -237,19 +183,19 @@ void ConnectCamerasDialog::Poll() {
 void ConnectCamerasDialog::LoadRigSize() {
   rig_size_ = cv::Size();
   rig_error_.clear();
-  const QString path = rig_->text().trimmed();
+  const QString path = ui_->rig->text().trimmed();
   if (path.isEmpty()) {
-    rig_info_->setText(
+    ui_->rig_info->setText(
         tr("Choose the rig file (calibration.yaml) these cameras are calibrated by."));
   } else {
     try {
       // A few lines of YAML: read here, it takes no time worth a thread.
       const Intrinsics k = LoadRig(path.toStdString()).camera(Side::kLeft).intrinsics;
       rig_size_ = cv::Size(k.width_px, k.height_px);
-      rig_info_->setText(tr("Calibrated for %1 images").arg(Size(rig_size_)));
+      ui_->rig_info->setText(tr("Calibrated for %1 images").arg(Size(rig_size_)));
     } catch (const std::exception& e) {
       rig_error_ = QString::fromStdString(e.what());
-      rig_info_->setText(Warning(rig_error_));
+      ui_->rig_info->setText(Warning(rig_error_));
     }
   }
   UpdateChecks();
@@ -257,7 +203,7 @@ void ConnectCamerasDialog::LoadRigSize() {
 
 void ConnectCamerasDialog::UpdateChecks() {
   QStringList problems;
-  const QString rig_name = QFileInfo(rig_->text().trimmed()).fileName();
+  const QString rig_name = QFileInfo(ui_->rig->text().trimmed()).fileName();
   for (Side side : {Side::kLeft, Side::kRight}) {
     const cv::Size size = cameras_[static_cast<int>(side)].image_size;
     if (size.empty() || rig_size_.empty() || size == rig_size_) continue;
@@ -270,7 +216,7 @@ void ConnectCamerasDialog::UpdateChecks() {
     problems << tr("The cameras' images differ in size: left %1, right %2.")
                     .arg(Size(left), Size(right));
   }
-  message_->setText(problems.isEmpty() ? QString() : Warning(problems.join(QLatin1Char(' '))));
+  ui_->message->setText(problems.isEmpty() ? QString() : Warning(problems.join(QLatin1Char(' '))));
   const LiveConnection c = connection();
   connect_->setEnabled(problems.isEmpty() && !c.left.isEmpty() && !c.right.isEmpty() &&
                        !rig_size_.empty());
@@ -278,10 +224,10 @@ void ConnectCamerasDialog::UpdateChecks() {
 
 void ConnectCamerasDialog::ChooseRig() {
   const QString start =
-      rig_->text().isEmpty() ? QDir::homePath() : QFileInfo(rig_->text()).absolutePath();
+      ui_->rig->text().isEmpty() ? QDir::homePath() : QFileInfo(ui_->rig->text()).absolutePath();
   const QString path = QFileDialog::getOpenFileName(this, tr("Rig calibration of these cameras"),
                                                     start, tr("Rig files (*.yaml *.yml)"));
-  if (!path.isEmpty()) rig_->setText(path);
+  if (!path.isEmpty()) ui_->rig->setText(path);
 }
 
 void ConnectCamerasDialog::OnConnect() {
@@ -307,9 +253,9 @@ QString ConnectCamerasDialog::test_text(Side side) const {
   return cameras_[static_cast<int>(side)].info->text();
 }
 
-QString ConnectCamerasDialog::offset_text() const { return offset_->text(); }
+QString ConnectCamerasDialog::offset_text() const { return ui_->offset->text(); }
 
-QString ConnectCamerasDialog::message() const { return message_->text(); }
+QString ConnectCamerasDialog::message() const { return ui_->message->text(); }
 
 bool ConnectCamerasDialog::can_connect() const { return connect_->isEnabled(); }
 

@@ -13,8 +13,11 @@
 
 class QComboBox;
 class QLabel;
-class QLineEdit;
 class QPushButton;
+
+namespace Ui {
+class ConnectCamerasDialog;
+}
 
 namespace lookout::gui {
 
@@ -58,7 +61,8 @@ class ConnectCamerasDialog : public QDialog {
     cv::Size image_size;  // from the running test, empty before its first image
   };
 
-  QWidget* MakeCameraBox(Side side);
+  // Takes one camera's widgets from the form: its recent specs, preview size, Test and edits.
+  void SetUpCamera(Side side, QComboBox* spec, QPushButton* test, QLabel* preview, QLabel* info);
   void StopTest(Side side);
   // The timer: each test's state into its labels, the offset, the size checks.
   void Poll();
@@ -67,14 +71,11 @@ class ConnectCamerasDialog : public QDialog {
   void ChooseRig();
   void OnConnect();
 
+  std::unique_ptr<Ui::ConnectCamerasDialog> ui_;  // ui/connect_cameras_dialog.ui
   std::array<Camera, 2> cameras_;
   std::shared_ptr<ProbePairing> pairing_;
-  QLineEdit* rig_ = nullptr;
-  QLabel* rig_info_ = nullptr;
-  QLabel* offset_ = nullptr;
-  QLabel* message_ = nullptr;
-  QPushButton* connect_ = nullptr;
-  cv::Size rig_size_;  // empty: no rig loaded
+  QPushButton* connect_ = nullptr;  // added to the form's button box
+  cv::Size rig_size_;               // empty: no rig loaded
   QString rig_error_;
   QTimer poll_;
 };

@@ -8,14 +8,11 @@
 #include "gui/display_colors.h"
 #include "gui/image_convert.h"
 
+#include "ui_hull_click_page.h"
 #include <QFileDialog>
-#include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
-#include <QSplitter>
 #include <QTableWidget>
-#include <QVBoxLayout>
 
 namespace lookout::gui {
 namespace {
@@ -28,64 +25,28 @@ constexpr int kTemplateZoom = 5;
 }  // namespace
 
 HullClickPage::HullClickPage(HullWizardState* state, Side side, QWidget* parent)
-    : QWizardPage(parent), state_(state), side_(side) {
-  const QString camera = side == Side::kLeft ? tr("left") : tr("right");
-  setTitle(tr("Hull points in the %1 camera").arg(camera));
-  setSubTitle(
-      tr("Click at least two stable marks on the hull (corners of a painted checker "
-         "work best), far apart in the image, and give their ship coordinates."));
-  auto* layout = new QVBoxLayout(this);
-  auto* splitter = new QSplitter(Qt::Horizontal, this);
-  image_ = new ClickImageView(splitter);
-  auto* panel = new QWidget(splitter);
-  auto* panel_layout = new QVBoxLayout(panel);
-  panel_layout->setContentsMargins(0, 0, 0, 0);
-  auto* buttons = new QHBoxLayout;
-  auto* load = new QPushButton(tr("Load survey…"), panel);
-  auto* add = new QPushButton(tr("Add point"), panel);
-  auto* clear = new QPushButton(tr("Clear pixel"), panel);
-  for (QPushButton* b : {load, add, clear}) buttons->addWidget(b);
-  buttons->addStretch(1);
-  panel_layout->addLayout(buttons);
-  table_ = MakePointTable(
-      {tr("Name"), tr("X m"), tr("Y m"), tr("Z m"), tr("u px"), tr("v px"), tr("Template")}, 520,
-      panel);
-  panel_layout->addWidget(table_, 1);
-  auto* preview = new QHBoxLayout;
-  template_ = new QLabel(panel);
-  template_->setFixedSize(160, 160);
-  template_->setAlignment(Qt::AlignCenter);
-  check_ = new QLabel(panel);
-  check_->setWordWrap(true);
-  check_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  preview->addWidget(template_);
-  preview->addWidget(check_, 1);
-  panel_layout->addLayout(preview);
-  message_ = new QLabel(panel);
-  message_->setWordWrap(true);
-  panel_layout->addWidget(message_);
-  splitter->addWidget(image_);
-  splitter->addWidget(panel);
-  splitter->setStretchFactor(0, 1);
-  splitter->setSizes({760, 560});
-  layout->addWidget(splitter, 1);
+    : QWizardPage(parent), state_(state), side_(side), ui_(std::make_unique<Ui::HullClickPage>()) {
+  ui_->setupUi(this);
+  setTitle(title().arg(side == Side::kLeft ? tr("left") : tr("right")));
+  SetUpPointTable(ui_->table);
+  ui_->splitter->setSizes({760, 560});
 
-  connect(image_, &ClickImageView::ImageClicked, this, &HullClickPage::ClickPixel);
-  connect(table_, &QTableWidget::cellChanged, this, &HullClickPage::OnCellEdited);
-  connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
+  connect(ui_->image, &ClickImageView::ImageClicked, this, &HullClickPage::ClickPixel);
+  connect(ui_->table, &QTableWidget::cellChanged, this, &HullClickPage::OnCellEdited);
+  connect(ui_->table, &QTableWidget::itemSelectionChanged, this, [this] {
     UpdateMarks();
     ShowTemplate();
   });
-  connect(load, &QPushButton::clicked, this, [this] {
+  connect(ui_->load, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Survey (name,x_m,y_m,z_m)"), {},
                                                       tr("CSV (*.csv);;All files (*)"));
     if (!path.isEmpty()) LoadSurvey(path);
   });
-  connect(add, &QPushButton::clicked, this, [this] {
+  connect(ui_->add, &QPushButton::clicked, this, [this] {
     AddPoint(tr("hull%1").arg(state_->points.size() + 1), Eigen::Vector3d::Zero());
   });
-  connect(clear, &QPushButton::clicked, this, [this] {
-    const int r = table_->currentRow();
+  connect(ui_->clear, &QPushButton::clicked, this, [this] {
+    const int r = ui_->table->currentRow();
     if (r < 0 || r >= static_cast<int>(state_->points.size())) return;
     state_->points[r].pixel[static_cast<int>(side_)].reset();
     FillTable();
@@ -94,10 +55,12 @@ HullClickPage::HullClickPage(HullWizardState* state, Side side, QWidget* parent)
   });
 }
 
+HullClickPage::~HullClickPage() = default;
+
 void HullClickPage::initializePage() {
   if (generation_ != state_->generation) {
     generation_ = state_->generation;
-    image_->SetImage(MatToQImage(state_->frame[static_cast<int>(side_)]));
+    ui_->image->SetImage(MatToQImage(state_->frame[static_cast<int>(side_)]));
   }
   FillTable();  // the other camera's page may have added points
   UpdateMarks();
@@ -107,7 +70,7 @@ void HullClickPage::initializePage() {
 void HullClickPage::AddPoint(const QString& name, const Eigen::Vector3d& position_ship_m) {
   state_->points.push_back({name.toStdString(), position_ship_m, {}, {}});
   FillTable();
-  table_->selectRow(static_cast<int>(state_->points.size()) - 1);
+  ui_->table->selectRow(static_cast<int>(state_->points.size()) - 1);
 }
 
 bool HullClickPage::LoadSurvey(const QString& path) {
@@ -134,7 +97,7 @@ bool HullClickPage::LoadSurvey(const QString& path) {
 bool HullClickPage::SelectPoint(const QString& name) {
   for (int r = 0; r < static_cast<int>(state_->points.size()); ++r) {
     if (QString::fromStdString(state_->points[r].name) == name) {
-      table_->selectRow(r);
+      ui_->table->selectRow(r);
       return true;
     }
   }
@@ -142,7 +105,7 @@ bool HullClickPage::SelectPoint(const QString& name) {
 }
 
 void HullClickPage::ClickPixel(const QPointF& image_px) {
-  const int r = table_->currentRow();
+  const int r = ui_->table->currentRow();
   const int s = static_cast<int>(side_);
   if (r < 0 || r >= static_cast<int>(state_->points.size())) {
     SetMessage(tr("Add a point (or select one) first."), true);
@@ -170,22 +133,22 @@ void HullClickPage::FillTable() {
   const DisplayColors& colors = ColorsFor(CurrentPalette());
   const int s = static_cast<int>(side_);
   filling_ = true;
-  const int selected = table_->currentRow();
-  table_->setRowCount(static_cast<int>(state_->points.size()));
+  const int selected = ui_->table->currentRow();
+  ui_->table->setRowCount(static_cast<int>(state_->points.size()));
   for (int r = 0; r < static_cast<int>(state_->points.size()); ++r) {
     const HullPointDraft& p = state_->points[r];
-    table_->setItem(r, kColumnName, new QTableWidgetItem(QString::fromStdString(p.name)));
+    ui_->table->setItem(r, kColumnName, new QTableWidgetItem(QString::fromStdString(p.name)));
     for (int a = 0; a < 3; ++a) {
       auto* item = new QTableWidgetItem(QString::number(p.position_ship_m[a], 'f', 3));
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-      table_->setItem(r, 1 + a, item);
+      ui_->table->setItem(r, 1 + a, item);
     }
     for (int a = 0; a < 2; ++a) {
       auto* item =
           new QTableWidgetItem(p.pixel[s] ? QString::number((*p.pixel[s])[a], 'f', 2) : QString());
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       item->setFlags(item->flags() & ~Qt::ItemIsEditable);
-      table_->setItem(r, kColumnU + a, item);
+      ui_->table->setItem(r, kColumnU + a, item);
     }
     QString verdict;
     QColor color = palette().color(QPalette::Text);
@@ -200,16 +163,16 @@ void HullClickPage::FillTable() {
     item->setFlags(item->flags() & ~Qt::ItemIsEditable);
     item->setForeground(color);
     item->setToolTip(tr("Best correlation of the template elsewhere within the tracker's search"));
-    table_->setItem(r, kColumnTemplate, item);
+    ui_->table->setItem(r, kColumnTemplate, item);
   }
-  if (selected >= 0 && selected < table_->rowCount()) table_->selectRow(selected);
+  if (selected >= 0 && selected < ui_->table->rowCount()) ui_->table->selectRow(selected);
   filling_ = false;
 }
 
 void HullClickPage::OnCellEdited(int r, int column) {
   if (filling_ || r < 0 || r >= static_cast<int>(state_->points.size())) return;
   HullPointDraft& p = state_->points[r];
-  const QString text = table_->item(r, column)->text().trimmed();
+  const QString text = ui_->table->item(r, column)->text().trimmed();
   if (column == kColumnName) {
     p.name = text.toStdString();
     return;
@@ -228,7 +191,7 @@ void HullClickPage::UpdateMarks() {
   const DisplayColors& colors = ColorsFor(CurrentPalette());
   const int s = static_cast<int>(side_);
   const Camera camera = state_->rig.camera(side_).InShip();
-  const int selected = table_->currentRow();
+  const int selected = ui_->table->currentRow();
   std::vector<ClickImageView::Mark> marks;
   for (int r = 0; r < static_cast<int>(state_->points.size()); ++r) {
     const HullPointDraft& p = state_->points[r];
@@ -256,14 +219,14 @@ void HullClickPage::UpdateMarks() {
       marks.push_back(mark);
     }
   }
-  image_->SetMarks(std::move(marks));
+  ui_->image->SetMarks(std::move(marks));
 }
 
 void HullClickPage::ShowTemplate() {
-  const int r = table_->currentRow();
+  const int r = ui_->table->currentRow();
   const int s = static_cast<int>(side_);
-  template_->clear();
-  check_->clear();
+  ui_->template_preview->clear();
+  ui_->check->clear();
   if (r < 0 || r >= static_cast<int>(state_->points.size()) || !state_->points[r].pixel[s]) return;
   const HullPointDraft& p = state_->points[r];
   const cv::Mat& frame = state_->frame[s];
@@ -271,28 +234,33 @@ void HullClickPage::ShowTemplate() {
                         cv::Rect(0, 0, frame.cols, frame.rows);
   if (rect.area() == 0) return;
   const QImage patch = MatToQImage(frame(rect).clone());
-  template_->setPixmap(QPixmap::fromImage(patch.scaled(patch.size() * kTemplateZoom))
-                           .scaled(template_->size(), Qt::KeepAspectRatio, Qt::FastTransformation));
+  ui_->template_preview->setPixmap(
+      QPixmap::fromImage(patch.scaled(patch.size() * kTemplateZoom))
+          .scaled(ui_->template_preview->size(), Qt::KeepAspectRatio, Qt::FastTransformation));
   const TemplateDistinctiveness& c = p.check[s];
   const QString rival = c.second_peak < -0.5
                             ? tr("no other peak within the tracker's search")
                             : tr("second best match %1 (below %2: distinct)")
                                   .arg(c.second_peak, 0, 'f', 2)
                                   .arg(TemplateCheckOptions{}.max_second_peak, 0, 'f', 2);
-  check_->setText(c.distinct ? tr("<b>Template %1×%1 px</b><br>contrast %2 grey levels<br>%3")
-                                   .arg(rect.width)
-                                   .arg(c.contrast, 0, 'f', 1)
-                                   .arg(rival)
-                             : tr("<b>Template %1×%1 px</b><br>%2")
-                                   .arg(rect.width)
-                                   .arg(QString::fromStdString(c.reason).toHtmlEscaped()));
+  ui_->check->setText(c.distinct ? tr("<b>Template %1×%1 px</b><br>contrast %2 grey levels<br>%3")
+                                       .arg(rect.width)
+                                       .arg(c.contrast, 0, 'f', 1)
+                                       .arg(rival)
+                                 : tr("<b>Template %1×%1 px</b><br>%2")
+                                       .arg(rect.width)
+                                       .arg(QString::fromStdString(c.reason).toHtmlEscaped()));
 }
 
 void HullClickPage::SetMessage(const QString& text, bool error) {
-  ShowPageMessage(message_, text, error);
+  ShowPageMessage(ui_->message, text, error);
 }
 
-QString HullClickPage::message() const { return message_->text(); }
+QString HullClickPage::message() const { return ui_->message->text(); }
+
+QTableWidget* HullClickPage::table() const { return ui_->table; }
+
+ClickImageView* HullClickPage::image_view() const { return ui_->image; }
 
 bool HullClickPage::isComplete() const { return state_->PlacedIn(side_) >= kMinPoints; }
 

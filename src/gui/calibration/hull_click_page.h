@@ -2,10 +2,15 @@
 
 #include "gui/calibration/hull_wizard_state.h"
 
+#include <memory>
+
 #include <QWizardPage>
 
-class QLabel;
 class QTableWidget;
+
+namespace Ui {
+class HullClickPage;
+}
 
 namespace lookout::gui {
 
@@ -21,6 +26,7 @@ class HullClickPage : public QWizardPage {
   static constexpr int kMinPoints = 2;
 
   HullClickPage(HullWizardState* state, Side side, QWidget* parent = nullptr);
+  ~HullClickPage() override;
   void initializePage() override;
   bool isComplete() const override;
 
@@ -32,8 +38,8 @@ class HullClickPage : public QWizardPage {
   // A click at an image pixel, as the mouse gives it.
   void ClickPixel(const QPointF& image_px);
   QString message() const;
-  QTableWidget* table() const { return table_; }
-  ClickImageView* image_view() const { return image_; }
+  QTableWidget* table() const;
+  ClickImageView* image_view() const;
 
  private:
   void FillTable();
@@ -46,11 +52,7 @@ class HullClickPage : public QWizardPage {
   const Side side_;
   int generation_ = -1;
   bool filling_ = false;
-  ClickImageView* image_ = nullptr;
-  QTableWidget* table_ = nullptr;
-  QLabel* template_ = nullptr;
-  QLabel* check_ = nullptr;
-  QLabel* message_ = nullptr;
+  std::unique_ptr<Ui::HullClickPage> ui_;  // ui/calibration/hull_click_page.ui
 };
 
 }  // namespace lookout::gui

@@ -2,12 +2,14 @@
 
 #include "gui/calibration/hull_wizard_state.h"
 
+#include <memory>
+
 #include <QWizard>
 #include <QWizardPage>
 
-class QLabel;
-class QLineEdit;
-class QSpinBox;
+namespace Ui {
+class HullSourcePage;
+}
 
 namespace lookout::gui {
 
@@ -21,6 +23,7 @@ class HullSourcePage : public QWizardPage {
 
  public:
   HullSourcePage(HullWizardState* state, QWidget* parent = nullptr);
+  ~HullSourcePage() override;
   void SetRig(const QString& rig_path);
   void SetRecording(const QString& dir, int frame_index = 0);
   void SetTemplateHalfPx(int half_px);
@@ -31,11 +34,7 @@ class HullSourcePage : public QWizardPage {
 
  private:
   HullWizardState* state_;
-  QLineEdit* rig_ = nullptr;
-  QLineEdit* recording_ = nullptr;
-  QSpinBox* frame_ = nullptr;
-  QSpinBox* half_px_ = nullptr;
-  QLabel* message_ = nullptr;
+  std::unique_ptr<Ui::HullSourcePage> ui_;  // ui/calibration/hull_source_page.ui
 };
 
 // Tools ▸ Hull points…: stable points on the own ship's hull (ch. 7.2.2) clicked in each

@@ -6,18 +6,13 @@
 
 #include <cmath>
 
+#include "ui_hull_track_page.h"
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QHBoxLayout>
 #include <QHeaderView>
-#include <QLabel>
-#include <QLineEdit>
-#include <QProgressBar>
 #include <QPushButton>
-#include <QSplitter>
 #include <QTableWidget>
-#include <QVBoxLayout>
 #include <QtConcurrent>
 
 namespace lookout::gui {
@@ -62,72 +57,32 @@ int Found(const CameraRotation& r) {
 }  // namespace
 
 HullTrackPage::HullTrackPage(HullWizardState* state, QWidget* parent)
-    : QWizardPage(parent), state_(state) {
-  setTitle(tr("Tracking the hull points"));
-  setSubTitle(
-      tr("Each camera's rotation to the ship re-estimated in every frame from the hull "
-         "points (φx, φy, φz in degrees, K and T fixed): it should stay steady, apart "
-         "from the cameras' vibration."));
+    : QWizardPage(parent), state_(state), ui_(std::make_unique<Ui::HullTrackPage>()) {
+  ui_->setupUi(this);
   setFinalPage(true);
-  auto* layout = new QVBoxLayout(this);
-  auto* top = new QHBoxLayout;
-  status_ = new QLabel(this);
-  progress_bar_ = new QProgressBar(this);
-  progress_bar_->setMaximumWidth(260);
-  top->addWidget(status_, 1);
-  top->addWidget(progress_bar_);
-  layout->addLayout(top);
-  auto* splitter = new QSplitter(Qt::Horizontal, this);
-  table_ = new QTableWidget(0, 5, splitter);
-  table_->setHorizontalHeaderLabels({tr("Frame"), tr("Left φ°"), tr("Left points, RMS px"),
-                                     tr("Right φ°"), tr("Right points, RMS px")});
-  table_->verticalHeader()->setVisible(false);
-  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
-  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  plot_ = new LinePlot(splitter);
-  plot_->SetAxes(QString(), tr("°"), 1.0, false);
-  plot_->setToolTip(
-      tr("Change of each camera's pitch (φx) and yaw (φy) from the calibration, per frame"));
-  splitter->addWidget(table_);
-  splitter->addWidget(plot_);
-  splitter->setSizes({680, 640});
-  layout->addWidget(splitter, 1);
-  summary_ = new QLabel(this);
-  summary_->setWordWrap(true);
-  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  layout->addWidget(summary_);
-  auto* save_row = new QHBoxLayout;
-  save_row->addWidget(new QLabel(tr("Save rig as:"), this));
-  path_ = new QLineEdit(this);
-  auto* browse = new QPushButton(tr("Browse…"), this);
-  save_ = new QPushButton(tr("Save"), this);
-  apply_ = new QPushButton(tr("Apply to the open recording"), this);
-  save_row->addWidget(path_, 1);
-  save_row->addWidget(browse);
-  save_row->addWidget(save_);
-  save_row->addWidget(apply_);
-  layout->addLayout(save_row);
-  message_ = new QLabel(this);
-  message_->setWordWrap(true);
-  layout->addWidget(message_);
+  QTableWidget* table = ui_->table;
+  table->verticalHeader()->setDefaultSectionSize(table->fontMetrics().height() + 6);
+  table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  ui_->plot->SetAxes(QString(), tr("°"), 1.0, false);
+  ui_->splitter->setSizes({680, 640});
 
-  connect(browse, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Rig file"), path_->text(),
+  connect(ui_->browse, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Rig file"), ui_->path->text(),
                                                       tr("Rig files (*.yaml);;All files (*)"));
-    if (!path.isEmpty()) path_->setText(path);
+    if (!path.isEmpty()) ui_->path->setText(path);
   });
-  connect(save_, &QPushButton::clicked, this, [this] { SaveTo(path_->text().trimmed()); });
-  connect(apply_, &QPushButton::clicked, this, [this] {
-    if (saved_path_.isEmpty() && !SaveTo(path_->text().trimmed())) return;
+  connect(ui_->save, &QPushButton::clicked, this, [this] { SaveTo(ui_->path->text().trimmed()); });
+  connect(ui_->apply, &QPushButton::clicked, this, [this] {
+    if (saved_path_.isEmpty() && !SaveTo(ui_->path->text().trimmed())) return;
     emit ApplyRequested(saved_path_);
   });
   connect(&watcher_, &QFutureWatcher<Job>::finished, this, &HullTrackPage::OnFinished);
   connect(&poll_, &QTimer::timeout, this, [this] {
     if (progress_->total > 0) {
-      progress_bar_->setRange(0, progress_->total);
-      progress_bar_->setValue(progress_->done);
-      status_->setText(tr("Tracking: frame %1 of %2…").arg(progress_->done).arg(progress_->total));
+      ui_->progress_bar->setRange(0, progress_->total);
+      ui_->progress_bar->setValue(progress_->done);
+      ui_->status->setText(
+          tr("Tracking: frame %1 of %2…").arg(progress_->done).arg(progress_->total));
     }
   });
 }
@@ -142,26 +97,26 @@ void HullTrackPage::Stop() {
 void HullTrackPage::initializePage() {
   Stop();
   rotations_.clear();
-  table_->setRowCount(0);
-  summary_->clear();
-  message_->clear();
+  ui_->table->setRowCount(0);
+  ui_->summary->clear();
+  ui_->message->clear();
   saved_path_.clear();
   // Next to the rig it extends, not over it: the original stays as it was.
   const QFileInfo rig(state_->rig_path);
-  if (path_->text().isEmpty())
-    path_->setText(rig.dir().filePath(rig.completeBaseName() + QStringLiteral("_hull.yaml")));
+  if (ui_->path->text().isEmpty())
+    ui_->path->setText(rig.dir().filePath(rig.completeBaseName() + QStringLiteral("_hull.yaml")));
   StereoRig rig_with_points;
   HullTemplates templates;
   try {
     rig_with_points = RigWithHullPoints(*state_);
     templates = TemplatesOf(*state_);
   } catch (const std::exception& e) {
-    status_->setText(QString::fromStdString(e.what()));
+    ui_->status->setText(QString::fromStdString(e.what()));
     return;
   }
   progress_ = std::make_shared<Progress>();
-  progress_bar_->setRange(0, 0);
-  status_->setText(tr("Tracking…"));
+  ui_->progress_bar->setRange(0, 0);
+  ui_->status->setText(tr("Tracking…"));
   busy_ = true;
   watcher_.setFuture(QtConcurrent::run(Track, rig_with_points, templates,
                                        state_->recording_dir.toStdString(), progress_));
@@ -175,10 +130,10 @@ void HullTrackPage::OnFinished() {
   busy_ = false;
   Job job = watcher_.result();
   rotations_ = std::move(job.rotations);
-  progress_bar_->setRange(0, 1);
-  progress_bar_->setValue(1);
+  ui_->progress_bar->setRange(0, 1);
+  ui_->progress_bar->setValue(1);
   const DisplayColors& colors = ColorsFor(CurrentPalette());
-  table_->setRowCount(static_cast<int>(rotations_.size()));
+  ui_->table->setRowCount(static_cast<int>(rotations_.size()));
   for (int i = 0; i < static_cast<int>(rotations_.size()); ++i) {
     const auto& r = rotations_[i];
     const QStringList cells = {
@@ -191,13 +146,13 @@ void HullTrackPage::OnFinished() {
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       if ((c == 2 && !r[0].measured) || (c == 4 && !r[1].measured))
         item->setForeground(colors.target_lost);
-      table_->setItem(i, c, item);
+      ui_->table->setItem(i, c, item);
     }
   }
   if (!job.error.isEmpty()) {
-    status_->setText(job.error);
+    ui_->status->setText(job.error);
   } else {
-    status_->setText(tr("%1 frames tracked").arg(rotations_.size()));
+    ui_->status->setText(tr("%1 frames tracked").arg(rotations_.size()));
   }
   ShowSummary();
 }
@@ -210,7 +165,7 @@ void HullTrackPage::ShowSummary() {
       {tr("right φx"), colors.salient_falling, {}, Qt::DashLine},
       {tr("right φy"), colors.salient_falling, {}, Qt::SolidLine}};
   const int frames = static_cast<int>(rotations_.size());
-  plot_->SetAxes(QString(), tr("°"), std::max(1.0, std::ceil(frames / 8.0)), false);
+  ui_->plot->SetAxes(QString(), tr("°"), std::max(1.0, std::ceil(frames / 8.0)), false);
   for (int i = 0; i < frames; ++i) {
     for (int s = 0; s < 2; ++s) {
       const CameraRotation& r = rotations_[i][s];
@@ -220,7 +175,7 @@ void HullTrackPage::ShowSummary() {
       series[2 * s + 1].points.emplace_back(i, change.y());
     }
   }
-  plot_->SetSeries(std::move(series));
+  ui_->plot->SetSeries(std::move(series));
   QStringList lines;
   for (Side side : {Side::kLeft, Side::kRight}) {
     const int s = static_cast<int>(side);
@@ -254,28 +209,32 @@ void HullTrackPage::ShowSummary() {
                  .arg(sd.y(), 0, 'f', 4)
                  .arg(sd.z(), 0, 'f', 4);
   }
-  summary_->setText(lines.join(QStringLiteral("<br>")));
+  ui_->summary->setText(lines.join(QStringLiteral("<br>")));
 }
 
 bool HullTrackPage::SaveTo(const QString& rig_path) {
   if (rig_path.isEmpty()) {
-    message_->setText(tr("Choose where to save the rig first."));
+    ui_->message->setText(tr("Choose where to save the rig first."));
     return false;
   }
   try {
     SaveRigWithTemplates(*state_, rig_path.toStdString());
   } catch (const std::exception& e) {
-    message_->setText(QString::fromStdString(e.what()));
+    ui_->message->setText(QString::fromStdString(e.what()));
     return false;
   }
   saved_path_ = rig_path;
-  path_->setText(rig_path);
-  message_->setText(tr("Saved %1 with %2 hull points and their templates beside it")
-                        .arg(QDir::toNativeSeparators(rig_path))
-                        .arg(RigWithHullPoints(*state_).hull_points.size()));
+  ui_->path->setText(rig_path);
+  ui_->message->setText(tr("Saved %1 with %2 hull points and their templates beside it")
+                            .arg(QDir::toNativeSeparators(rig_path))
+                            .arg(RigWithHullPoints(*state_).hull_points.size()));
   return true;
 }
 
-QString HullTrackPage::message() const { return message_->text(); }
+QString HullTrackPage::message() const { return ui_->message->text(); }
+
+QTableWidget* HullTrackPage::table() const { return ui_->table; }
+
+LinePlot* HullTrackPage::plot() const { return ui_->plot; }
 
 }  // namespace lookout::gui

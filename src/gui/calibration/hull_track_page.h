@@ -10,17 +10,15 @@
 #include <QTimer>
 #include <QWizardPage>
 
-class QLabel;
-class QLineEdit;
-class QProgressBar;
-class QPushButton;
 class QTableWidget;
 
-namespace lookout::gui {
-class LinePlot;
+namespace Ui {
+class HullTrackPage;
 }
 
 namespace lookout::gui {
+
+class LinePlot;
 
 // Last page of the hull points wizard: the points tried with HullPointTracker over the
 // recording on a worker thread, each camera's recovered rotation φ per frame in a table (and
@@ -43,8 +41,8 @@ class HullTrackPage : public QWizardPage {
   bool SaveTo(const QString& rig_path);
   QString saved_path() const { return saved_path_; }
   QString message() const;
-  QTableWidget* table() const { return table_; }
-  LinePlot* plot() const { return plot_; }
+  QTableWidget* table() const;
+  LinePlot* plot() const;
 
   struct Job {
     std::vector<std::array<CameraRotation, 2>> rotations;
@@ -71,16 +69,8 @@ class HullTrackPage : public QWizardPage {
   bool busy_ = false;
   QTimer poll_;
   QString saved_path_;
-
-  QLabel* status_ = nullptr;
-  QProgressBar* progress_bar_ = nullptr;
-  QTableWidget* table_ = nullptr;
-  LinePlot* plot_ = nullptr;  // φ minus the calibrated φ over frames
-  QLabel* summary_ = nullptr;
-  QLineEdit* path_ = nullptr;
-  QPushButton* save_ = nullptr;
-  QPushButton* apply_ = nullptr;
-  QLabel* message_ = nullptr;
+  // ui/calibration/hull_track_page.ui; its plot: φ minus the calibrated φ over frames.
+  std::unique_ptr<Ui::HullTrackPage> ui_;
 };
 
 }  // namespace lookout::gui

@@ -6,13 +6,9 @@
 #include "gui/display_colors.h"
 #include "gui/image_convert.h"
 
-#include <QHBoxLayout>
-#include <QLabel>
+#include "ui_intrinsics_page.h"
 #include <QListWidget>
-#include <QProgressBar>
 #include <QPushButton>
-#include <QSplitter>
-#include <QVBoxLayout>
 #include <QtConcurrent>
 
 namespace lookout::gui {
@@ -69,56 +65,15 @@ void Calibrate(IntrinsicsPage::Job* job, const BoardSpec& board) {
 }  // namespace
 
 IntrinsicsPage::IntrinsicsPage(PairCalibrationState* state, Side side, QWidget* parent)
-    : QWizardPage(parent), state_(state), side_(side) {
-  const QString camera = side == Side::kLeft ? tr("left") : tr("right");
-  setTitle(tr("Intrinsics of the %1 camera").arg(camera));
-  setSubTitle(
-      tr("The board is found in each image and the camera calibrated from the views "
-         "(Zhang). Views that fit badly are left out; untick others to leave them out."));
-  auto* layout = new QVBoxLayout(this);
-  auto* top = new QHBoxLayout;
-  status_ = new QLabel(this);
-  status_->setObjectName(QStringLiteral("status"));
-  progress_bar_ = new QProgressBar(this);
-  progress_bar_->setMaximumWidth(260);
-  recalibrate_ = new QPushButton(tr("Calibrate again"), this);
-  recalibrate_->setEnabled(false);
-  top->addWidget(status_, 1);
-  top->addWidget(progress_bar_);
-  top->addWidget(recalibrate_);
-  layout->addLayout(top);
+    : QWizardPage(parent), state_(state), side_(side), ui_(std::make_unique<Ui::IntrinsicsPage>()) {
+  ui_->setupUi(this);
+  setTitle(title().arg(side == Side::kLeft ? tr("left") : tr("right")));
+  ui_->image->SetClickable(false);
+  ui_->image->SetPlaceholder(tr("Select a view"));
+  ui_->splitter->setSizes({260, 700, 300});
 
-  auto* splitter = new QSplitter(Qt::Horizontal, this);
-  list_ = new QListWidget(splitter);
-  list_->setMinimumWidth(250);
-  list_->setWordWrap(true);
-  image_ = new ClickImageView(splitter);
-  image_->SetClickable(false);
-  image_->SetPlaceholder(tr("Select a view"));
-  auto* side_panel = new QWidget(splitter);
-  auto* side_layout = new QVBoxLayout(side_panel);
-  side_layout->setContentsMargins(0, 0, 0, 0);
-  side_layout->addWidget(
-      new QLabel(tr("<b>Corners seen</b> (empty cells: hold the board there)"), side_panel));
-  coverage_ = new CoverageView(side_panel);
-  side_layout->addWidget(coverage_);
-  coverage_label_ = new QLabel(side_panel);
-  side_layout->addWidget(coverage_label_);
-  result_ = new QLabel(side_panel);
-  result_->setObjectName(QStringLiteral("result"));
-  result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  result_->setWordWrap(true);
-  side_layout->addWidget(result_);
-  side_layout->addStretch(1);
-  splitter->addWidget(list_);
-  splitter->addWidget(image_);
-  splitter->addWidget(side_panel);
-  splitter->setStretchFactor(1, 1);
-  splitter->setSizes({260, 700, 300});
-  layout->addWidget(splitter, 1);
-
-  connect(list_, &QListWidget::currentRowChanged, this, &IntrinsicsPage::SelectView);
-  connect(recalibrate_, &QPushButton::clicked, this, &IntrinsicsPage::Recalibrate);
+  connect(ui_->list, &QListWidget::currentRowChanged, this, &IntrinsicsPage::SelectView);
+  connect(ui_->recalibrate, &QPushButton::clicked, this, &IntrinsicsPage::Recalibrate);
   connect(&watcher_, &QFutureWatcher<Job>::finished, this, &IntrinsicsPage::OnFinished);
   connect(&poll_, &QTimer::timeout, this, &IntrinsicsPage::ShowProgress);
 }
@@ -140,14 +95,14 @@ void IntrinsicsPage::Start(bool detect) {
   if (progress_) progress_->cancel = true;
   watcher_.waitForFinished();
   progress_ = std::make_shared<Progress>();
-  recalibrate_->setEnabled(false);
+  ui_->recalibrate->setEnabled(false);
   const PairCalibrationInputs in = state_->inputs;
   if (detect) {
-    list_->clear();
-    image_->SetImage({});
+    ui_->list->clear();
+    ui_->image->SetImage({});
     images_ = {};
     views_.clear();
-    status_->setText(tr("Finding the board…"));
+    ui_->status->setText(tr("Finding the board…"));
     auto progress = progress_;
     const Side side = side_;
     busy_ = true;
@@ -161,20 +116,20 @@ void IntrinsicsPage::Start(bool detect) {
     Job job;
     job.image_size = image_size_;
     job.views = views_;
-    for (int i = 0; i < list_->count() && i < static_cast<int>(job.views.size()); ++i) {
-      if (list_->item(i)->checkState() == Qt::Unchecked && job.views[i].found) {
+    for (int i = 0; i < ui_->list->count() && i < static_cast<int>(job.views.size()); ++i) {
+      if (ui_->list->item(i)->checkState() == Qt::Unchecked && job.views[i].found) {
         job.views[i].found = false;
         job.views[i].reason = "left out";
       }
     }
-    status_->setText(tr("Calibrating…"));
+    ui_->status->setText(tr("Calibrating…"));
     busy_ = true;
     watcher_.setFuture(QtConcurrent::run([job, board = in.board]() mutable {
       Calibrate(&job, board);
       return job;
     }));
   }
-  progress_bar_->setRange(0, 0);  // busy until the total is known
+  ui_->progress_bar->setRange(0, 0);  // busy until the total is known
   poll_.start(100);
   emit completeChanged();
 }
@@ -182,12 +137,13 @@ void IntrinsicsPage::Start(bool detect) {
 void IntrinsicsPage::ShowProgress() {
   const int total = progress_->total;
   if (total > 0) {
-    progress_bar_->setRange(0, total);
-    progress_bar_->setValue(progress_->done);
+    ui_->progress_bar->setRange(0, total);
+    ui_->progress_bar->setValue(progress_->done);
     if (progress_->done < total)
-      status_->setText(tr("Finding the board: view %1 of %2…").arg(progress_->done + 1).arg(total));
+      ui_->status->setText(
+          tr("Finding the board: view %1 of %2…").arg(progress_->done + 1).arg(total));
     else
-      status_->setText(tr("Calibrating from the views found…"));
+      ui_->status->setText(tr("Calibrating from the views found…"));
   }
 }
 
@@ -195,8 +151,8 @@ void IntrinsicsPage::OnFinished() {
   poll_.stop();
   busy_ = false;
   Job job = watcher_.result();
-  progress_bar_->setRange(0, 1);
-  progress_bar_->setValue(1);
+  ui_->progress_bar->setRange(0, 1);
+  ui_->progress_bar->setValue(1);
   if (!job.images.images.empty()) {
     images_ = std::move(job.images);
     views_ = job.views;
@@ -205,17 +161,17 @@ void IntrinsicsPage::OnFinished() {
   std::optional<BoardCalibration>& board = state_->camera(side_).board;
   board = job.calibration;
   if (!job.error.isEmpty()) {
-    status_->setText(
+    ui_->status->setText(
         tr("<span style='color:%1'>%2</span>")
             .arg(ColorsFor(CurrentPalette()).target_lost.name(), job.error.toHtmlEscaped()));
   } else if (board) {
-    status_->setText(tr("%1 of %2 views used, RMS %3 px")
-                         .arg(board->views_used)
-                         .arg(board->views.size())
-                         .arg(board->rms_px, 0, 'f', 3));
+    ui_->status->setText(tr("%1 of %2 views used, RMS %3 px")
+                             .arg(board->views_used)
+                             .arg(board->views.size())
+                             .arg(board->rms_px, 0, 'f', 3));
   }
   ShowResults();
-  recalibrate_->setEnabled(!views_.empty());
+  ui_->recalibrate->setEnabled(!views_.empty());
   emit completeChanged();
 }
 
@@ -223,11 +179,11 @@ void IntrinsicsPage::ShowResults() {
   const DisplayColors& colors = ColorsFor(CurrentPalette());
   const std::optional<BoardCalibration>& board = state_->camera(side_).board;
   const std::vector<BoardView>& shown = board ? board->views : views_;
-  const int row = list_->currentRow();
+  const int row = ui_->list->currentRow();
   std::vector<Qt::CheckState> checks;
-  for (int i = 0; i < list_->count(); ++i) checks.push_back(list_->item(i)->checkState());
-  list_->blockSignals(true);
-  list_->clear();
+  for (int i = 0; i < ui_->list->count(); ++i) checks.push_back(ui_->list->item(i)->checkState());
+  ui_->list->blockSignals(true);
+  ui_->list->clear();
   for (size_t i = 0; i < shown.size(); ++i) {
     const BoardView& v = shown[i];
     QString text;
@@ -246,36 +202,36 @@ void IntrinsicsPage::ShowResults() {
                               QString::fromStdString(v.reason.empty() ? "no board" : v.reason));
       color = colors.target_acquiring;
     }
-    auto* item = new QListWidgetItem(text, list_);
+    auto* item = new QListWidgetItem(text, ui_->list);
     item->setForeground(color);
     const bool detected = i < views_.size() && views_[i].found;
     item->setFlags(detected ? item->flags() | Qt::ItemIsUserCheckable
                             : item->flags() & ~Qt::ItemIsUserCheckable);
     if (detected) item->setCheckState(i < checks.size() ? checks[i] : Qt::Checked);
   }
-  list_->blockSignals(false);
+  ui_->list->blockSignals(false);
   if (!shown.empty()) SelectView(row >= 0 && row < static_cast<int>(shown.size()) ? row : 0);
 
   const cv::Mat1i coverage = CornerCoverage(shown, image_size_, kCoverageCellsX, kCoverageCellsY);
-  coverage_->SetCoverage(coverage, image_size_);
-  coverage_label_->setText(
+  ui_->coverage->SetCoverage(coverage, image_size_);
+  ui_->coverage_label->setText(
       tr("%1 % of the image covered").arg(100.0 * CoverageShare(coverage), 0, 'f', 0));
-  result_->setText(board ? tr("<b>%1 camera</b><br>%2<br>RMS %3 px over %4 views")
-                               .arg(side_ == Side::kLeft ? tr("Left") : tr("Right"),
-                                    IntrinsicsHtml(board->intrinsics, board->distortion))
-                               .arg(board->rms_px, 0, 'f', 3)
-                               .arg(board->views_used)
-                         : QString());
+  ui_->result->setText(board ? tr("<b>%1 camera</b><br>%2<br>RMS %3 px over %4 views")
+                                   .arg(side_ == Side::kLeft ? tr("Left") : tr("Right"),
+                                        IntrinsicsHtml(board->intrinsics, board->distortion))
+                                   .arg(board->rms_px, 0, 'f', 3)
+                                   .arg(board->views_used)
+                             : QString());
 }
 
 void IntrinsicsPage::SelectView(int index) {
   if (index < 0 || index >= static_cast<int>(images_.images.size())) return;
-  if (list_->currentRow() != index) list_->setCurrentRow(index);
+  if (ui_->list->currentRow() != index) ui_->list->setCurrentRow(index);
   const DisplayColors& colors = ColorsFor(CurrentPalette());
   const std::optional<BoardCalibration>& board = state_->camera(side_).board;
   const BoardView& view =
       board && index < static_cast<int>(board->views.size()) ? board->views[index] : views_[index];
-  image_->SetImage(MatToQImage(images_.images[index]));
+  ui_->image->SetImage(MatToQImage(images_.images[index]));
   std::vector<ClickImageView::Mark> marks;
   const QColor color = view.rejected ? colors.target_lost : colors.match;
   for (size_t i = 0; i < view.corners.size(); ++i) {
@@ -286,10 +242,14 @@ void IntrinsicsPage::SelectView(int index) {
     mark.shape = i == 0 ? ClickImageView::Mark::Shape::kSquare : ClickImageView::Mark::Shape::kDot;
     marks.push_back(mark);
   }
-  image_->SetMarks(std::move(marks));
+  ui_->image->SetMarks(std::move(marks));
 }
 
 void IntrinsicsPage::Recalibrate() { Start(false); }
+
+QListWidget* IntrinsicsPage::view_list() const { return ui_->list; }
+
+ClickImageView* IntrinsicsPage::image_view() const { return ui_->image; }
 
 bool IntrinsicsPage::isComplete() const {
   return !busy() && state_->camera(side_).board.has_value();

@@ -12,15 +12,15 @@
 #include <QTimer>
 #include <QWizardPage>
 
-class QLabel;
 class QListWidget;
-class QProgressBar;
-class QPushButton;
+
+namespace Ui {
+class IntrinsicsPage;
+}
 
 namespace lookout::gui {
 
 class ClickImageView;
-class CoverageView;
 
 // One camera's intrinsics from its board images: detection and CalibrateBoard run on a worker
 // (QtConcurrent), the page shows progress, each view with its corners and RMS (rejected views
@@ -39,8 +39,8 @@ class IntrinsicsPage : public QWizardPage {
   // A worker is running, or its result is not yet shown.
   bool busy() const { return busy_; }
   const std::optional<BoardCalibration>& calibration() const { return state_->camera(side_).board; }
-  QListWidget* view_list() const { return list_; }
-  ClickImageView* image_view() const { return image_; }
+  QListWidget* view_list() const;
+  ClickImageView* image_view() const;
   // Shows view `index` with its corners.
   void SelectView(int index);
   // Calibrates again without the unticked views.
@@ -76,15 +76,7 @@ class IntrinsicsPage : public QWizardPage {
   QFutureWatcher<Job> watcher_;
   bool busy_ = false;
   QTimer poll_;
-
-  QLabel* status_ = nullptr;
-  QProgressBar* progress_bar_ = nullptr;
-  QListWidget* list_ = nullptr;
-  ClickImageView* image_ = nullptr;
-  CoverageView* coverage_ = nullptr;
-  QLabel* coverage_label_ = nullptr;
-  QLabel* result_ = nullptr;
-  QPushButton* recalibrate_ = nullptr;
+  std::unique_ptr<Ui::IntrinsicsPage> ui_;  // ui/calibration/intrinsics_page.ui
 };
 
 }  // namespace lookout::gui

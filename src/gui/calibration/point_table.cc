@@ -9,16 +9,9 @@
 
 namespace lookout::gui {
 
-QTableWidget* MakePointTable(const QStringList& headers, int min_width_px, QWidget* parent) {
-  auto* table = new QTableWidget(0, headers.size(), parent);
-  table->setHorizontalHeaderLabels(headers);
-  table->setSelectionBehavior(QAbstractItemView::SelectRows);
-  table->setSelectionMode(QAbstractItemView::SingleSelection);
-  table->verticalHeader()->setVisible(false);
+void SetUpPointTable(QTableWidget* table) {
   table->verticalHeader()->setDefaultSectionSize(table->fontMetrics().height() + 6);
   table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table->setMinimumWidth(min_width_px);
-  return table;
 }
 
 void ShowPageMessage(QLabel* label, const QString& text, bool error) {

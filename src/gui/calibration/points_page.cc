@@ -11,15 +11,11 @@
 
 #include <cmath>
 
+#include "ui_points_page.h"
 #include <QCheckBox>
 #include <QFileDialog>
-#include <QHBoxLayout>
-#include <QHeaderView>
-#include <QLabel>
 #include <QPushButton>
-#include <QSplitter>
 #include <QTableWidget>
-#include <QVBoxLayout>
 #include <opencv2/imgcodecs.hpp>
 
 namespace lookout::gui {
@@ -39,69 +35,32 @@ QTableWidgetItem* Cell(const QString& text, bool editable) {
 }  // namespace
 
 PointsPage::PointsPage(PairCalibrationState* state, Side side, QWidget* parent)
-    : QWizardPage(parent), state_(state), side_(side) {
-  const QString camera = side == Side::kLeft ? tr("left") : tr("right");
-  setTitle(tr("Surveyed points in the %1 camera").arg(camera));
-  setSubTitle(
-      tr("Select a point in the table, then click it in the image (the magnifier shows "
-         "the pixels under the cursor); the next point is selected after each click."));
-  auto* layout = new QVBoxLayout(this);
-  auto* splitter = new QSplitter(Qt::Horizontal, this);
-  image_ = new ClickImageView(splitter);
-  image_->SetPlaceholder(tr("No image"));
-  auto* panel = new QWidget(splitter);
-  auto* panel_layout = new QVBoxLayout(panel);
-  panel_layout->setContentsMargins(0, 0, 0, 0);
-  auto* buttons = new QHBoxLayout;
-  auto* load_survey = new QPushButton(tr("Load survey…"), panel);
-  load_survey->setToolTip(tr("A CSV with the columns name,x_m,y_m,z_m (ship frame)"));
-  auto* load_points = new QPushButton(tr("Load points…"), panel);
-  load_points->setToolTip(tr("A CSV with x_m,y_m,z_m,u_px,v_px: points already measured"));
-  auto* add = new QPushButton(tr("Add"), panel);
-  auto* remove = new QPushButton(tr("Remove"), panel);
-  auto* clear = new QPushButton(tr("Clear pixel"), panel);
-  for (QPushButton* b : {load_survey, load_points, add, remove, clear}) buttons->addWidget(b);
-  buttons->addStretch(1);
-  panel_layout->addLayout(buttons);
-  table_ = MakePointTable(
-      {tr("Name"), tr("X m"), tr("Y m"), tr("Z m"), tr("u px"), tr("v px"), tr("Residual px")}, 560,
-      panel);
-  panel_layout->addWidget(table_, 1);
-  refine_ = new QCheckBox(tr("Refine each click to the corner (sub-pixel)"), panel);
-  refine_->setChecked(true);
-  panel_layout->addWidget(refine_);
-  message_ = new QLabel(panel);
-  message_->setWordWrap(true);
-  message_->setObjectName(QStringLiteral("message"));
-  panel_layout->addWidget(message_);
-  result_ = new QLabel(panel);
-  result_->setWordWrap(true);
-  result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  result_->setObjectName(QStringLiteral("result"));
-  panel_layout->addWidget(result_);
-  splitter->addWidget(image_);
-  splitter->addWidget(panel);
-  splitter->setStretchFactor(0, 1);
-  splitter->setSizes({720, 600});
-  layout->addWidget(splitter, 1);
+    : QWizardPage(parent), state_(state), side_(side), ui_(std::make_unique<Ui::PointsPage>()) {
+  ui_->setupUi(this);
+  setTitle(title().arg(side == Side::kLeft ? tr("left") : tr("right")));
+  ui_->image->SetPlaceholder(tr("No image"));
+  SetUpPointTable(ui_->table);
+  ui_->splitter->setSizes({720, 600});
 
-  connect(image_, &ClickImageView::ImageClicked, this, &PointsPage::ClickPixel);
-  connect(table_, &QTableWidget::cellChanged, this, &PointsPage::OnCellEdited);
-  connect(table_, &QTableWidget::itemSelectionChanged, this, &PointsPage::UpdateMarks);
-  connect(load_survey, &QPushButton::clicked, this, [this] {
+  connect(ui_->image, &ClickImageView::ImageClicked, this, &PointsPage::ClickPixel);
+  connect(ui_->table, &QTableWidget::cellChanged, this, &PointsPage::OnCellEdited);
+  connect(ui_->table, &QTableWidget::itemSelectionChanged, this, &PointsPage::UpdateMarks);
+  connect(ui_->load_survey, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Survey (name,x_m,y_m,z_m)"), {},
                                                       tr("CSV (*.csv);;All files (*)"));
     if (!path.isEmpty()) LoadSurvey(path);
   });
-  connect(load_points, &QPushButton::clicked, this, [this] {
+  connect(ui_->load_points, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getOpenFileName(
         this, tr("Measured points (x_m,y_m,z_m,u_px,v_px)"), {}, tr("CSV (*.csv);;All files (*)"));
     if (!path.isEmpty()) LoadPoints(path);
   });
-  connect(add, &QPushButton::clicked, this, &PointsPage::AddRow);
-  connect(remove, &QPushButton::clicked, this, &PointsPage::RemoveSelectedRow);
-  connect(clear, &QPushButton::clicked, this, &PointsPage::ClearSelectedPixel);
+  connect(ui_->add, &QPushButton::clicked, this, &PointsPage::AddRow);
+  connect(ui_->remove, &QPushButton::clicked, this, &PointsPage::RemoveSelectedRow);
+  connect(ui_->clear, &QPushButton::clicked, this, &PointsPage::ClearSelectedPixel);
 }
+
+PointsPage::~PointsPage() = default;
 
 void PointsPage::initializePage() {
   if (generation_ == state_->generation) {
@@ -120,11 +79,11 @@ void PointsPage::initializePage() {
       if (image_bgr_.empty())
         throw std::runtime_error(in.landmark_images[s].toStdString() + ": not an image");
     }
-    image_->SetImage(MatToQImage(image_bgr_));
+    ui_->image->SetImage(MatToQImage(image_bgr_));
     SetMessage({}, false);
   } catch (const std::exception& e) {
     image_bgr_.release();
-    image_->SetImage({});
+    ui_->image->SetImage({});
     SetMessage(QString::fromStdString(e.what()), true);
   }
   // The other camera's survey, when this one has none yet: the same points, other pixels.
@@ -177,18 +136,18 @@ void PointsPage::SetRows(std::vector<Row> rows) {
 void PointsPage::FillTable() {
   const DisplayColors& colors = ColorsFor(CurrentPalette());
   filling_ = true;
-  const int selected = table_->currentRow();
-  table_->setRowCount(static_cast<int>(rows_.size()));
+  const int selected = ui_->table->currentRow();
+  ui_->table->setRowCount(static_cast<int>(rows_.size()));
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
     const Row& row = rows_[r];
     auto* name = new QTableWidgetItem(QString::fromStdString(row.point.name));
-    table_->setItem(r, kColumnName, name);
+    ui_->table->setItem(r, kColumnName, name);
     for (int a = 0; a < 3; ++a)
-      table_->setItem(r, 1 + a, Cell(QString::number(row.point.position_m[a], 'f', 3), true));
-    table_->setItem(
+      ui_->table->setItem(r, 1 + a, Cell(QString::number(row.point.position_m[a], 'f', 3), true));
+    ui_->table->setItem(
         r, kColumnU,
         Cell(row.placed ? QString::number(row.point.pixel.x(), 'f', 2) : QString(), true));
-    table_->setItem(
+    ui_->table->setItem(
         r, kColumnV,
         Cell(row.placed ? QString::number(row.point.pixel.y(), 'f', 2) : QString(), true));
     QString residual;
@@ -201,22 +160,22 @@ void PointsPage::FillTable() {
       } else {
         color = colors.target;
       }
-    } else if (row.placed && !row.refined && refine_->isChecked()) {
+    } else if (row.placed && !row.refined && ui_->refine->isChecked()) {
       residual = tr("not refined");
       color = colors.target_acquiring;
     }
     QTableWidgetItem* res = Cell(residual, false);
     res->setForeground(color);
-    table_->setItem(r, kColumnResidual, res);
+    ui_->table->setItem(r, kColumnResidual, res);
   }
-  if (selected >= 0 && selected < table_->rowCount()) table_->selectRow(selected);
+  if (selected >= 0 && selected < ui_->table->rowCount()) ui_->table->selectRow(selected);
   filling_ = false;
 }
 
 void PointsPage::OnCellEdited(int r, int column) {
   if (filling_ || r < 0 || r >= static_cast<int>(rows_.size())) return;
   Row& row = rows_[r];
-  const QString text = table_->item(r, column)->text().trimmed();
+  const QString text = ui_->table->item(r, column)->text().trimmed();
   if (column == kColumnName) {
     row.point.name = text.toStdString();
     return;
@@ -228,7 +187,7 @@ void PointsPage::OnCellEdited(int r, int column) {
       row.placed = false;
     } else if (ok) {
       row.point.pixel[column - kColumnU] = value;
-      row.placed = !table_->item(r, column == kColumnU ? kColumnV : kColumnU)->text().isEmpty();
+      row.placed = !ui_->table->item(r, column == kColumnU ? kColumnV : kColumnU)->text().isEmpty();
       row.refined = true;  // typed: taken as measured
     }
   } else if (ok) {
@@ -240,7 +199,7 @@ void PointsPage::OnCellEdited(int r, int column) {
 
 void PointsPage::ClickPixel(const QPointF& image_px) {
   if (image_bgr_.empty()) return;
-  int r = table_->currentRow();
+  int r = ui_->table->currentRow();
   if (r < 0 || r >= static_cast<int>(rows_.size())) {
     SetMessage(rows_.empty() ? tr("Load a survey or add a point first.")
                              : tr("Select the point in the table first."),
@@ -251,14 +210,14 @@ void PointsPage::ClickPixel(const QPointF& image_px) {
   const Eigen::Vector2d click(image_px.x(), image_px.y());
   row.point.pixel = click;
   row.refined = false;
-  if (refine_->isChecked()) {
+  if (ui_->refine->isChecked()) {
     if (const std::optional<Eigen::Vector2d> corner = RefineCorner(image_bgr_, click)) {
       row.point.pixel = *corner;
       row.refined = true;
     }
   }
   row.placed = true;
-  click_warning_ = row.refined || !refine_->isChecked()
+  click_warning_ = row.refined || !ui_->refine->isChecked()
                        ? QString()
                        : tr("No corner near the click on %1: the click itself is used.")
                              .arg(QString::fromStdString(row.point.name));
@@ -271,7 +230,7 @@ void PointsPage::SelectNextUnplaced(int after) {
   for (int k = 1; k <= n; ++k) {
     const int r = (after + k + n) % n;
     if (!rows_[r].placed) {
-      table_->selectRow(r);
+      ui_->table->selectRow(r);
       return;
     }
   }
@@ -280,7 +239,7 @@ void PointsPage::SelectNextUnplaced(int after) {
 bool PointsPage::SelectPoint(const QString& name) {
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
     if (QString::fromStdString(rows_[r].point.name) == name) {
-      table_->selectRow(r);
+      ui_->table->selectRow(r);
       return true;
     }
   }
@@ -342,13 +301,13 @@ void PointsPage::Recalibrate() {
     for (Row& row : rows_) {
       if (row.placed && k < residuals.size()) row.residual = residuals[k++];
     }
-    result_->setText(
+    ui_->result->setText(
         tr("<b>%1 camera</b><br>%2<br>%3")
             .arg(side_ == Side::kLeft ? tr("Left") : tr("Right"),
                  IntrinsicsHtml(calibration->camera.intrinsics, calibration->camera.distortion),
                  PoseHtml(*calibration)));
   } else {
-    result_->clear();
+    ui_->result->clear();
   }
   if (calibration) text = tr("Calibrated from %1 points.").arg(points.size());
   const bool error = !calibration && static_cast<int>(points.size()) >= needed;
@@ -364,7 +323,7 @@ void PointsPage::UpdateMarks() {
   const std::optional<CameraCalibration>& calibration = state_->camera(side_).calibration;
   const std::optional<Camera> camera =
       calibration ? std::optional<Camera>(calibration->camera.InShip()) : std::nullopt;
-  const int selected = table_->currentRow();
+  const int selected = ui_->table->currentRow();
   std::vector<ClickImageView::Mark> marks;
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
     const Row& row = rows_[r];
@@ -400,7 +359,7 @@ void PointsPage::UpdateMarks() {
       marks.push_back(ring);
     }
   }
-  image_->SetMarks(std::move(marks));
+  ui_->image->SetMarks(std::move(marks));
 }
 
 void PointsPage::AddRow() {
@@ -408,11 +367,11 @@ void PointsPage::AddRow() {
   row.point.name = QStringLiteral("P%1").arg(rows_.size() + 1).toStdString();
   rows_.push_back(row);
   FillTable();
-  table_->selectRow(static_cast<int>(rows_.size()) - 1);
+  ui_->table->selectRow(static_cast<int>(rows_.size()) - 1);
 }
 
 void PointsPage::RemoveSelectedRow() {
-  const int r = table_->currentRow();
+  const int r = ui_->table->currentRow();
   if (r < 0 || r >= static_cast<int>(rows_.size())) return;
   rows_.erase(rows_.begin() + r);
   FillTable();
@@ -420,17 +379,21 @@ void PointsPage::RemoveSelectedRow() {
 }
 
 void PointsPage::ClearSelectedPixel() {
-  const int r = table_->currentRow();
+  const int r = ui_->table->currentRow();
   if (r < 0 || r >= static_cast<int>(rows_.size())) return;
   rows_[r].placed = false;
   Recalibrate();
 }
 
 void PointsPage::SetMessage(const QString& text, bool error) {
-  ShowPageMessage(message_, text, error);
+  ShowPageMessage(ui_->message, text, error);
 }
 
-QString PointsPage::message() const { return message_->text(); }
+QString PointsPage::message() const { return ui_->message->text(); }
+
+QTableWidget* PointsPage::table() const { return ui_->table; }
+
+ClickImageView* PointsPage::image_view() const { return ui_->image; }
 
 bool PointsPage::isComplete() const { return state_->camera(side_).calibration.has_value(); }
 

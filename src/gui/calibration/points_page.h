@@ -2,6 +2,7 @@
 
 #include "gui/calibration/pair_calibration_state.h"
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -9,9 +10,11 @@
 #include <QWizardPage>
 #include <opencv2/core.hpp>
 
-class QCheckBox;
-class QLabel;
 class QTableWidget;
+
+namespace Ui {
+class PointsPage;
+}
 
 namespace lookout::gui {
 
@@ -33,6 +36,7 @@ class PointsPage : public QWizardPage {
   static constexpr int kColumnResidual = 6;
 
   PointsPage(PairCalibrationState* state, Side side, QWidget* parent = nullptr);
+  ~PointsPage() override;
 
   void initializePage() override;
   bool isComplete() const override;
@@ -51,8 +55,8 @@ class PointsPage : public QWizardPage {
     return state_->camera(side_).calibration;
   }
   QString message() const;
-  QTableWidget* table() const { return table_; }
-  ClickImageView* image_view() const { return image_; }
+  QTableWidget* table() const;
+  ClickImageView* image_view() const;
 
  private:
   struct Row {
@@ -78,15 +82,10 @@ class PointsPage : public QWizardPage {
   int generation_ = -1;
   cv::Mat image_bgr_;
   std::vector<Row> rows_;
-  bool filling_ = false;
-  QString click_warning_;  // about the last click (no corner found there)  // the table is being
-                           // filled: its edits are not the user's
+  bool filling_ = false;   // the table is being filled: its edits are not the user's
+  QString click_warning_;  // about the last click (no corner found there)
 
-  ClickImageView* image_ = nullptr;
-  QTableWidget* table_ = nullptr;
-  QCheckBox* refine_ = nullptr;
-  QLabel* message_ = nullptr;
-  QLabel* result_ = nullptr;
+  std::unique_ptr<Ui::PointsPage> ui_;  // ui/calibration/points_page.ui
 };
 
 }  // namespace lookout::gui

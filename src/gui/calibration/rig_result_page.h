@@ -3,19 +3,19 @@
 #include "core/calib/rig_calibration.h"
 #include "gui/calibration/pair_calibration_state.h"
 
+#include <memory>
 #include <optional>
 
 #include <QString>
 #include <QWizardPage>
 
-class QLabel;
-class QLineEdit;
-class QPushButton;
 class QTableWidget;
 
-namespace lookout::gui {
+namespace Ui {
+class RigResultPage;
+}
 
-class LinePlot;
+namespace lookout::gui {
 
 // Last page of the camera pair wizard: the two cameras in one rig (ComposeRig), K, φ, T,
 // baseline and residuals, the expected range error at 0.5, 1 and 2 NM (ReportRig), Save (a
@@ -25,6 +25,7 @@ class RigResultPage : public QWizardPage {
 
  public:
   RigResultPage(PairCalibrationState* state, QWidget* parent = nullptr);
+  ~RigResultPage() override;
 
   void initializePage() override;
 
@@ -34,7 +35,7 @@ class RigResultPage : public QWizardPage {
   bool SaveTo(const QString& path);
   QString saved_path() const { return saved_path_; }
   QString message() const;
-  QTableWidget* error_table() const { return errors_; }
+  QTableWidget* error_table() const;
 
  signals:
   // Apply: the rig file (saved first) should be used for the open recording.
@@ -47,15 +48,7 @@ class RigResultPage : public QWizardPage {
   std::optional<StereoRig> rig_;
   std::optional<RigCalibrationReport> report_;
   QString saved_path_;
-
-  QLineEdit* name_ = nullptr;
-  QLabel* cameras_ = nullptr;
-  QLabel* summary_ = nullptr;
-  QTableWidget* errors_ = nullptr;
-  LinePlot* plot_ = nullptr;
-  QPushButton* save_ = nullptr;
-  QPushButton* apply_ = nullptr;
-  QLabel* message_ = nullptr;
+  std::unique_ptr<Ui::RigResultPage> ui_;  // ui/calibration/rig_result_page.ui
 };
 
 }  // namespace lookout::gui

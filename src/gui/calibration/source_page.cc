@@ -2,155 +2,53 @@
 
 #include "gui/calibration/calibration_inputs.h"
 
+#include "ui_source_page.h"
 #include <QCheckBox>
-#include <QComboBox>
 #include <QDir>
-#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFormLayout>
-#include <QGroupBox>
-#include <QHBoxLayout>
-#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
-#include <QSpinBox>
-#include <QVBoxLayout>
 
 namespace lookout::gui {
 
 SourcePage::SourcePage(PairCalibrationState* state, QWidget* parent)
-    : QWizardPage(parent), state_(state) {
-  setTitle(tr("Images"));
-  setSubTitle(
-      tr("Where each camera's board images and its view of the surveyed points come from."));
-  auto* layout = new QVBoxLayout(this);
-
-  auto* source = new QGroupBox(tr("Source"), this);
-  auto* source_layout = new QVBoxLayout(source);
-  folders_radio_ = new QRadioButton(tr("Image files (a folder per camera, or one folder with "
-                                       "left*/right* names)"),
-                                    source);
-  recording_radio_ = new QRadioButton(tr("A recording (frames of both cameras)"), source);
+    : QWizardPage(parent), state_(state), ui_(std::make_unique<Ui::SourcePage>()) {
+  ui_->setupUi(this);
+  board_folder_ = {ui_->left_board_folder, ui_->right_board_folder};
+  landmark_image_ = {ui_->left_landmark_image, ui_->right_landmark_image};
   // Live cameras: the board and the points are taken from a recording of them, made first.
-  auto* live = new QWidget(source);
-  auto* live_layout = new QHBoxLayout(live);
-  live_layout->setContentsMargins(0, 0, 0, 0);
-  auto* live_text = new QLabel(tr("Live cameras: connect and record them showing the board and "
-                                  "the surveyed points, then choose that recording above."),
-                               live);
-  live_text->setWordWrap(true);
-  auto* connect_cameras = new QPushButton(tr("Connect cameras…"), live);
-  connect_cameras->setObjectName(QStringLiteral("connect_cameras"));
-  connect(connect_cameras, &QPushButton::clicked, this, &SourcePage::ConnectCamerasRequested);
-  live_layout->addWidget(live_text, 1);
-  live_layout->addWidget(connect_cameras);
-  folders_radio_->setChecked(true);
-  source_layout->addWidget(folders_radio_);
-  auto* folder_form = new QFormLayout;
-  folder_form->setContentsMargins(24, 0, 0, 0);
-  for (int side = 0; side < 2; ++side) {
-    const QString name = side == 0 ? tr("left") : tr("right");
-    QWidget* board_row =
-        MakeFolderRow(&board_folder_[side], true, tr("Board images, %1 camera").arg(name));
-    QWidget* landmark_row = MakeFolderRow(&landmark_image_[side], false,
-                                          tr("Surveyed points image, %1 camera").arg(name));
-    folder_form->addRow(tr("Board images, %1:").arg(name), board_row);
-    folder_form->addRow(tr("Points image, %1:").arg(name), landmark_row);
-    folder_widgets_ << board_row << landmark_row;
-  }
-  source_layout->addLayout(folder_form);
-  source_layout->addWidget(recording_radio_);
-  auto* recording_form = new QFormLayout;
-  recording_form->setContentsMargins(24, 0, 0, 0);
-  QWidget* recording_row = MakeFolderRow(&recording_, true, tr("Recording folder"));
-  recording_form->addRow(tr("Recording:"), recording_row);
-  auto* frames = new QWidget(source);
-  auto* frames_layout = new QHBoxLayout(frames);
-  frames_layout->setContentsMargins(0, 0, 0, 0);
-  first_frame_ = new QSpinBox(frames);
-  first_frame_->setRange(0, 10'000'000);
-  frame_step_ = new QSpinBox(frames);
-  frame_step_->setRange(1, 10'000);
-  frame_step_->setValue(10);
-  max_views_ = new QSpinBox(frames);
-  max_views_->setRange(3, 200);
-  max_views_->setValue(30);
-  frames_layout->addWidget(new QLabel(tr("from frame"), frames));
-  frames_layout->addWidget(first_frame_);
-  frames_layout->addWidget(new QLabel(tr("every"), frames));
-  frames_layout->addWidget(frame_step_);
-  frames_layout->addWidget(new QLabel(tr("frames, at most"), frames));
-  frames_layout->addWidget(max_views_);
-  frames_layout->addWidget(new QLabel(tr("views"), frames));
-  frames_layout->addStretch(1);
-  recording_form->addRow(tr("Board views:"), frames);
-  landmark_frame_ = new QSpinBox(source);
-  landmark_frame_->setRange(0, 10'000'000);
-  auto* landmark_row = new QWidget(source);
-  auto* landmark_layout = new QHBoxLayout(landmark_row);
-  landmark_layout->setContentsMargins(0, 0, 0, 0);
-  landmark_layout->addWidget(landmark_frame_);
-  landmark_layout->addStretch(1);
-  recording_form->addRow(tr("Points clicked in frame:"), landmark_row);
-  recording_widgets_ << recording_row << frames << landmark_row;
-  source_layout->addLayout(recording_form);
-  source_layout->addWidget(live);
-  layout->addWidget(source);
+  connect(ui_->connect_cameras, &QPushButton::clicked, this, &SourcePage::ConnectCamerasRequested);
+  ConnectBrowse(ui_->left_board_folder, ui_->left_board_browse, true,
+                tr("Board images, %1 camera").arg(tr("left")));
+  ConnectBrowse(ui_->left_landmark_image, ui_->left_landmark_browse, false,
+                tr("Surveyed points image, %1 camera").arg(tr("left")));
+  ConnectBrowse(ui_->right_board_folder, ui_->right_board_browse, true,
+                tr("Board images, %1 camera").arg(tr("right")));
+  ConnectBrowse(ui_->right_landmark_image, ui_->right_landmark_browse, false,
+                tr("Surveyed points image, %1 camera").arg(tr("right")));
+  ConnectBrowse(ui_->recording, ui_->recording_browse, true, tr("Recording folder"));
+  folder_widgets_ << ui_->left_board_row << ui_->left_landmark_row << ui_->right_board_row
+                  << ui_->right_landmark_row;
+  recording_widgets_ << ui_->recording_row << ui_->frames << ui_->landmark_row;
+  board_widgets_ << ui_->board_kind << ui_->board_cols << ui_->board_rows << ui_->square_mm;
+  const BoardSpec board;
+  ui_->board_cols->setValue(board.cols);
+  ui_->board_rows->setValue(board.rows);
+  ui_->square_mm->setValue(board.square_m * 1000.0);
 
-  auto* board = new QGroupBox(tr("Calibration board"), this);
-  auto* board_form = new QFormLayout(board);
-  board_form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
-  use_board_ = new QCheckBox(
-      tr("Intrinsics from board images (else from the surveyed points alone)"), board);
-  use_board_->setChecked(true);
-  board_form->addRow(use_board_);
-  board_kind_ = new QComboBox(board);
-  board_kind_->addItem(tr("Chessboard (inner corners)"));
-  board_kind_->addItem(tr("ChArUco (squares)"));
-  board_cols_ = new QSpinBox(board);
-  board_cols_->setRange(2, 60);
-  board_cols_->setValue(BoardSpec{}.cols);
-  board_rows_ = new QSpinBox(board);
-  board_rows_->setRange(2, 60);
-  board_rows_->setValue(BoardSpec{}.rows);
-  square_mm_ = new QDoubleSpinBox(board);
-  square_mm_->setRange(1.0, 1000.0);
-  square_mm_->setDecimals(1);
-  square_mm_->setSuffix(tr(" mm"));
-  square_mm_->setValue(BoardSpec{}.square_m * 1000.0);
-  for (QWidget* w : std::initializer_list<QWidget*>{board_cols_, board_rows_, square_mm_})
-    w->setMinimumWidth(110);
-  board_form->addRow(tr("Kind:"), board_kind_);
-  board_form->addRow(tr("Columns:"), board_cols_);
-  board_form->addRow(tr("Rows:"), board_rows_);
-  board_form->addRow(tr("Square:"), square_mm_);
-  board_widgets_ << board_kind_ << board_cols_ << board_rows_ << square_mm_;
-  layout->addWidget(board);
-
-  message_ = new QLabel(this);
-  message_->setWordWrap(true);
-  message_->setObjectName(QStringLiteral("message"));
-  layout->addWidget(message_);
-  layout->addStretch(1);
-
-  for (QRadioButton* radio : {folders_radio_, recording_radio_}) {
+  for (QRadioButton* radio : {ui_->folders_radio, ui_->recording_radio}) {
     connect(radio, &QRadioButton::toggled, this, [this] { UpdateEnabled(); });
   }
-  connect(use_board_, &QCheckBox::toggled, this, [this] { UpdateEnabled(); });
+  connect(ui_->use_board, &QCheckBox::toggled, this, [this] { UpdateEnabled(); });
   UpdateEnabled();
 }
 
-QWidget* SourcePage::MakeFolderRow(QLineEdit** edit, bool folder, const QString& title) {
-  auto* row = new QWidget(this);
-  auto* layout = new QHBoxLayout(row);
-  layout->setContentsMargins(0, 0, 0, 0);
-  *edit = new QLineEdit(row);
-  auto* browse = new QPushButton(tr("Browse…"), row);
-  layout->addWidget(*edit, 1);
-  layout->addWidget(browse);
-  QLineEdit* line = *edit;
+SourcePage::~SourcePage() = default;
+
+void SourcePage::ConnectBrowse(QLineEdit* line, QPushButton* browse, bool folder,
+                               const QString& title) {
   connect(line, &QLineEdit::textChanged, this, &SourcePage::completeChanged);
   connect(browse, &QPushButton::clicked, this, [this, line, folder, title] {
     const QString start = line->text().isEmpty() ? QDir::homePath() : line->text();
@@ -160,66 +58,65 @@ QWidget* SourcePage::MakeFolderRow(QLineEdit** edit, bool folder, const QString&
                                               tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)"));
     if (!path.isEmpty()) line->setText(path);
   });
-  return row;
 }
 
 void SourcePage::UpdateEnabled() {
-  const bool folders = folders_radio_->isChecked();
+  const bool folders = ui_->folders_radio->isChecked();
   for (QWidget* w : folder_widgets_) w->setEnabled(folders);
   for (QWidget* w : recording_widgets_) w->setEnabled(!folders);
-  for (QWidget* w : board_widgets_) w->setEnabled(use_board_->isChecked());
+  for (QWidget* w : board_widgets_) w->setEnabled(ui_->use_board->isChecked());
   // Board image folders mean nothing without a board.
   for (QLineEdit* edit : board_folder_)
-    edit->parentWidget()->setEnabled(folders && use_board_->isChecked());
+    edit->parentWidget()->setEnabled(folders && ui_->use_board->isChecked());
   emit completeChanged();
 }
 
 void SourcePage::SetImageFolders(const QString& left, const QString& right) {
-  folders_radio_->setChecked(true);
+  ui_->folders_radio->setChecked(true);
   board_folder_[0]->setText(left);
   board_folder_[1]->setText(right);
 }
 
 void SourcePage::SetLandmarkImages(const QString& left, const QString& right) {
-  folders_radio_->setChecked(true);
+  ui_->folders_radio->setChecked(true);
   landmark_image_[0]->setText(left);
   landmark_image_[1]->setText(right);
 }
 
 void SourcePage::SetRecording(const QString& dir, int landmark_frame) {
-  recording_radio_->setChecked(true);
-  recording_->setText(dir);
-  landmark_frame_->setValue(landmark_frame);
+  ui_->recording_radio->setChecked(true);
+  ui_->recording->setText(dir);
+  ui_->landmark_frame->setValue(landmark_frame);
 }
 
 void SourcePage::SetBoard(const BoardSpec& board) {
-  board_kind_->setCurrentIndex(board.kind == BoardSpec::Kind::kCharuco ? 1 : 0);
-  board_cols_->setValue(board.cols);
-  board_rows_->setValue(board.rows);
-  square_mm_->setValue(board.square_m * 1000.0);
+  ui_->board_kind->setCurrentIndex(board.kind == BoardSpec::Kind::kCharuco ? 1 : 0);
+  ui_->board_cols->setValue(board.cols);
+  ui_->board_rows->setValue(board.rows);
+  ui_->square_mm->setValue(board.square_m * 1000.0);
 }
 
-void SourcePage::SetUseBoard(bool use) { use_board_->setChecked(use); }
+void SourcePage::SetUseBoard(bool use) { ui_->use_board->setChecked(use); }
 
 PairCalibrationInputs SourcePage::Collect() const {
   PairCalibrationInputs in;
-  in.kind = folders_radio_->isChecked() ? PairCalibrationInputs::Kind::kImageFolders
-                                        : PairCalibrationInputs::Kind::kRecording;
+  in.kind = ui_->folders_radio->isChecked() ? PairCalibrationInputs::Kind::kImageFolders
+                                            : PairCalibrationInputs::Kind::kRecording;
   for (int side = 0; side < 2; ++side) {
     in.board_folders[side] = board_folder_[side]->text().trimmed();
     in.landmark_images[side] = landmark_image_[side]->text().trimmed();
   }
-  in.recording_dir = recording_->text().trimmed();
-  in.first_frame = first_frame_->value();
-  in.frame_step = frame_step_->value();
-  in.max_views = max_views_->value();
-  in.landmark_frame = landmark_frame_->value();
-  in.use_board = use_board_->isChecked();
-  in.board.kind =
-      board_kind_->currentIndex() == 1 ? BoardSpec::Kind::kCharuco : BoardSpec::Kind::kChessboard;
-  in.board.cols = board_cols_->value();
-  in.board.rows = board_rows_->value();
-  in.board.square_m = square_mm_->value() / 1000.0;
+  in.recording_dir = ui_->recording->text().trimmed();
+  in.first_frame = ui_->first_frame->value();
+  in.frame_step = ui_->frame_step->value();
+  in.max_views = ui_->max_views->value();
+  in.landmark_frame = ui_->landmark_frame->value();
+  in.use_board = ui_->use_board->isChecked();
+  in.board.kind = ui_->board_kind->currentIndex() == 1 ? BoardSpec::Kind::kCharuco
+                                                       : BoardSpec::Kind::kChessboard;
+  in.board.cols = ui_->board_cols->value();
+  in.board.rows = ui_->board_rows->value();
+  in.board.square_m = ui_->square_mm->value() / 1000.0;
   return in;
 }
 
@@ -254,7 +151,7 @@ bool SourcePage::validatePage() {
       problem = QString::fromStdString(e.what());
     }
   }
-  message_->setText(problem);
+  ui_->message->setText(problem);
   if (!problem.isEmpty()) return false;
   state_->inputs = in;
   ++state_->generation;

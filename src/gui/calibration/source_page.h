@@ -3,16 +3,16 @@
 #include "gui/calibration/pair_calibration_state.h"
 
 #include <array>
+#include <memory>
 
 #include <QWizardPage>
 
-class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
-class QLabel;
 class QLineEdit;
-class QRadioButton;
-class QSpinBox;
+class QPushButton;
+
+namespace Ui {
+class SourcePage;
+}
 
 namespace lookout::gui {
 
@@ -24,6 +24,7 @@ class SourcePage : public QWizardPage {
 
  public:
   SourcePage(PairCalibrationState* state, QWidget* parent = nullptr);
+  ~SourcePage() override;
 
   // What the browse buttons fill in (tests call them directly).
   void SetImageFolders(const QString& left, const QString& right);
@@ -42,25 +43,14 @@ class SourcePage : public QWizardPage {
   void ConnectCamerasRequested();
 
  private:
-  QWidget* MakeFolderRow(QLineEdit** edit, bool folder, const QString& title);
+  // A path field of the form and its Browse… button, which asks for a folder or an image.
+  void ConnectBrowse(QLineEdit* edit, QPushButton* browse, bool folder, const QString& title);
   void UpdateEnabled();
 
   PairCalibrationState* state_;
-  QRadioButton* folders_radio_ = nullptr;
-  QRadioButton* recording_radio_ = nullptr;
+  std::unique_ptr<Ui::SourcePage> ui_;  // ui/calibration/source_page.ui
   std::array<QLineEdit*, 2> board_folder_{};
   std::array<QLineEdit*, 2> landmark_image_{};
-  QLineEdit* recording_ = nullptr;
-  QSpinBox* first_frame_ = nullptr;
-  QSpinBox* frame_step_ = nullptr;
-  QSpinBox* max_views_ = nullptr;
-  QSpinBox* landmark_frame_ = nullptr;
-  QCheckBox* use_board_ = nullptr;
-  QComboBox* board_kind_ = nullptr;
-  QSpinBox* board_cols_ = nullptr;
-  QSpinBox* board_rows_ = nullptr;
-  QDoubleSpinBox* square_mm_ = nullptr;
-  QLabel* message_ = nullptr;
   QList<QWidget*> folder_widgets_, recording_widgets_, board_widgets_;
 };
 
