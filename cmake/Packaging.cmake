@@ -80,7 +80,10 @@ set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 set(CPACK_STRIP_FILES ON)
 # dpkg-shlibdeps turns the linked libraries into Debian package dependencies.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg, gstreamer1.0-plugins-good, gstreamer1.0-libav")
+# libqt5multimedia5-plugins: the audio outputs the alert tones play on (without it alerts are
+# visual only, and the status bar says so).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
+    "ffmpeg, gstreamer1.0-plugins-good, gstreamer1.0-libav, libqt5multimedia5-plugins")
 # Read by packaging/CPackProjectConfig.cmake when cpack runs.
 set(CPACK_LOOKOUT_DATA_DIR "${LOOKOUT_DATA_DIR}")
 set(CPACK_LOOKOUT_DATA_DIR_RELATIVE "${CMAKE_INSTALL_DATADIR}/lookout")

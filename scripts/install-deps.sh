@@ -11,6 +11,8 @@ packages=(
   libcli11-dev libspdlog-dev libfmt-dev
   # GUI: Qt 5.15 and the VTK 9.1 built against it
   qtbase5-dev qtbase5-dev-tools libqt5opengl5-dev libvtk9-dev libvtk9-qt-dev
+  # the alert tones: Qt Multimedia, and its audio plugins (PulseAudio, ALSA) to find an output
+  qtmultimedia5-dev libqt5multimedia5-plugins
   # video codecs for recordings (FFV1 in Matroska), the libav the writer uses, tools to inspect them
   ffmpeg libavformat-dev libavcodec-dev libavutil-dev
   # GStreamer back-end for live cameras (rtspsrc, decoders); -ugly has x264enc, -rtsp and the
@@ -22,8 +24,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
   # geodesy of the navigation layer (src/core/nav/geodesy.cc, issue 18)
   libgeographiclib-dev
-  # gpsdecode, the independent AIS decoder the nav tests compare against (issue 18)
-  gpsd-clients
+  # gpsdecode, the independent AIS decoder the nav tests compare against (issue 18); gpsd and
+  # gpsfake (gpsd-clients) for the bridge tests' real gpsd; libgps for the gpsd:// input
+  gpsd-clients gpsd libgps-dev
   # the Debian package: dpkg-shlibdeps for its dependencies, lintian and desktop-file-validate
   # to check it (scripts/check-package.sh)
   dpkg-dev lintian desktop-file-utils

@@ -45,5 +45,6 @@ void AddHorizonCommand(CLI::App& app, const GlobalOptions& global);
 void AddCalibrateCommand(CLI::App& app, const GlobalOptions& global);
 void AddRecordCommand(CLI::App& app, const GlobalOptions& global);
 void AddWatchCommand(CLI::App& app, const GlobalOptions& global);
+void AddNavCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace lookout::cli

@@ -41,6 +41,22 @@ nlohmann::json ErrorsJson(const TrackErrors& e) {
           {"cpa_error_rms_m", Value(e.cpa_error_rms_m)}};
 }
 
+nlohmann::json QuantilesJson(const ErrorQuantiles& q) {
+  return {{"count", q.count}, {"median", Value(q.median)}, {"p95", Value(q.p95)}};
+}
+
+nlohmann::json VectorErrorsJson(const VectorErrors& e) {
+  return {{"course_deg", QuantilesJson(e.course_deg)}, {"speed_kn", QuantilesJson(e.speed_kn)}};
+}
+
+nlohmann::json SwitchesJson(const std::vector<TargetEvaluation::Switch>& switches) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& s : switches) {
+    out.push_back({{"time_s", s.time_s}, {"from_id", s.from_id}, {"to_id", s.to_id}});
+  }
+  return out;
+}
+
 nlohmann::json TargetJson(const TargetEvaluation& t) {
   return {{"name", t.name},
           {"type", t.type},
@@ -53,7 +69,60 @@ nlohmann::json TargetJson(const TargetEvaluation& t) {
           {"id_switches", t.id_switches},
           {"missed", t.missed},
           {"all", ErrorsJson(t.all)},
-          {"settled", ErrorsJson(t.settled)}};
+          {"settled", ErrorsJson(t.settled)},
+          {"scored_frames", t.scored_frames},
+          {"duplicate_frames", t.duplicate_frames},
+          {"duplicate_share", Value(t.duplicate_share)},
+          {"longest_duplicate_s", t.longest_duplicate_s},
+          {"tracks_on", t.tracks_on},
+          {"first_valid_vector_s", Value(t.first_valid_vector_s)},
+          {"time_to_valid_vector_s", Value(t.time_to_valid_vector_s)},
+          {"vector_errors", VectorErrorsJson(t.vector_errors)},
+          {"mot_switches", SwitchesJson(t.mot_switches)}};
+}
+
+nlohmann::json SummaryJson(const TrackEvaluation& e) {
+  const DuplicateSummary& d = e.duplicates;
+  const ClearMot& m = e.clear_mot;
+  const IdentityScores& id = e.identity;
+  nlohmann::json assignment = nlohmann::json::array();
+  for (const auto& [truth, track] : id.assignment) assignment.push_back({truth, track});
+  return {{"duplicates",
+           {{"scored_target_frames", d.scored_target_frames},
+            {"duplicate_target_frames", d.duplicate_target_frames},
+            {"share", Value(d.share)},
+            {"frames_with_targets", d.frames_with_targets},
+            {"frames_with_duplicates", d.frames_with_duplicates},
+            {"frame_share", Value(d.frame_share)},
+            {"longest_s", d.longest_s},
+            {"longest_target", d.longest_target}}},
+          {"fragmentation",
+           {{"tracks_per_target", Value(e.tracks_per_target)},
+            {"targets_with_tracks", e.targets_with_tracks}}},
+          {"clear_mot",
+           {{"mota", Value(m.mota)},
+            {"motp_m", Value(m.motp_m)},
+            {"truth", m.truth},
+            {"matches", m.matches},
+            {"misses", m.misses},
+            {"false_positives", m.false_positives},
+            {"switches", m.switches}}},
+          {"identity",
+           {{"idf1", Value(id.idf1)},
+            {"idp", Value(id.idp)},
+            {"idr", Value(id.idr)},
+            {"idtp", id.idtp},
+            {"idfp", id.idfp},
+            {"idfn", id.idfn},
+            {"truth", id.truth},
+            {"hypotheses", id.hypotheses}}},
+          {"valid_vector",
+           {{"rule", e.valid_vector_rule},
+            {"targets_with", e.targets_with_valid_vector},
+            {"targets_without", e.targets_without_valid_vector},
+            {"time_to_valid_median_s", Value(e.time_to_valid_vector_median_s)},
+            {"time_to_valid_max_s", Value(e.time_to_valid_vector_max_s)}}},
+          {"vector_errors", VectorErrorsJson(e.vector_errors)}};
 }
 
 std::string IdList(const std::vector<int>& ids) {
@@ -92,6 +161,74 @@ std::string Table(const TrackEvaluation& e) {
   return text.str();
 }
 
+// The per-target table of issue 20: duplicates, fragmentation, valid vectors and their errors.
+std::string ObjectTable(const TrackEvaluation& e) {
+  std::ostringstream text;
+  char row[256];
+  std::snprintf(row, sizeof(row), "  %-16s %5s %9s %3s %8s %10s %7s %7s %7s %7s  %s\n", "target",
+                "dup_%", "dup_max_s", "mme", "valid_s", "to_valid_s", "crs_med", "crs_p95",
+                "spd_med", "spd_p95", "tracks on it");
+  text << row;
+  for (const TargetEvaluation& t : e.targets) {
+    if (t.scored_frames == 0) continue;
+    const VectorErrors& v = t.vector_errors;
+    const std::string tracks = std::to_string(t.tracks_on.size()) + ": " + IdList(t.tracks_on);
+    std::snprintf(row, sizeof(row), "  %-16s %5s %9.1f %3d %8s %10s %7s %7s %7s %7s  %s\n",
+                  t.name.substr(0, 16).c_str(), Cell("%.1f", 100.0 * t.duplicate_share).c_str(),
+                  t.longest_duplicate_s, static_cast<int>(t.mot_switches.size()),
+                  Cell("%.1f", t.first_valid_vector_s).c_str(),
+                  Cell("%.1f", t.time_to_valid_vector_s).c_str(),
+                  Cell("%.2f", v.course_deg.median).c_str(), Cell("%.2f", v.course_deg.p95).c_str(),
+                  Cell("%.2f", v.speed_kn.median).c_str(), Cell("%.2f", v.speed_kn.p95).c_str(),
+                  tracks.c_str());
+    text << row;
+  }
+  return text.str();
+}
+
+// "CLEAR-MOT mismatches: ferry 31.2 s 3 -> 7, ..." when there are any.
+std::string SwitchList(const TrackEvaluation& e) {
+  std::string list;
+  char item[96];
+  for (const TargetEvaluation& t : e.targets) {
+    for (const auto& s : t.mot_switches) {
+      std::snprintf(item, sizeof(item), "%s%s %.1f s %d -> %d", list.empty() ? "" : ", ",
+                    t.name.c_str(), s.time_s, s.from_id, s.to_id);
+      list += item;
+    }
+  }
+  return list.empty() ? "" : "CLEAR-MOT mismatches: " + list + "\n";
+}
+
+std::string Summary(const TrackEvaluation& e) {
+  const DuplicateSummary& d = e.duplicates;
+  const ClearMot& m = e.clear_mot;
+  const IdentityScores& id = e.identity;
+  const VectorErrors& v = e.vector_errors;
+  std::ostringstream text;
+  text << "duplicates: " << Cell("%.1f", 100.0 * d.share) << " % of target-frames ("
+       << d.duplicate_target_frames << " of " << d.scored_target_frames << "), "
+       << Cell("%.1f", 100.0 * d.frame_share) << " % of frames (" << d.frames_with_duplicates
+       << " of " << d.frames_with_targets << "), longest " << Cell("%.1f", d.longest_s) << " s"
+       << (d.longest_target.empty() ? "" : " (" + d.longest_target + ")") << "\n"
+       << SwitchList(e) << "fragmentation: " << Cell("%.2f", e.tracks_per_target)
+       << " tracks per tracked target (" << e.targets_with_tracks << " targets)\n"
+       << "CLEAR-MOT: MOTA " << Cell("%.3f", m.mota) << ", MOTP " << Cell("%.1f", m.motp_m)
+       << " m (truth " << m.truth << ", matches " << m.matches << ", misses " << m.misses
+       << ", false positives " << m.false_positives << ", switches " << m.switches << ")\n"
+       << "identity: IDF1 " << Cell("%.3f", id.idf1) << ", IDP " << Cell("%.3f", id.idp) << ", IDR "
+       << Cell("%.3f", id.idr) << " (IDTP " << id.idtp << ", IDFP " << id.idfp << ", IDFN "
+       << id.idfn << ")\n"
+       << "valid vector, judged " << e.valid_vector_rule << ": " << e.targets_with_valid_vector
+       << " of " << e.targets_with_tracks << " tracked targets, time to it median "
+       << Cell("%.1f", e.time_to_valid_vector_median_s) << " s, max "
+       << Cell("%.1f", e.time_to_valid_vector_max_s) << " s\n"
+       << "vector error once valid: course median " << Cell("%.2f", v.course_deg.median)
+       << " deg, p95 " << Cell("%.2f", v.course_deg.p95) << " deg; speed median "
+       << Cell("%.2f", v.speed_kn.median) << " kn, p95 " << Cell("%.2f", v.speed_kn.p95) << " kn\n";
+  return text.str();
+}
+
 void RunEvaluate(const EvaluateArgs& args, const GlobalOptions& global) {
   CheckNamingFlags([&args] { args.options.Check(); });
   const RecordingReader reader(args.recording);
@@ -112,24 +249,29 @@ void RunEvaluate(const EvaluateArgs& args, const GlobalOptions& global) {
        << Table(e) << "\n"
        << "overall: " << Cell("%.2f", e.false_tracks_per_min) << " false tracks per minute ("
        << e.false_track_ids.size() << ": ids " << IdList(e.false_track_ids) << "), "
-       << e.id_switches << " ID switches, " << e.missed_targets << " missed targets\n";
+       << e.id_switches << " ID switches, " << e.missed_targets << " missed targets\n\n"
+       << "duplicates (two or more tracks lying on one target), CLEAR-MOT mismatches (mme), "
+       << "valid vectors (valid_s: first time; to_valid_s: from first visible), their errors "
+       << "once valid (median and 95th percentile of |error|) and fragmentation (tracks on it):\n"
+       << ObjectTable(e) << "\n"
+       << Summary(e);
   nlohmann::json targets = nlohmann::json::array();
   for (const TargetEvaluation& t : e.targets) targets.push_back(TargetJson(t));
-  Emit(global,
-       {{"recording", args.recording},
-        {"tracks_file", args.tracks},
-        {"frames", truth.size()},
-        {"duration_s", e.duration_s},
-        {"max_range_m", args.options.max_range_m},
-        {"settle_s", args.options.settle_s},
-        {"tracks", e.tracks},
-        {"targets", targets},
-        {"false_tracks", e.false_track_ids.size()},
-        {"false_track_ids", e.false_track_ids},
-        {"false_tracks_per_min", Value(e.false_tracks_per_min)},
-        {"id_switches", e.id_switches},
-        {"missed_targets", e.missed_targets}},
-       text.str());
+  nlohmann::json json = {{"recording", args.recording},
+                         {"tracks_file", args.tracks},
+                         {"frames", truth.size()},
+                         {"duration_s", e.duration_s},
+                         {"max_range_m", args.options.max_range_m},
+                         {"settle_s", args.options.settle_s},
+                         {"tracks", e.tracks},
+                         {"targets", targets},
+                         {"false_tracks", e.false_track_ids.size()},
+                         {"false_track_ids", e.false_track_ids},
+                         {"false_tracks_per_min", Value(e.false_tracks_per_min)},
+                         {"id_switches", e.id_switches},
+                         {"missed_targets", e.missed_targets}};
+  json.update(SummaryJson(e));
+  Emit(global, json, text.str());
 }
 
 }  // namespace
@@ -146,6 +288,13 @@ void AddEvaluateCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option(
       "--settle-s", args->options.settle_s,
       "Score course, speed and CPA from this long after the first track, s (default 60)");
+  sub->add_option("--valid-course-deg", args->options.valid_course_deg,
+                  "A vector is valid once its course stays within this of the truth, deg "
+                  "(default 3)");
+  sub->add_option("--valid-speed-kn", args->options.valid_speed_kn,
+                  "... and its speed within this, kn (default 0.5)");
+  sub->add_option("--valid-hold-s", args->options.valid_hold_s,
+                  "... for this long, s (default 10)");
   sub->callback([args, &global] { RunEvaluate(*args, global); });
 }
 

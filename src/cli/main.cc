@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   lookout::cli::AddCalibrateCommand(app, global);
   lookout::cli::AddRecordCommand(app, global);
   lookout::cli::AddWatchCommand(app, global);
+  lookout::cli::AddNavCommand(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

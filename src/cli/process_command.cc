@@ -1,7 +1,10 @@
 // lookout process: the whole pipeline over a recording, one CSV row per target per frame.
 #include "cli/command.h"
 #include "core/alert/alert_log.h"
+#include "core/bridge/bridge_reporter.h"
+#include "core/bridge/nmea_output.h"
 #include "core/horizon/motion_csv.h"
+#include "core/io/nav_log.h"
 #include "core/io/recording.h"
 #include "core/io/track_csv.h"
 #include "core/pipeline/options_io.h"
@@ -23,13 +26,14 @@ struct ProcessArgs {
   std::string options_file;
   std::string motion_csv;  // empty: none
   std::string alerts;      // alert log to write; empty: none
+  std::string nmea_out;    // TTM and ALF stream: a file (timed lines) or an output URL
   std::string attitude = "auto";
-  double own_speed_kn = -1.0;  // < 0: from the recording's truth when it has one, else 0
+  double own_speed_kn = -1.0;  // < 0: from nav.nmea, else the truth, else unknown (relative)
   int64_t frames = -1;
 };
 
 // Own ship as the flags say: attitude measured from the images (auto), from the truth or level;
-// speed given, else the truth's.
+// speed given, else own motion from the recording's nav.nmea, else from its truth.
 OwnShipSetup OwnShipFromArgs(const ProcessArgs& args) {
   OwnShipSetup setup;
   if (args.attitude == "truth") setup.attitude = AttitudeFrom::kTruth;
@@ -67,6 +71,23 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
     if (!alert_log) throw Error(args.alerts + ": cannot write the alert log");
     WriteAlertLogHeader(alert_log);
   }
+  // Targets and alerts as the bridge would get them: into a file as timed lines (the nav.nmea
+  // format, replayable by `lookout nav file:`), or live to an output URL.
+  std::ofstream nmea_file;
+  std::unique_ptr<NmeaOutput> nmea_output;
+  BridgeReporter reporter;
+  int64_t sentences = 0;
+  if (!args.nmea_out.empty()) {
+    const bool url = args.nmea_out.find("://") != std::string::npos;
+    if (url) {
+      nmea_output = OpenNmeaOutput(ParseEndpoint(args.nmea_out));
+    } else {
+      const std::string path =
+          args.nmea_out.rfind("file:", 0) == 0 ? args.nmea_out.substr(5) : args.nmea_out;
+      nmea_file.open(path);
+      if (!nmea_file) throw Error(path + ": cannot write the NMEA output");
+    }
+  }
   std::vector<AlertChange> raised;  // every alert raised, for the summary
   std::map<int, Target> last_of;    // by number, the last report of each target seen
   std::map<int, int> lives;         // how many targets carried each number
@@ -78,6 +99,16 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
     track_ms += r.times.track_ms;
     ++attitude_sources[AttitudeSourceName(r.motion.source)];
     if (motion_csv.is_open()) WriteMotionCsvRow(motion_csv, r.frame_index, r.time_s, r.motion);
+    if (nmea_file.is_open() || nmea_output) {
+      OwnShipFix fix;
+      fix.heading_deg = r.own_ship.heading_deg;
+      for (const std::string& s :
+           reporter.Update(r.time_s, r.targets, r.alert_changes, r.alerts, fix)) {
+        if (nmea_output) nmea_output->Send(s);
+        if (nmea_file.is_open()) nmea_file << FormatNavLogLine(r.time_s, s) << "\n";
+        ++sentences;
+      }
+    }
     for (const AlertChange& c : r.alert_changes) {
       if (alert_log.is_open()) WriteAlertLogRow(alert_log, c);
       if (c.cause == "raised") raised.push_back(c);
@@ -95,6 +126,8 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
   if (!csv) throw Error(args.output + ": write failed (disk full?)");
   if (motion_csv.is_open() && !motion_csv.flush())
     throw Error(args.motion_csv + ": write failed (disk full?)");
+  if (nmea_file.is_open() && !nmea_file.flush())
+    throw Error(args.nmea_out + ": write failed (disk full?)");
   if (alert_log.is_open() && !alert_log.flush())
     throw Error(args.alerts + ": write failed (disk full?)");
 
@@ -113,9 +146,10 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
   for (const auto& [id, t] : last_of) {
     std::snprintf(line, sizeof(line),
                   "    %2d  %-9s  first %6.1f s  range %7.0f m  bearing %5.1f  course %5.1f  "
-                  "speed %5.1f kn  CPA %6.0f m  TCPA %6.0f s\n",
+                  "speed %5.1f kn%s  CPA %6.0f m  TCPA %6.0f s\n",
                   id, TrackStateName(t.state), t.first_seen_s, t.range_m, t.bearing_deg,
-                  t.course_deg, t.speed_kn, t.cpa_m, t.tcpa_s);
+                  t.course_deg, t.speed_kn, t.true_motion_valid ? "" : " (relative)", t.cpa_m,
+                  t.tcpa_s);
     text << line;
     const auto number = [](double v) {
       return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
@@ -127,11 +161,16 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
                        {"bearing_deg", number(t.bearing_deg)},
                        {"course_deg", number(t.course_deg)},
                        {"speed_kn", number(t.speed_kn)},
+                       {"true_motion", t.true_motion_valid},
                        {"cpa_m", number(t.cpa_m)},
                        {"tcpa_s", number(t.tcpa_s)},
                        {"numbered_targets", lives[id]}});
   }
   text << "  alerts raised: " << raised.size() << "\n";
+  if (!args.nmea_out.empty()) {
+    text << "  NMEA out: " << sentences << " sentences (TTM, ALF, ALC, HBT) -> " << args.nmea_out
+         << "\n";
+  }
   nlohmann::json alerts = nlohmann::json::array();
   for (const AlertChange& c : raised) {
     std::snprintf(line, sizeof(line), "    %6.1f s  %-7s  %s\n", c.time_s,
@@ -173,12 +212,18 @@ void AddProcessCommand(CLI::App& app, const GlobalOptions& global) {
       "Also write each frame's attitude, sea-sky lines and hull-point camera rotations (CSV)");
   sub->add_option("--alerts", args->alerts,
                   "Also write every change of an alert's state (alerts.csv format)");
+  sub->add_option("--nmea-out", args->nmea_out,
+                  "Also give the targets (TTM, 1 Hz each, L when dropped) and alert changes (ALF) "
+                  "as the bridge would get them: a file (lines '<time_s> <sentence>') or an "
+                  "output URL (udp://HOST:PORT, tcp-server://:PORT)");
   sub->add_option("--attitude", args->attitude,
                   "Own-ship attitude: auto (measured from the sea-sky line and hull points), "
                   "level, truth (simulations)")
       ->check(CLI::IsMember({"auto", "level", "truth"}));
   sub->add_option("--own-speed-kn", args->own_speed_kn,
-                  "Own speed over ground for true vectors (default: from truth, else 0)")
+                  "Own speed over ground along the heading for true vectors (default: heading, "
+                  "COG and SOG from the recording's nav.nmea, else its truth, else unknown: "
+                  "relative motion only)")
       ->check(CLI::Range(0.0, 60.0));
   sub->add_option("--frames", args->frames, "Process only the first N frames")
       ->check(CLI::NonNegativeNumber);

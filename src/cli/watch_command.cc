@@ -1,7 +1,9 @@
 // lookout watch LEFT RIGHT --rig RIG: the whole pipeline on live cameras, headless (issue 8):
-// a target line each second, optionally a tracks file and a recording of the watch.
+// a target line each second, each alert change as it happens (issue 19), optionally a tracks
+// file, an alert log and a recording of the watch.
 #include "cli/command.h"
 #include "cli/live_common.h"
+#include "core/alert/alert_log.h"
 #include "core/io/track_csv.h"
 #include "core/pipeline/options_io.h"
 #include "core/pipeline/recording_analyzer.h"
@@ -10,6 +12,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -27,6 +30,7 @@ struct WatchArgs {
   std::string rig;
   std::string tracks;  // empty: no tracks file
   std::string record;  // empty: no recording
+  std::string alerts;  // alert log to write; empty: none
   std::string options_file;
   std::string attitude = "auto";
   double duration_s = 0.0;  // 0: until Ctrl-C
@@ -53,6 +57,15 @@ std::string TargetsLine(const FrameResult& result) {
   return shown ? text.str() : "no targets tracked";
 }
 
+// "ALERT 12.3 s  alarm    raised        Target 3 CPA 0.03 NM in 0.8 min (active-unacknowledged)"
+std::string AlertLine(const AlertChange& c) {
+  char line[200];
+  std::snprintf(line, sizeof(line), "ALERT %7.1f s  %-7s  %-12s  %s (%s)", c.time_s,
+                AlertPriorityName(c.alert.priority), c.cause.c_str(), c.alert.text.c_str(),
+                AlertStateName(c.alert.state));
+  return line;
+}
+
 void RunWatch(WatchArgs args, const GlobalOptions& global) {
   args.live.pair_tolerance_s = args.tolerance_ms / 1e3;
   CheckNamingFlags([&] { args.live.Check(); });
@@ -69,6 +82,8 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
     LOOKOUT_CHECK(tracks) << args.tracks << ": cannot write the tracks file";
     WriteTrackCsvHeader(tracks);
   }
+  std::unique_ptr<AlertLogFile> alert_log;
+  if (!args.alerts.empty()) alert_log = std::make_unique<AlertLogFile>(args.alerts);
 
   CatchInterrupts();
   LiveStereoSource source(args.live);
@@ -91,6 +106,7 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
   int64_t frames = 0, failed = 0;
   std::string last_failure;
   std::map<int, Target> last_of;
+  int64_t alerts_raised = 0;
   while (!Interrupted() && (args.duration_s <= 0.0 || seconds() < args.duration_s)) {
     StereoFrame frame;
     if (!source.NextFor(&frame, std::chrono::milliseconds(100))) continue;
@@ -102,6 +118,12 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
       for (const Target& t : result.targets) {
         last_of[t.id] = t;
         if (tracks.is_open()) WriteTrackCsvRow(tracks, ToTrackRow(result, t));
+      }
+      // Alert changes as they happen, not with the once-a-second status.
+      if (alert_log) alert_log->Append(result.alert_changes);
+      for (const AlertChange& c : result.alert_changes) {
+        if (c.cause == "raised") ++alerts_raised;
+        if (!global.json) std::cerr << AlertLine(c) << "\n";
       }
       if (!global.json && seconds() - last_line_s >= 1.0) {
         last_line_s = seconds();
@@ -126,6 +148,7 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
        << " dropped while processing, " << live.cameras[0].reconnects + live.cameras[1].reconnects
        << " reconnections\n";
   if (failed) text << "  " << failed << " frames failed; the last: " << last_failure << "\n";
+  text << "  alerts raised: " << alerts_raised << "\n";
   nlohmann::json targets = nlohmann::json::array();
   for (const auto& [id, t] : last_of) {
     text << "  #" << id << " " << TrackStateName(t.state) << ", last at " << std::setprecision(0)
@@ -146,6 +169,7 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
         {"ms_per_frame", frames ? process_ms / frames : 0.0},
         {"single_frames", live.single_frames},
         {"dropped", live.dropped},
+        {"alerts_raised", alerts_raised},
         {"offset_ms", live.pairing.offset_s * 1e3},
         {"targets", targets}},
        text.str());
@@ -158,12 +182,15 @@ void AddWatchCommand(CLI::App& app, const GlobalOptions& global) {
   CLI::App* cmd = app.add_subcommand(
       "watch",
       "Run the whole pipeline on two live cameras (same sources as `record`): a status and "
-      "target line each second, optionally a tracks file and a recording; Ctrl-C stops");
+      "target line each second, each alert change as it happens, optionally a tracks file, an "
+      "alert log and a recording; Ctrl-C stops");
   cmd->add_option("left", args->live.left, "Left (port) camera source")->required();
   cmd->add_option("right", args->live.right, "Right (starboard) camera source")->required();
   cmd->add_option("--rig", args->rig, "The cameras' rig calibration")->required();
   cmd->add_option("-o,--tracks", args->tracks, "Write the tracks file (as `lookout process`)");
   cmd->add_option("--record", args->record, "Also record the cameras into this directory");
+  cmd->add_option("--alerts", args->alerts,
+                  "Append every alert change to this alert log (alerts.csv format)");
   cmd->add_option("--codec", args->codec, "Recording video coding: h264, utvideo or ffv1")
       ->check(CLI::IsMember({"h264", "utvideo", "ffv1"}));
   cmd->add_option("--options", args->options_file, "Pipeline options file");

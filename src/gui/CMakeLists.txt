@@ -1,6 +1,11 @@
 # lookout_gui: the Qt Widgets + VTK front end on top of lookout_core (GUIDE §1, §4).
 lookout_add_library(NAME lookout_gui ALIAS lookout::gui
   SRCS
+    alert_list.cc
+    alert_list_model.cc
+    alert_marks.cc
+    alert_sound.cc
+    alert_symbols.cc
     application.cc
     camera_probe.cc
     calibration/calibration_format.cc
@@ -26,11 +31,13 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     glx_probe.cc
     dispose_later.h
     image_convert.cc
+    live_alert_log.cc
     live_bar.cc
     live_recording.cc
     live_session.cc
     live_status_readout.cc
     main_window.cc
+    main_window_alerts.cc
     main_window_live.cc
     main_window_menus.cc
     media_icons.cc
@@ -52,6 +59,7 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     target_table_model.cc
     video_overlays.cc
     video_view.cc
+    ${PROJECT_SOURCE_DIR}/ui/alert_list.ui
     ${PROJECT_SOURCE_DIR}/ui/connect_cameras_dialog.ui
     ${PROJECT_SOURCE_DIR}/ui/calibration/hull_click_page.ui
     ${PROJECT_SOURCE_DIR}/ui/calibration/hull_source_page.ui
@@ -61,7 +69,7 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     ${PROJECT_SOURCE_DIR}/ui/calibration/rig_result_page.ui
     ${PROJECT_SOURCE_DIR}/ui/calibration/source_page.ui
   PUBLIC_LINK lookout::core Qt5::Core Qt5::Gui Qt5::Widgets Qt5::Concurrent ${VTK_LIBRARIES}
-  PRIVATE_LINK X11::X11 OpenGL::GLX)
+  PRIVATE_LINK X11::X11 OpenGL::GLX Qt5::Multimedia)
 # Dialogs and wizard pages are Qt Designer forms in ui/ (GUIDE §1): AUTOUIC finds the form of
 # each #include "ui_<name>.h" on the search paths and generates the header into the build tree.
 set_target_properties(lookout_gui PROPERTIES

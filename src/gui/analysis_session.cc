@@ -5,12 +5,14 @@
 #include "gui/image_convert.h"
 #include "gui/overlay_geometry.h"
 
+#include <optional>
 #include <utility>
 
 namespace lookout::gui {
 
 AnalysisSession::AnalysisSession(QObject* parent) : QObject(parent) {
   qRegisterMetaType<std::shared_ptr<const DisplayFrame>>();
+  qRegisterMetaType<std::shared_ptr<const AlertSnapshot>>();
 }
 
 AnalysisSession::~AnalysisSession() = default;
@@ -60,6 +62,7 @@ void AnalysisSession::RunAnalysis(const std::function<void()>& produce) {
 
 void AnalysisSession::Deliver(PlaybackFrame&& frame, FrameResult&& result) {
   failing_ = false;
+  OnResult(result);
   // Conversion and overlay mapping happen here, on the processing thread: the GUI only paints.
   auto display = std::make_shared<DisplayFrame>();
   display->index = frame.frame.index;
@@ -100,6 +103,15 @@ void AnalysisSession::CancelTarget(int id) {
 
 void AnalysisSession::CancelAllTargets() {
   PostCommand([](FrameAnalyzer& analyzer) { analyzer.CancelAllTargets(); });
+}
+
+void AnalysisSession::ApplyAlertCommand(const AlertCommand& command) {
+  PostCommand([this, command](FrameAnalyzer& analyzer) {
+    analyzer.ApplyAlertCommand(command);
+    if (const std::optional<AlertSnapshot> alerts = analyzer.CurrentAlerts()) {
+      emit AlertsChanged(std::make_shared<const AlertSnapshot>(*alerts));
+    }
+  });
 }
 
 void AnalysisSession::SetOptions(std::shared_ptr<const PipelineOptions> options) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/alert/bridge_alerts.h"
 #include "core/io/paced_playback.h"
 #include "core/util/latest_slot.h"
 #include "gui/display_frame.h"
@@ -47,6 +48,10 @@ class AnalysisSession : public QObject {
   void AcquireTarget(const QPointF& left_px);
   void CancelTarget(int id);
   void CancelAllTargets();
+  // Acknowledge, silence, suppress alerts (issue 19), applied by the processing thread
+  // between frames at the last frame's time; AlertsChanged() follows with the alerts as they
+  // are then, so the effect shows at once even while playback is paused.
+  void ApplyAlertCommand(const AlertCommand& command);
   // The pipeline options from the next frame on; may be set before the analyzer exists (it
   // gets them once built). Thread-safe, never waits on a frame. Null keeps the current ones.
   void SetOptions(std::shared_ptr<const PipelineOptions> options);
@@ -58,6 +63,8 @@ class AnalysisSession : public QObject {
   void ErrorOccurred(const QString& message);
   // The answer to AcquireTarget(): the new number, or 0 when nothing there can be followed.
   void TargetAcquired(int id, const QPointF& left_px);
+  // The alerts after an alert command (the next frame's result carries them too).
+  void AlertsChanged(std::shared_ptr<const lookout::AlertSnapshot> alerts);
   void Finished();
 
  protected:
@@ -75,6 +82,8 @@ class AnalysisSession : public QObject {
   void StopAndJoin();
   // Called by RequestStop() with the lock held: make the source end soon, without waiting.
   virtual void StopSource() {}
+  // Processing thread: each result before it goes to the display (the live alert log).
+  virtual void OnResult(const FrameResult& result) { (void)result; }
   // Names what failed in processing messages: the recording's folder, the cameras.
   virtual QString label() const = 0;
   // Processing errors closer together than this, without a good frame between, are not
@@ -108,3 +117,5 @@ class AnalysisSession : public QObject {
 };
 
 }  // namespace lookout::gui
+
+Q_DECLARE_METATYPE(std::shared_ptr<const lookout::AlertSnapshot>)

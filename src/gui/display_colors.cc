@@ -25,6 +25,12 @@ DisplayColors DayColors() {
   c.label_text = QColor(0xff, 0xff, 0xff);
   c.label_background = QColor(0x00, 0x00, 0x00, 0xa8);
   c.video_surround = QColor(0x0e, 0x14, 0x1c);
+  c.alert_alarm = QColor(0xe0, 0x12, 0x1e);
+  c.alert_warning = QColor(0xe8, 0x6c, 0x00);
+  c.alert_caution = QColor(0xf2, 0xd4, 0x00);
+  c.alert_mark = QColor(0x10, 0x10, 0x10);
+  c.alert_row_text = QColor(0xff, 0xff, 0xff);
+  c.guard_zone = QColor(0x9a, 0x40, 0xb8);
   c.video_brightness = 1.0;
   return c;
 }
@@ -51,6 +57,12 @@ DisplayColors DuskColors() {
   c.label_text = QColor(0xe0, 0xe6, 0xee);
   c.label_background = QColor(0x10, 0x14, 0x1c, 0xb8);
   c.video_surround = QColor(0x10, 0x14, 0x1a);
+  c.alert_alarm = QColor(0xf0, 0x3c, 0x3c);
+  c.alert_warning = QColor(0xe8, 0x90, 0x28);
+  c.alert_caution = QColor(0xe0, 0xd0, 0x48);
+  c.alert_mark = QColor(0x10, 0x12, 0x18);
+  c.alert_row_text = QColor(0xff, 0xff, 0xff);
+  c.guard_zone = QColor(0xa8, 0x78, 0xd0);
   c.video_brightness = 0.7;
   return c;
 }
@@ -77,6 +89,15 @@ DisplayColors NightColors() {
   c.label_text = QColor(0xc8, 0x58, 0x30);
   c.label_background = QColor(0x00, 0x00, 0x00, 0xc8);
   c.video_surround = QColor(0x00, 0x00, 0x00);
+  // The alarm red is the brightest colour of the night set (an alarm must be seen); warning
+  // and caution move towards yellow, away from the amber of the targets.
+  c.alert_alarm = QColor(0xe8, 0x10, 0x08);
+  c.alert_warning = QColor(0xd0, 0x84, 0x00);
+  c.alert_caution = QColor(0x98, 0x98, 0x1c);
+  c.alert_mark = QColor(0x00, 0x00, 0x00);
+  c.alert_row_text = QColor(0xf0, 0x90, 0x60);
+  c.alert_row_brightness = 0.5;  // a whole lit row in full red would blind
+  c.guard_zone = QColor(0x70, 0x28, 0x50);
   c.video_brightness = 0.35;
   return c;
 }

@@ -33,6 +33,16 @@ struct DisplayColors {
   QColor label_text;
   QColor label_background;  // with alpha
   QColor video_surround;
+  // Alerts (IEC 62923-1): the priority symbols in the alert list, and the alerted target in
+  // every view. Three hues far apart in every palette (red, orange, yellow), and shapes that
+  // differ too: a triangle for an alarm, a circle for a warning, a square for a caution.
+  QColor alert_alarm;
+  QColor alert_warning;
+  QColor alert_caution;
+  QColor alert_mark;      // the "!" and state marks drawn on a symbol
+  QColor alert_row_text;  // text on a table row lit in an alert colour (the flashing phase)
+  double alert_row_brightness = 1.0;  // of that row's alert colour: a lit row is a large area
+  QColor guard_zone;                  // the guard zone on the plan
   // How bright the camera images are drawn, 0..1: full-brightness video would blind an
   // officer whose eyes have adapted to the dark bridge.
   double video_brightness = 1.0;

@@ -9,6 +9,10 @@
 #include <exception>
 #include <utility>
 
+#include <QDate>
+#include <QDir>
+#include <QStandardPaths>
+
 namespace lookout::gui {
 namespace {
 
@@ -39,6 +43,20 @@ LiveSession::LiveSession(const LiveConnection& connection, AnalyzerFactory facto
   qRegisterMetaType<LiveSummary>();
   if (!factory_) factory_ = [](const std::string& rig) { return MakeLiveAnalyzer(rig); };
   SetErrorRepeatInterval(kErrorRepeat);
+  SetAlertLogDir(QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+                     .filePath(QStringLiteral("alerts")));
+}
+
+void LiveSession::SetAlertLogDir(const QString& dir) {
+  alert_log_dir_ = dir;
+  alert_log_ = std::make_unique<LiveAlertLog>(QDir::toNativeSeparators(dir).toStdString());
+}
+
+void LiveSession::OnResult(const FrameResult& result) {
+  const std::optional<RecorderStatus> recording = recording_.status();
+  const std::string dir = recording && recording->recording ? recording->dir : std::string();
+  const std::string error = alert_log_->Log(result, dir, QDate::currentDate());
+  if (!error.empty()) emit ErrorOccurred(tr("Alert log: %1").arg(QString::fromStdString(error)));
 }
 
 LiveSession::~LiveSession() { StopAndJoin(); }

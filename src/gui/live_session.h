@@ -2,6 +2,7 @@
 
 #include "core/live/live_stereo_source.h"
 #include "gui/analysis_session.h"
+#include "gui/live_alert_log.h"
 #include "gui/live_recording.h"
 
 #include <chrono>
@@ -69,6 +70,11 @@ class LiveSession : public AnalysisSession {
   bool recording_closed() const { return recording_.closed(); }
 
   const LiveConnection& connection() const { return connection_; }
+  // Where the day's alert log goes (alerts-yyyy-MM-dd.csv): by default "alerts" in
+  // QStandardPaths' AppDataLocation. Set before Start(). While recording, alerts.csv in the
+  // recording gets every change too.
+  void SetAlertLogDir(const QString& dir);
+  QString alert_log_dir() const { return alert_log_dir_; }
 
  signals:
   void Opened(const lookout::gui::LiveSummary& summary);
@@ -76,6 +82,7 @@ class LiveSession : public AnalysisSession {
  protected:
   void SourceMain() override;
   QString label() const override;
+  void OnResult(const FrameResult& result) override;  // the alert log
 
  private:
   // Takes frames until a stop; `source` is this thread's.
@@ -89,6 +96,8 @@ class LiveSession : public AnalysisSession {
   // microseconds of its construction); guarded by mutex().
   QDateTime epoch_wall_;
   LiveRecording recording_;
+  QString alert_log_dir_;
+  std::unique_ptr<LiveAlertLog> alert_log_;  // processing thread only, once started
 };
 
 }  // namespace lookout::gui

@@ -2,6 +2,7 @@
 
 #include "core/pipeline/frame_analyzer.h"
 #include "core/pipeline/recording_analyzer.h"
+#include "gui/alert_list.h"
 #include "gui/event_loop_probe.h"
 #include "gui/live_bar.h"
 #include "gui/live_session.h"
@@ -81,6 +82,10 @@ void MainWindow::CreateWidgets() {
   plan_dock->setObjectName(QStringLiteral("plan_dock"));  // saveState() needs names
   plan_dock->setWidget(plan_);
   addDockWidget(Qt::RightDockWidgetArea, plan_dock);
+  // The alert list under the plan, beside the target table: the plan is round and does not
+  // need the right side's whole height, the table needs its width for CPA and TCPA.
+  CreateAlertWidgets();
+  splitDockWidget(plan_dock, alert_dock_, Qt::Vertical);
 
   table_ = new TargetTable(selection_, this);
   auto* table_dock = new QDockWidget(tr("Targets"), this);
@@ -93,6 +98,7 @@ void MainWindow::CreateWidgets() {
   setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
   resizeDocks({plan_dock}, {620}, Qt::Horizontal);
   resizeDocks({table_dock}, {300}, Qt::Vertical);
+  resizeDocks({plan_dock, alert_dock_}, {560, 280}, Qt::Vertical);
 
   options_panel_ = new OptionsPanel(this);
   options_dock_ = new QDockWidget(tr("Options"), this);
@@ -103,6 +109,7 @@ void MainWindow::CreateWidgets() {
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);  // shown, it takes the whole left side
   setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
   options_ = options_panel_->applied();
+  ApplyAlertOptions();
 
   status_ = new StatusReadout(statusBar(), probe_);
   live_status_ = new LiveStatusReadout(statusBar());
@@ -129,12 +136,21 @@ void MainWindow::ConnectViews() {
   connect(table_, &TargetTable::CancelAllRequested, this, [this] {
     if (current_) current_->CancelAllTargets();
   });
+  connect(table_, &TargetTable::SuppressAlertsRequested, this, [this](int id, bool suppress) {
+    AlertCommand command;
+    command.kind =
+        suppress ? AlertCommand::Kind::kSuppressTarget : AlertCommand::Kind::kUnsuppressTarget;
+    command.target_id = id;
+    SendAlertCommand(command);
+  });
   connect(options_panel_, &OptionsPanel::Applied, this,
           [this](std::shared_ptr<const PipelineOptions> options) {
             options_ = std::move(options);
             // Swapped in by the worker at its next frame; nothing here waits on it.
             if (current_) current_->SetOptions(options_);
             if (pending_) pending_->SetOptions(options_);
+            ApplyAlertOptions();
+            plan_->Render();
             statusBar()->showMessage(tr("Options applied"), 3000);
           });
   connect(bar_, &PlaybackBar::PlayPauseClicked, this, &MainWindow::TogglePlay);
@@ -229,6 +245,12 @@ void MainWindow::AttachCommon(AnalysisSession* s) {
       },
       queued);
   connect(
+      s, &AnalysisSession::AlertsChanged, this,
+      [this, s](std::shared_ptr<const AlertSnapshot> alerts) {
+        OnAlertsChanged(s, std::move(alerts));
+      },
+      queued);
+  connect(
       s, &AnalysisSession::Finished, this,
       [this, s] {
         s->setProperty("finished", true);
@@ -257,6 +279,7 @@ void MainWindow::MakeCurrent(AnalysisSession* session) {
   video_->Clear();
   video_->ResetZoom();
   plan_->SetTargets({});
+  ClearAlerts();
   plan_->Render();
   table_->SetTargets({});
   selection_->Select(0);
@@ -286,6 +309,7 @@ void MainWindow::OnOpened(PlaybackSession* session, const RecordingSummary& summ
                                          .arg(summary.fps));
   const double duration_s = summary.fps > 0.0 ? summary.frame_count / summary.fps : 0.0;
   bar_->SetRecording(summary.frame_count, duration_s);
+  alert_list_->SetTimeFormatter({});  // the recording's time
   bar_->SetPlaying(false);
   if (summary.frame_count == 0) video_->SetPlaceholder(tr("%1 holds no frames.").arg(summary.dir));
   recent_->Add(summary.dir);
@@ -295,6 +319,7 @@ void MainWindow::OnOpened(PlaybackSession* session, const RecordingSummary& summ
 void MainWindow::OnFrame(AnalysisSession* session, std::shared_ptr<const DisplayFrame> frame) {
   if (session != current_) return;  // a late frame of a recording being closed
   newest_ = std::move(frame);
+  alerts_after_command_.reset();  // processed after the command: it knows of it
   status_->CountFrame();
   emit FrameProcessed(newest_->index);
   // Coalesce: one presentation per interval however many frames arrive meanwhile.
@@ -308,8 +333,14 @@ void MainWindow::Present() {
   const std::vector<Target>& targets = shown_->result ? shown_->result->targets : kNone;
   video_->SetFrame(shown_);
   plan_->SetTargets(targets);
-  plan_->Render();
   table_->SetTargets(targets);
+  if (alerts_after_command_) {
+    ShowAlerts(*alerts_after_command_, false);
+  } else if (shown_->result) {
+    const FrameResult& r = *shown_->result;
+    ShowAlerts({r.time_s, r.alerts, r.sounding, r.alerts_suppressed}, false);
+  }
+  plan_->Render();
   bar_->SetPosition(shown_->index, shown_->time_s);
   status_->ShowFrame(*shown_);
   emit FrameShown(shown_->index);
@@ -410,6 +441,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   for (AnalysisSession* session : findChildren<AnalysisSession*>()) session->RequestStop();
   present_timer_.stop();
   live_timer_.stop();
+  flash_timer_.stop();
+  ClearAlerts();  // silence
   QMainWindow::closeEvent(event);
 }
 

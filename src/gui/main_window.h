@@ -1,5 +1,6 @@
 #pragma once
 
+#include "gui/alert_marks.h"
 #include "gui/display_frame.h"
 #include "gui/palette.h"
 #include "gui/playback_session.h"
@@ -15,9 +16,12 @@
 class QAction;
 class QActionGroup;
 class QDockWidget;
+class QLabel;
 
 namespace lookout::gui {
 
+class AlertList;
+class AlertSound;
 class EventLoopProbe;
 class LiveBar;
 class LiveSession;
@@ -33,12 +37,13 @@ class TargetSelection;
 class TargetTable;
 class VideoView;
 
-// The watch officer's display. Assembles the video view with its overlays, the plan view and
-// the target table (docks), the playback bar (the live bar while live), menus and status bar,
-// and connects them to the session on screen: the PlaybackSession of the open recording or
-// the LiveSession of the connected cameras (main_window_live.cc). Results arrive queued from
-// the worker threads; the window keeps the newest and presents it at most every
-// kPresentIntervalMs.
+// The watch officer's display. Assembles the video view with its overlays, the plan view, the
+// target table and the alert list (docks), the playback bar (the live bar while live), menus
+// and status bar, and connects them to the session on screen: the PlaybackSession of the open
+// recording or the LiveSession of the connected cameras (main_window_live.cc). Results arrive
+// queued from the worker threads; the window keeps the newest and presents it at most every
+// kPresentIntervalMs. The alerts (main_window_alerts.cc) show in the list, in the views (the
+// alerted target flashing until acknowledged) and as tones.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -46,6 +51,8 @@ class MainWindow : public QMainWindow {
   static constexpr int kPresentIntervalMs = 20;
   // How often the live status (cameras, pairing, recording) is polled.
   static constexpr int kLiveStatusIntervalMs = 250;
+  // Half the period of the alert flash (about 1 Hz, IEC 62923-1).
+  static constexpr int kFlashHalfPeriodMs = 500;
 
   // `factory` builds the processing per recording; empty: the recording's own
   // (MakeRecordingAnalyzer). Tests pass stand-ins.
@@ -82,6 +89,14 @@ class MainWindow : public QMainWindow {
   PlanView* plan_view() const { return plan_; }
   TargetTable* target_table() const { return table_; }
   OptionsPanel* options_panel() const { return options_panel_; }
+  AlertList* alert_list() const { return alert_list_; }
+  AlertSound* alert_sound() const { return sound_; }
+  // Keeps the alert flash in its lit phase (screenshots: the grab shows the alert colours).
+  void HoldAlertFlash(bool hold);
+  // What the views show of the targets' alerts now (flashing, CPA points, suppressed).
+  const TargetAlertMarks& alert_marks() const { return marks_; }
+  // The status bar's sound note: empty while sound works, else "Sound off: <why>".
+  QString sound_status_text() const;
   // The Options panel's dock, hidden at first (View ▸ Options).
   void ShowOptionsPanel(bool show);
   TargetSelection* selection() const { return selection_; }
@@ -116,6 +131,9 @@ class MainWindow : public QMainWindow {
   // Every recording is processed with the rig file `rig_path` from now on, instead of its own
   // calibration.yaml; the open recording is opened again with it.
   void ApplyRig(const QString& rig_path);
+  // Alerts ▸ Acknowledge (the selected alert, else the first unacknowledged), Acknowledge all,
+  // Silence; and the target table's suppress/allow: sent to the processing thread.
+  void SendAlertCommand(const lookout::AlertCommand& command);
 
  signals:
   void RecordingOpened(const QString& dir);
@@ -136,6 +154,16 @@ class MainWindow : public QMainWindow {
  private:
   void CreateWidgets();
   void CreateMenus();  // main_window_menus.cc
+  // main_window_alerts.cc: the alert dock, sound and flash timer; the Alerts menu.
+  void CreateAlertWidgets();
+  void CreateAlertMenu();
+  // Shows `alerts` in the list and the views and sounds them; the plan is rendered by the
+  // caller (Present) or here when `render_plan`.
+  void ShowAlerts(const AlertSnapshot& alerts, bool render_plan);
+  void OnAlertsChanged(AnalysisSession* session, std::shared_ptr<const AlertSnapshot> alerts);
+  void ClearAlerts();
+  void FlashTick();
+  void ApplyAlertOptions();  // silence time, guard zone: from options_
   void ConnectViews();
   // The signals every session has (frames, errors, acquisition, the end); Attach() adds a
   // recording's, AttachLive() a live session's.
@@ -197,6 +225,18 @@ class MainWindow : public QMainWindow {
   QActionGroup* palette_group_ = nullptr;
   std::vector<std::pair<const char*, QAction*>> overlay_actions_;  // settings key, action
   QAction* levelled_action_ = nullptr;
+
+  AlertList* alert_list_ = nullptr;
+  QDockWidget* alert_dock_ = nullptr;
+  AlertSound* sound_ = nullptr;
+  QLabel* sound_label_ = nullptr;  // status bar: sound off and why
+  QTimer flash_timer_;
+  bool flash_on_ = true;
+  bool flash_held_ = false;
+  TargetAlertMarks marks_;
+  // The alerts after a command, shown until a frame processed after it arrives (the frames
+  // received before it do not know of it).
+  std::shared_ptr<const AlertSnapshot> alerts_after_command_;
 };
 
 }  // namespace lookout::gui

@@ -1,6 +1,7 @@
 // MainWindow's live cameras (issue 8): connecting them, recording, and the timer that polls
 // their status (kept apart from the assembly in main_window.cc). Nothing here waits on a
 // worker: the session's status() and recording() take short locks only.
+#include "gui/alert_list.h"
 #include "gui/connect_cameras_dialog.h"
 #include "gui/live_bar.h"
 #include "gui/live_session.h"
@@ -64,6 +65,9 @@ void MainWindow::OnLiveOpened(LiveSession* session, const LiveSummary& summary) 
                                         .arg(summary.width_px)
                                         .arg(summary.height_px));
   live_bar_->SetConnection(c);
+  alert_list_->SetTimeFormatter([session](double live_s) {  // the wall clock, live
+    return session->WallTime(live_s).toString(QStringLiteral("HH:mm:ss"));
+  });
   video_->SetPlaceholder(tr("Waiting for the cameras…"));
   emit LiveOpened();
 }

@@ -211,6 +211,7 @@ void MainWindow::CreateMenus() {
   connect(cancel_all, &QAction::triggered, this, [this] {
     if (current_) current_->CancelAllTargets();
   });
+  CreateAlertMenu();
 }
 
 QWidget* MainWindow::OpenCameraPairWizard() {

@@ -68,6 +68,8 @@ OptionsPanel::OptionsPanel(QWidget* parent)
                              TrackerParameters(), &PipelineOptions::tracking));
   groups->addWidget(AddGroup(tr("Own-ship motion (motion:)"), QStringLiteral("motion"),
                              MotionParameters(), &PipelineOptions::motion));
+  groups->addWidget(AddGroup(tr("Alerts (alerts:)"), QStringLiteral("alerts"), AlertParameters(),
+                             &PipelineOptions::alerts));
   groups->addStretch(1);
   auto* scroll = new QScrollArea;
   scroll->setWidget(content);

@@ -121,6 +121,34 @@ std::vector<Polyline> Dashes(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   return dashes;
 }
 
+std::vector<Polyline> GuardZoneOutline(double min_range_m, double max_range_m, double from_deg,
+                                       double to_deg, double clip_radius_m) {
+  const auto at = [](double bearing_deg, double r) {
+    const double a = bearing_deg * kPi / 180.0;
+    return Eigen::Vector2d(r * std::sin(a), r * std::cos(a));
+  };
+  double width = std::fmod(std::fmod(to_deg - from_deg, 360.0) + 360.0, 360.0);
+  const bool all_round = width == 0.0;
+  if (all_round) width = 360.0;
+  const int segments = std::max(8, static_cast<int>(std::ceil(width / 2.5)));
+  std::vector<Polyline> lines;
+  for (const double r : {min_range_m, max_range_m}) {
+    if (!(r > 0.0) || r > clip_radius_m) continue;
+    Polyline arc;
+    for (int i = 0; i <= segments; ++i) arc.push_back(at(from_deg + width * i / segments, r));
+    lines.push_back(std::move(arc));
+  }
+  if (!all_round) {
+    const double inner = std::min(min_range_m, clip_radius_m);
+    const double outer = std::min(max_range_m, clip_radius_m);
+    if (outer > inner) {
+      for (const double edge : {from_deg, to_deg})
+        lines.push_back({at(edge, inner), at(edge, outer)});
+    }
+  }
+  return lines;
+}
+
 std::optional<Polyline> ClipToDisc(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                                    double radius_m) {
   // |a + t (b - a)|^2 = r^2 for t in [0, 1].

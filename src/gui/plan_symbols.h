@@ -31,6 +31,12 @@ std::vector<Polyline> Dashes(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
 // each (text actors cost half the plan view's draw time with 40 targets).
 std::vector<Polyline> StrokeNumber(int number, const Eigen::Vector2d& origin, double height_m);
 
+// The outline of a guard zone: arcs at both ranges over the sector from `from_deg` clockwise
+// to `to_deg` (bearings clockwise from ahead; equal: all round) and, for a sector, its two
+// radial edges; nothing beyond `clip_radius_m` (the plan's outer ring).
+std::vector<Polyline> GuardZoneOutline(double min_range_m, double max_range_m, double from_deg,
+                                       double to_deg, double clip_radius_m);
+
 // The part of segment a-b inside the disc of `radius_m` about own ship; nullopt when none.
 std::optional<Polyline> ClipToDisc(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                                    double radius_m);

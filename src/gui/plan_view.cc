@@ -66,6 +66,7 @@ PlanView::PlanView(QWidget* parent)
     : QWidget(parent),
       renderer_(vtkSmartPointer<vtkRenderer>::New()),
       frame_lines_(std::make_unique<PlanBatch>(PlanBatch::Kind::kLines, 0.0, 1.0f)),
+      zone_(std::make_unique<PlanBatch>(PlanBatch::Kind::kLines, 0.05, 2.0f)),
       trails_(std::make_unique<PlanBatch>(PlanBatch::Kind::kDots, 0.1, 3.0f)),
       vectors_(std::make_unique<PlanBatch>(PlanBatch::Kind::kLines, 0.2, 1.6f)),
       symbols_(std::make_unique<PlanBatch>(PlanBatch::Kind::kLines, 0.3, 2.0f)),
@@ -79,10 +80,7 @@ PlanView::PlanView(QWidget* parent)
   camera->SetPosition(0.0, 0.0, 100.0);
   camera->SetFocalPoint(0.0, 0.0, 0.0);
   camera->SetViewUp(0.0, 1.0, 0.0);
-  for (PlanBatch* batch :
-       {frame_lines_.get(), trails_.get(), vectors_.get(), symbols_.get(), highlight_.get()}) {
-    renderer_->AddActor(batch->actor());
-  }
+  for (PlanBatch* batch : Batches()) renderer_->AddActor(batch->actor());
   caption_ = AddText(kCaptionTextPx, false);
   caption_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   caption_->GetPositionCoordinate()->SetValue(0.01, 0.99);
@@ -91,6 +89,11 @@ PlanView::PlanView(QWidget* parent)
 }
 
 PlanView::~PlanView() = default;
+
+std::vector<PlanBatch*> PlanView::Batches() const {
+  return {frame_lines_.get(), zone_.get(),    trails_.get(),
+          vectors_.get(),     symbols_.get(), highlight_.get()};
+}
 
 vtkTextActor* PlanView::AddText(int size_px, bool world) {
   auto actor = vtkSmartPointer<vtkTextActor>::New();
@@ -130,6 +133,18 @@ void PlanView::SetSelectedTarget(int id) {
   if (id == selected_id_) return;
   selected_id_ = id;
   targets_dirty_ = true;
+}
+
+void PlanView::SetAlertMarks(const TargetAlertMarks& marks) {
+  if (marks == alert_marks_) return;
+  alert_marks_ = marks;
+  targets_dirty_ = true;
+}
+
+void PlanView::SetGuardZone(const std::optional<PlanGuardZone>& zone) {
+  if (zone == guard_zone_) return;
+  guard_zone_ = zone;
+  frame_dirty_ = true;
 }
 
 void PlanView::SetRangeNm(double range_nm) {
@@ -242,6 +257,13 @@ void PlanView::RebuildFrame() {
                     colors_.own_ship);
   frame_lines_->Add({{0.0, 11 * s}, {0.0, bearing_r}}, colors_.own_ship);
   frame_lines_->Commit();
+  zone_->Clear();
+  if (guard_zone_) {
+    zone_->Add(GuardZoneOutline(guard_zone_->min_range_m, guard_zone_->max_range_m,
+                                guard_zone_->from_deg, guard_zone_->to_deg, range_m),
+               colors_.guard_zone);
+  }
+  zone_->Commit();
 
   caption_->SetInput(tr("HEAD UP   %1 NM   rings %2 NM\nvectors %3 min %4")
                          .arg(NmText(range_nm_), NmText(RingIntervalNm(range_nm_)))
@@ -271,9 +293,13 @@ void PlanView::RebuildTargets() {
   for (const auto& [id, target] : targets_) {
     const Eigen::Vector2d at = PlanPosition(target);
     if (at.norm() > range_m) continue;
-    const QColor color = target.state == TrackState::kAcquiring ? colors_.target_acquiring
-                         : target.state == TrackState::kLost    ? colors_.target_lost
-                                                                : colors_.target;
+    const std::optional<QColor> alert = alert_marks_.ColorOf(id, colors_);
+    const QColor color = alert                                    ? *alert
+                         : target.state == TrackState::kAcquiring ? colors_.target_acquiring
+                         : target.state == TrackState::kLost      ? colors_.target_lost
+                                                                  : colors_.target;
+    // An alerted target's symbol is doubled while lit: it reads at a glance.
+    if (alert) symbols_->Add(Circle(at, radius_m * 1.35, 28), *alert);
     for (const TrailPoint& past : target.trail) {
       if (past.xz_m.norm() <= range_m) trails_->AddDot(past.xz_m, colors_.trail);
     }
@@ -297,19 +323,27 @@ void PlanView::RebuildTargets() {
           add_clipped(vectors_.get(), at + dir.normalized() * radius_m, *tip, color);
       }
     }
-    symbols_->Add(StrokeNumber(id, at + Eigen::Vector2d(radius_m + 3 * m_per_px, radius_m * 0.4),
+    const double outer_m = alert ? radius_m * 1.35 : radius_m;  // clear of the doubled ring
+    symbols_->Add(StrokeNumber(id, at + Eigen::Vector2d(outer_m + 3 * m_per_px, radius_m * 0.4),
                                kNumberHeightPx * m_per_px),
                   id == selected_id_ ? colors_.selected : color);
 
-    if (id != selected_id_) continue;
-    highlight_->Add(SquareCorners(at, radius_m * 1.8), colors_.selected);
+    const bool selected = id == selected_id_;
+    const bool cpa_alarm = alert_marks_.cpa.count(id) > 0;
+    if (selected) highlight_->Add(SquareCorners(at, radius_m * 1.8), colors_.selected);
+    if (!selected && !cpa_alarm) continue;
     if (const auto cpa = CpaPoint(target)) {
-      // Relative track to the CPA point, dashed; the CPA point; and own ship to it.
+      // Relative track to the CPA point, dashed; the CPA point; and own ship to it. A CPA/TCPA
+      // alarm's is drawn in the alarm's colour whether the target is selected or not.
+      const QColor& line = cpa_alarm ? colors_.alert_alarm : colors_.cpa;
       for (const Polyline& dash : Dashes(at, *cpa, 6 * m_per_px, 4 * m_per_px)) {
-        add_clipped(highlight_.get(), dash.front(), dash.back(), colors_.cpa);
+        add_clipped(highlight_.get(), dash.front(), dash.back(), line);
       }
-      if (cpa->norm() <= range_m) highlight_->Add(Circle(*cpa, 3.5 * m_per_px, 12), colors_.cpa);
-      add_clipped(highlight_.get(), {0.0, 0.0}, *cpa, colors_.cpa);
+      if (cpa->norm() <= range_m) {
+        highlight_->Add(Circle(*cpa, 3.5 * m_per_px, 12), line);
+        if (cpa_alarm) highlight_->Add(Cross(*cpa, 2.5 * m_per_px), line);
+      }
+      add_clipped(highlight_.get(), {0.0, 0.0}, *cpa, line);
     }
   }
   trails_->Commit();
@@ -335,10 +369,7 @@ void PlanView::RenderImage() {
   const auto start = std::chrono::steady_clock::now();
   const double ratio = devicePixelRatioF();
   if (ratio != batch_pixel_ratio_) {
-    for (PlanBatch* batch :
-         {frame_lines_.get(), trails_.get(), vectors_.get(), symbols_.get(), highlight_.get()}) {
-      batch->SetDevicePixelRatio(ratio);
-    }
+    for (PlanBatch* batch : Batches()) batch->SetDevicePixelRatio(ratio);
     batch_pixel_ratio_ = ratio;
   }
   UpdateCamera();

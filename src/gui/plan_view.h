@@ -1,11 +1,13 @@
 #pragma once
 
 #include "core/track/target.h"
+#include "gui/alert_marks.h"
 #include "gui/display_colors.h"
 #include "gui/offscreen_vtk_window.h"
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <QImage>
@@ -21,6 +23,19 @@ namespace lookout::gui {
 
 class PlanBatch;
 
+// The guard zone of the target alerts (AlertOptions::targets): a range band and a sector,
+// clockwise from ahead from `from_deg` to `to_deg` (equal: all round).
+struct PlanGuardZone {
+  double min_range_m = 0.0;
+  double max_range_m = 0.0;
+  double from_deg = 0.0;
+  double to_deg = 0.0;
+  bool operator==(const PlanGuardZone& o) const {
+    return min_range_m == o.min_range_m && max_range_m == o.max_range_m && from_deg == o.from_deg &&
+           to_deg == o.to_deg;
+  }
+};
+
 // Range scales offered (NM, the radius of the outermost ring) and their ring spacing.
 const std::vector<double>& PlanRangesNm();
 double RingIntervalNm(double range_nm);
@@ -28,7 +43,10 @@ double RingIntervalNm(double range_nm);
 // The plan (radar-like) view in VTK: own ship at the centre, head-up; range rings, a bearing
 // ring, ARPA symbols for the targets (IEC 62288 / 62388: circle while tracked, broken circle
 // while acquiring, crossed when lost, square corners when selected), past-position dots,
-// course/speed vectors (true or relative), CPA point and line of the selected target.
+// course/speed vectors (true or relative), CPA point and line of the selected target. Alerts
+// (issue 19): an alerted target's symbol doubled in its alert's colour, flashing until the
+// alert is acknowledged; the CPA point and line of every target with a CPA/TCPA alarm; the
+// guard zone when it is on.
 // Symbols keep their size on screen at every scale. Id-keyed like RTAB-Map's CloudViewer:
 // AddOrUpdateTarget(id, ...), RemoveTarget(id). Changes are drawn by the next Render().
 //
@@ -51,6 +69,11 @@ class PlanView : public QWidget {
   void SetTargets(const std::vector<Target>& targets);
   void SetSelectedTarget(int id);
   int selected_target() const { return selected_id_; }
+  void SetAlertMarks(const TargetAlertMarks& marks);
+  const TargetAlertMarks& alert_marks() const { return alert_marks_; }
+  // nullopt: no guard zone drawn (the guard zone alert is off).
+  void SetGuardZone(const std::optional<PlanGuardZone>& zone);
+  const std::optional<PlanGuardZone>& guard_zone() const { return guard_zone_; }
   size_t target_count() const { return targets_.size(); }
 
   void SetRangeNm(double range_nm);  // snapped to the nearest of PlanRangesNm()
@@ -88,13 +111,15 @@ class PlanView : public QWidget {
   void RenderImage();        // Render() without the repaint
   void PaintUnavailable(QPainter* painter);
   void UpdateCamera();
-  void RebuildFrame();    // rings, bearing ring, own ship, captions
+  void RebuildFrame();  // rings, bearing ring, own ship, captions, guard zone
+  std::vector<PlanBatch*> Batches() const;
   void RebuildTargets();  // symbols, vectors, trails, labels, CPA
   vtkTextActor* AddText(int size_px, bool world);
 
   OffscreenVtkWindow window_;  // first: destroyed last, after what it draws
   vtkSmartPointer<vtkRenderer> renderer_;
   std::unique_ptr<PlanBatch> frame_lines_;
+  std::unique_ptr<PlanBatch> zone_;  // the guard zone
   std::unique_ptr<PlanBatch> trails_;
   std::unique_ptr<PlanBatch> vectors_;
   std::unique_ptr<PlanBatch> symbols_;
@@ -104,6 +129,8 @@ class PlanView : public QWidget {
 
   std::map<int, Target> targets_;
   int selected_id_ = 0;
+  TargetAlertMarks alert_marks_;
+  std::optional<PlanGuardZone> guard_zone_;
   double range_nm_ = 2.0;  // the rig sees ships to about 2 NM
   int vector_min_ = 6;
   bool true_vectors_ = true;

@@ -24,6 +24,7 @@ void PrintError(const QString& message) {
 void SetUpScreenshot(MainWindow* window, const QString& file, int after_frames) {
   window->SetErrorDialogsEnabled(false);
   window->SetFastPlayback(true);
+  window->HoldAlertFlash(true);  // alerted targets in their alert's colour, not dark by chance
   struct State {
     bool done = false;
     bool last_frame_shown = false;

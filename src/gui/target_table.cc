@@ -53,6 +53,8 @@ void TargetTable::SetTargets(const std::vector<Target>& targets) {
   ShowSelection(selection_->selected_id());
 }
 
+void TargetTable::SetAlertMarks(const TargetAlertMarks& marks) { model_->SetAlertMarks(marks); }
+
 int TargetTable::IdAt(const QModelIndex& proxy_index) const {
   return proxy_index.isValid() ? proxy_index.data(TargetTableModel::kIdRole).toInt() : 0;
 }
@@ -82,9 +84,18 @@ void TargetTable::contextMenuEvent(QContextMenuEvent* event) {
   cancel_one->setEnabled(id > 0);
   QAction* cancel_all = menu.addAction(tr("Cancel all targets"));
   cancel_all->setEnabled(model_->rowCount() > 0);
+  menu.addSeparator();
+  const bool suppressed = model_->alert_marks().suppressed.count(id) > 0;
+  QAction* suppress = menu.addAction(suppressed ? tr("Allow alerts for target %1").arg(id)
+                                                : tr("Suppress alerts for target %1").arg(id));
+  suppress->setEnabled(id > 0);
+  suppress->setStatusTip(
+      tr("A suppressed target raises no CPA, guard zone or lost alert until "
+         "its number is dropped"));
   QAction* chosen = menu.exec(event->globalPos());
   if (chosen == cancel_one) emit CancelRequested(id);
   if (chosen == cancel_all) emit CancelAllRequested();
+  if (chosen == suppress) emit SuppressAlertsRequested(id, !suppressed);
 }
 
 }  // namespace lookout::gui

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/track/target.h"
+#include "gui/alert_marks.h"
 
 #include <vector>
 
@@ -14,7 +15,8 @@ class TargetSelection;
 class TargetTableModel;
 
 // The target list: sortable by any column, its selection tied to the shared TargetSelection;
-// the context menu cancels one target or all (the window's Del does the selected one).
+// the context menu cancels one target or all (the window's Del does the selected one) and
+// suppresses or allows one target's alerts.
 class TargetTable : public QTableView {
   Q_OBJECT
 
@@ -22,11 +24,14 @@ class TargetTable : public QTableView {
   TargetTable(TargetSelection* selection, QWidget* parent = nullptr);
 
   void SetTargets(const std::vector<Target>& targets);
+  void SetAlertMarks(const TargetAlertMarks& marks);
   TargetTableModel* target_model() const { return model_; }
 
  signals:
   void CancelRequested(int id);
   void CancelAllRequested();
+  // "Suppress alerts" (true) or "Allow alerts" (false) for target `id`.
+  void SuppressAlertsRequested(int id, bool suppress);
 
  protected:
   void contextMenuEvent(QContextMenuEvent* event) override;

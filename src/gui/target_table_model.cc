@@ -1,12 +1,16 @@
 #include "gui/target_table_model.h"
 
+#include "gui/display_colors.h"
 #include "gui/display_format.h"
+#include "gui/palette.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
 
+#include <QBrush>
+#include <QFont>
 #include <QString>
 
 namespace lookout::gui {
@@ -104,6 +108,14 @@ void TargetTableModel::SetTargets(const std::vector<Target>& targets) {
   }
 }
 
+void TargetTableModel::SetAlertMarks(const TargetAlertMarks& marks) {
+  if (marks == marks_) return;
+  marks_ = marks;
+  if (!targets_.empty()) {
+    emit dataChanged(index(0, 0), index(static_cast<int>(targets_.size()) - 1, kColumnCount - 1));
+  }
+}
+
 int TargetTableModel::RowOf(int id) const {
   const auto it =
       std::find_if(targets_.begin(), targets_.end(), [id](const Target& t) { return t.id == id; });
@@ -123,7 +135,32 @@ QVariant TargetTableModel::data(const QModelIndex& index, int role) const {
   const Target& t = targets_[static_cast<size_t>(index.row())];
   switch (role) {
     case Qt::DisplayRole:
+      if (index.column() == kState && marks_.suppressed.count(t.id)) {
+        return tr("%1, alerts suppressed").arg(CellText(t, index.column()));
+      }
       return CellText(t, index.column());
+    case Qt::BackgroundRole:
+    case Qt::ForegroundRole: {
+      // Lit in the alert's colour while it flashes; text in that colour once acknowledged.
+      const DisplayColors& colors = ColorsFor(CurrentPalette());
+      const std::optional<QColor> alert = marks_.ColorOf(t.id, colors);
+      if (!alert) return {};
+      const bool flashing = marks_.flashing.count(t.id) > 0;
+      if (role == Qt::BackgroundRole) {
+        if (!flashing) return {};
+        if (colors.alert_row_brightness >= 1.0) return QBrush(*alert);
+        return QBrush(alert->darker(
+            static_cast<int>(std::lround(100.0 / std::max(0.1, colors.alert_row_brightness)))));
+      }
+      return QBrush(flashing ? colors.alert_row_text : *alert);
+    }
+    case Qt::FontRole:
+      if (!marks_.alerted.count(t.id)) return {};
+      {
+        QFont bold;
+        bold.setBold(true);
+        return bold;
+      }
     case kSortRole:
       return SortValue(t, index.column());
     case kIdRole:

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/track/target.h"
+#include "gui/alert_marks.h"
 
 #include <vector>
 
@@ -38,6 +39,10 @@ class TargetTableModel : public QAbstractTableModel {
   // removed, new numbers appended.
   void SetTargets(const std::vector<Target>& targets);
   const std::vector<Target>& targets() const { return targets_; }
+  // The targets' alerts: a row whose alert is unacknowledged flashes in the alert's colour,
+  // one acknowledged keeps its text in that colour; suppressed targets say so in State.
+  void SetAlertMarks(const TargetAlertMarks& marks);
+  const TargetAlertMarks& alert_marks() const { return marks_; }
   // Row of target `id`, or -1.
   int RowOf(int id) const;
 
@@ -49,6 +54,7 @@ class TargetTableModel : public QAbstractTableModel {
 
  private:
   std::vector<Target> targets_;
+  TargetAlertMarks marks_;
 };
 
 }  // namespace lookout::gui

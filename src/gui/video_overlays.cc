@@ -3,6 +3,7 @@
 #include "gui/display_format.h"
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include <QFontMetrics>
@@ -87,8 +88,9 @@ QRectF PlaceLabel(const QRectF& box, const QSizeF& size, const QRectF& clip,
   return stacked;
 }
 
+// `frame`: the label's border (the selection's or an alert's colour), none when null.
 void PaintLabel(QPainter& painter, const QRectF& box, const QString& text, const QRectF& clip,
-                const DisplayColors& colors, bool selected, std::vector<QRectF>* taken) {
+                const DisplayColors& colors, const QColor* frame, std::vector<QRectF>* taken) {
   const QFontMetrics metrics(painter.font());
   const QRectF text_rect =
       metrics.boundingRect(QRect(0, 0, 1000, 1000), Qt::AlignLeft | Qt::AlignTop, text);
@@ -104,7 +106,7 @@ void PaintLabel(QPainter& painter, const QRectF& box, const QString& text, const
                      label_above ? label.bottom() : label.top());
     painter.drawLine(from, to);
   }
-  painter.setPen(selected ? QPen(colors.selected, 2.0) : Qt::NoPen);
+  painter.setPen(frame ? QPen(*frame, 2.0) : QPen(Qt::NoPen));
   painter.setBrush(colors.label_background);
   painter.drawRoundedRect(label, 3, 3);
   painter.setPen(colors.label_text);
@@ -112,30 +114,54 @@ void PaintLabel(QPainter& painter, const QRectF& box, const QString& text, const
 }
 
 void PaintTargets(QPainter& painter, const OverlayPane& pane, const std::vector<Target>& targets,
-                  int selected_id, const DisplayColors& colors) {
+                  int selected_id, const DisplayColors& colors, const TargetAlertMarks& marks) {
   const auto box_of = [&pane](const Target& t) {
     return BoxOnScreen(pane.image_to_widget, t.u_min_px, t.v_min_px, t.u_max_px, t.v_max_px)
         .adjusted(-3, -3, 3, 3);
   };
   // Boxes first, then the labels over them; the selected target's label is placed first so
-  // it keeps the place next to its box.
+  // it keeps the place next to its box, then the alerted targets' so theirs stay near too.
   const Target* selected = nullptr;
+  std::vector<std::optional<QColor>> alert_colors;
+  alert_colors.reserve(targets.size());
   for (const Target& target : targets) {
     if (target.id == selected_id) selected = &target;
-    QPen pen(target.id == selected_id ? colors.selected : colors.target_box,
-             target.id == selected_id ? 3.0 : 1.8);
+    alert_colors.push_back(marks.ColorOf(target.id, colors));
+    const std::optional<QColor>& alert = alert_colors.back();
+    const bool is_selected = target.id == selected_id;
+    QPen pen(alert         ? *alert
+             : is_selected ? colors.selected
+                           : colors.target_box,
+             alert         ? 3.0
+             : is_selected ? 3.0
+                           : 1.8);
     if (target.state == TrackState::kAcquiring) pen.setStyle(Qt::DashLine);
     if (target.state == TrackState::kLost) pen.setStyle(Qt::DotLine);
     painter.setPen(pen);
     painter.setBrush(Qt::NoBrush);
-    painter.drawRect(box_of(target));
+    const QRectF box = box_of(target);
+    painter.drawRect(box);
+    if (alert) {  // doubled: an alert reads at a glance, whatever the picture behind
+      painter.drawRect(box.adjusted(-4, -4, 4, 4));
+      if (is_selected) {
+        painter.setPen(QPen(colors.selected, 2.0));
+        painter.drawRect(box.adjusted(-8, -8, 8, 8));
+      }
+    }
   }
   std::vector<QRectF> taken;
-  if (selected)
-    PaintLabel(painter, box_of(*selected), TargetLabel(*selected), pane.clip, colors, true, &taken);
-  for (const Target& target : targets) {
-    if (&target == selected) continue;
-    PaintLabel(painter, box_of(target), TargetLabel(target), pane.clip, colors, false, &taken);
+  const auto label = [&](size_t i) {
+    const Target& target = targets[i];
+    const std::optional<QColor>& alert = alert_colors[i];
+    const QColor* frame = alert ? &*alert : target.id == selected_id ? &colors.selected : nullptr;
+    PaintLabel(painter, box_of(target), TargetLabel(target), pane.clip, colors, frame, &taken);
+  };
+  if (selected) label(static_cast<size_t>(selected - targets.data()));
+  for (size_t i = 0; i < targets.size(); ++i) {
+    if (&targets[i] != selected && marks.alerted.count(targets[i].id)) label(i);
+  }
+  for (size_t i = 0; i < targets.size(); ++i) {
+    if (&targets[i] != selected && !marks.alerted.count(targets[i].id)) label(i);
   }
 }
 
@@ -149,7 +175,8 @@ QString TargetLabel(const Target& target) {
 }
 
 void PaintOverlays(QPainter& painter, const OverlayPane& pane, const DisplayFrame& frame,
-                   const OverlaySwitches& switches, int selected_id, const DisplayColors& colors) {
+                   const OverlaySwitches& switches, int selected_id, const DisplayColors& colors,
+                   const TargetAlertMarks& marks) {
   painter.save();
   painter.setClipRect(pane.clip);
   painter.setRenderHint(QPainter::Antialiasing);
@@ -177,7 +204,8 @@ void PaintOverlays(QPainter& painter, const OverlayPane& pane, const DisplayFram
   }
   if (frame.result && pane.left) {
     if (switches.clusters) PaintClusters(painter, t, frame.result->clusters, colors.cluster);
-    if (switches.targets) PaintTargets(painter, pane, frame.result->targets, selected_id, colors);
+    if (switches.targets)
+      PaintTargets(painter, pane, frame.result->targets, selected_id, colors, marks);
   }
   painter.restore();
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "gui/alert_marks.h"
 #include "gui/display_colors.h"
 #include "gui/display_frame.h"
 
@@ -26,9 +27,11 @@ struct OverlayPane {
 };
 
 // Draws the switched-on overlays of `frame` over one pane, in widget coordinates so markers and
-// labels keep their size at any zoom.
+// labels keep their size at any zoom. A target with an alert (`marks`) has its box doubled
+// and drawn in the alert's colour, dark in the off phase of its flash.
 void PaintOverlays(QPainter& painter, const OverlayPane& pane, const DisplayFrame& frame,
-                   const OverlaySwitches& switches, int selected_id, const DisplayColors& colors);
+                   const OverlaySwitches& switches, int selected_id, const DisplayColors& colors,
+                   const TargetAlertMarks& marks = {});
 
 // The label of a target box: number, range, bearing, speed and course.
 QString TargetLabel(const Target& target);

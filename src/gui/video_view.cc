@@ -71,6 +71,12 @@ void VideoView::SetSelectedTarget(int id) {
   update();
 }
 
+void VideoView::SetAlertMarks(const TargetAlertMarks& marks) {
+  if (marks == alert_marks_) return;
+  alert_marks_ = marks;
+  update();
+}
+
 void VideoView::SetAcquireArmed(bool armed) {
   acquire_armed_ = armed;
   setCursor(armed ? Qt::CrossCursor : Qt::ArrowCursor);
@@ -170,7 +176,7 @@ void VideoView::paintEvent(QPaintEvent* /*event*/) {
     painter.drawImage(QPointF(-0.5, -0.5), image);
     painter.restore();
     PaintOverlays(painter, {pane.left, pane.to_widget, pane.area}, *frame_, overlays_, selected_id_,
-                  colors);
+                  colors, alert_marks_);
 
     // Caption in the pane's top-left corner.
     const QString caption = pane.left ? tr("LEFT") : tr("RIGHT");

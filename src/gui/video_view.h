@@ -41,6 +41,9 @@ class VideoView : public QWidget {
   void SetOverlays(const OverlaySwitches& switches);
   const OverlaySwitches& overlays() const { return overlays_; }
   void SetSelectedTarget(int id);
+  // The targets' alerts, drawn over their boxes (flashing, the alert's colour).
+  void SetAlertMarks(const TargetAlertMarks& marks);
+  const TargetAlertMarks& alert_marks() const { return alert_marks_; }
   // Show each image turned so that its sea-sky line is level at a fixed row (Fig. 7-1b).
   void SetLevelled(bool levelled);
   bool levelled() const { return levelled_; }
@@ -93,6 +96,7 @@ class VideoView : public QWidget {
   VideoLayout layout_ = VideoLayout::kBoth;
   OverlaySwitches overlays_;
   int selected_id_ = 0;
+  TargetAlertMarks alert_marks_;
   bool acquire_armed_ = false;
   bool levelled_ = false;
   double zoom_ = 1.0;

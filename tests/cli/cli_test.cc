@@ -467,9 +467,18 @@ TEST(Cli, RecordAndWatchTwoFileCameras) {
 
   const CliRun watched =
       Lookout("watch " + cameras + " --rig " + (dir / "rec" / "calibration.yaml").string() +
-              " --duration-s 5 --attitude level -o " + (dir / "tracks.csv").string() + " --json");
+              " --duration-s 5 --attitude level -o " + (dir / "tracks.csv").string() +
+              " --alerts " + (dir / "alerts.csv").string() + " --json");
   ASSERT_EQ(watched.exit_code, 0) << watched.err;
   const nlohmann::json watch = nlohmann::json::parse(watched.out);
+  // The alert log is there with its header, a row per change the watch counted.
+  std::ifstream alert_log(dir / "alerts.csv");
+  std::string line;
+  std::getline(alert_log, line);
+  EXPECT_EQ(line, "time_s,alert_id,instance,priority,category,state,cause,text");
+  int raised_rows = 0;
+  while (std::getline(alert_log, line)) raised_rows += line.find(",raised,") != std::string::npos;
+  EXPECT_EQ(watch["alerts_raised"].get<int>(), raised_rows) << watched.out;
   // How many of the 50 frames get processed depends on the machine's speed and load (the
   // newest frame is taken); any run must process some.
   EXPECT_GE(watch["frames"].get<int>(), 10) << watched.out;

@@ -28,6 +28,8 @@ lookout_add_gui_test(NAME gui_video_view_test SRCS video_view_test.cc LINK looko
 lookout_add_gui_test(NAME gui_main_window_test SRCS main_window_test.cc LINK lookout::gui)
 lookout_add_gui_test(NAME gui_demo_recording_test SRCS demo_recording_test.cc LINK lookout::gui)
 lookout_add_gui_test(NAME gui_options_panel_test SRCS options_panel_test.cc LINK lookout::gui)
+lookout_add_gui_test(NAME gui_alert_list_test SRCS alert_list_test.cc LINK lookout::gui)
+lookout_add_gui_test(NAME gui_alert_display_test SRCS alert_display_test.cc LINK lookout::gui)
 lookout_add_gui_test(NAME gui_calibration_wizard_test SRCS calibration_wizard_test.cc LINK lookout::gui)
 lookout_add_gui_test(NAME gui_hull_points_wizard_test SRCS hull_points_wizard_test.cc LINK lookout::gui nlohmann_json::nlohmann_json)
 lookout_add_gui_test(NAME gui_live_window_test SRCS live_window_test.cc LINK lookout::gui)

@@ -8,6 +8,7 @@
 #include "core/pipeline/frame_analyzer.h"
 #include "core/pipeline/options_io.h"
 #include "gui/main_window.h"
+#include "gui/plan_view.h"
 
 #include <atomic>
 #include <memory>
@@ -139,9 +140,13 @@ void OptionsPanelTest::ListsTheTablesKeysWithTheirRanges() {
   CheckListed(panel(), MeasurementParameters(), QString());
   CheckListed(panel(), TrackerParameters(), QStringLiteral("tracking"));
   CheckListed(panel(), MotionParameters(), QStringLiteral("motion"));
+  CheckListed(panel(), AlertParameters(), QStringLiteral("alerts"));
   QCOMPARE(panel()->keys().size(), static_cast<int>(MeasurementParameters().entries().size() +
                                                     TrackerParameters().entries().size() +
-                                                    MotionParameters().entries().size()));
+                                                    MotionParameters().entries().size() +
+                                                    AlertParameters().entries().size()));
+  QVERIFY(panel()->keys().contains(QStringLiteral("alerts.cpa_limit_m")));
+  QVERIFY(panel()->keys().contains(QStringLiteral("alerts.silence_s")));
   QVERIFY(panel()->keys().contains(QStringLiteral("match.window_px")));
   QVERIFY(panel()->keys().contains(
       QStringLiteral("motion.hull.") +
@@ -216,6 +221,18 @@ void OptionsPanelTest::SaveThenLoadRoundTrips() {
   auto* window = qobject_cast<QSpinBox*>(panel()->editor(QStringLiteral("match.window_px")));
   QVERIFY(window);
   window->setValue(9);
+  // The alerts: section too (options_io.cc parses it).
+  auto* cpa_limit =
+      qobject_cast<QDoubleSpinBox*>(panel()->editor(QStringLiteral("alerts.cpa_limit_m")));
+  QVERIFY(cpa_limit);
+  cpa_limit->setValue(300.0);
+  auto* guard_zone = qobject_cast<QCheckBox*>(panel()->editor(QStringLiteral("alerts.guard_zone")));
+  QVERIFY(guard_zone);
+  guard_zone->setChecked(true);
+  auto* silence =
+      qobject_cast<QDoubleSpinBox*>(panel()->editor(QStringLiteral("alerts.silence_s")));
+  QVERIFY(silence);
+  silence->setValue(45.0);
   const QString saved = temp_.filePath(QStringLiteral("saved.yaml"));
   QVERIFY2(panel()->SaveTo(saved), qPrintable(panel()->message()));
 
@@ -227,6 +244,10 @@ void OptionsPanelTest::SaveThenLoadRoundTrips() {
   QCOMPARE(file_options.measurement.min_height_m, 3.5);
   QCOMPARE(file_options.measurement.channel, DetectionChannel::kGray);
   QCOMPARE(file_options.measurement.match.window_px, 9);
+  QCOMPARE(file_options.alerts.targets.cpa_limit_m, 300.0);
+  QCOMPARE(file_options.alerts.targets.guard_zone, true);
+  QCOMPARE(file_options.alerts.silence_s, 45.0);
+  QCOMPARE(file_options.alerts.targets.tcpa_limit_s, TargetAlertOptions{}.tcpa_limit_s);
 
   panel()->ResetToDefaults();
   QCOMPARE(ConfirmHits()->value(), TrackerOptions{}.confirm_hits);
@@ -237,6 +258,11 @@ void OptionsPanelTest::SaveThenLoadRoundTrips() {
   QCOMPARE(panel()->applied()->tracking.confirm_hits, 5);
   QCOMPARE(panel()->applied()->motion.max_residual_px, file_options.motion.max_residual_px);
   QCOMPARE(panel()->applied()->measurement.min_height_m, 3.5);
+  QCOMPARE(panel()->applied()->alerts.targets.cpa_limit_m, 300.0);
+  QCOMPARE(panel()->applied()->alerts.targets.guard_zone, true);
+  // Applied, the guard zone is drawn on the plan.
+  QVERIFY(window_->plan_view()->guard_zone().has_value());
+  QCOMPARE(window_->plan_view()->guard_zone()->max_range_m, TargetAlertOptions{}.guard_max_range_m);
 }
 
 void OptionsPanelTest::LoadErrorNamesTheFileAndKey() {

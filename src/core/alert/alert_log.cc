@@ -2,8 +2,11 @@
 
 #include "core/util/check.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
+#include <utility>
 
 namespace lookout {
 namespace {
@@ -53,6 +56,22 @@ void WriteAlertLogRow(std::ostream& out, const AlertChange& c) {
       << (c.alert.category == AlertCategory::kA ? 'A' : 'B') << ',' << AlertStateName(c.alert.state)
       << ',' << c.cause << ",\"" << text << "\"\n";
   out.flush();  // the log survives a crash up to its last change
+}
+
+AlertLogFile::AlertLogFile(std::string path) : path_(std::move(path)) {
+  std::error_code error;
+  const bool fresh = !std::filesystem::exists(path_, error) ||
+                     std::filesystem::file_size(path_, error) == 0 || error;
+  out_.open(path_, std::ios::app);
+  LOOKOUT_CHECK(out_) << path_ << ": cannot append to the alert log";
+  if (fresh) WriteAlertLogHeader(out_);
+  out_.flush();
+  LOOKOUT_CHECK(out_) << path_ << ": cannot write the alert log (disk full?)";
+}
+
+void AlertLogFile::Append(const std::vector<AlertChange>& changes) {
+  for (const AlertChange& change : changes) WriteAlertLogRow(out_, change);
+  LOOKOUT_CHECK(out_) << path_ << ": cannot write the alert log (disk full?)";
 }
 
 std::vector<AlertChange> ReadAlertLog(const std::string& path) {

@@ -2,6 +2,7 @@
 
 #include "core/util/check.h"
 
+#include <set>
 #include <string>
 
 namespace lookout {
@@ -94,6 +95,16 @@ bool BridgeAlerts::Apply(const AlertCommand& c) {
       return true;
   }
   return false;
+}
+
+AlertSnapshot BridgeAlerts::Snapshot() const {
+  AlertSnapshot snapshot;
+  snapshot.time_s = last_time_s_;
+  snapshot.alerts = manager_.Current();
+  snapshot.sounding = manager_.Sounding();
+  const std::set<int>& suppressed = target_alerts_.suppressed_targets();
+  snapshot.suppressed.assign(suppressed.begin(), suppressed.end());
+  return snapshot;
 }
 
 void BridgeAlerts::Reset() {

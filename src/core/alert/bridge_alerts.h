@@ -49,6 +49,15 @@ struct AlertCommand {
   int target_id = 0;                             // kSuppressTarget, kUnsuppressTarget
 };
 
+// The alerts as a display shows them at one moment: after a frame, or after a command applied
+// between frames (so an acknowledgement shows at once while playback is paused).
+struct AlertSnapshot {
+  double time_s = 0.0;                    // the frame time the alerts are at
+  std::vector<Alert> alerts;              // not normal, alarms first (AlertManager::Current)
+  std::optional<AlertPriority> sounding;  // what the display sounds now
+  std::vector<int> suppressed;            // target numbers whose alerts the officer suppressed
+};
+
 // The alert stage of the pipeline: conditions from the targets and the sensors of each frame,
 // through the MSC.302(87) state machine. Deterministic on the frames' clock.
 class BridgeAlerts {
@@ -64,6 +73,8 @@ class BridgeAlerts {
   std::vector<AlertChange> TakeChanges() { return manager_.TakeChanges(); }
   std::optional<AlertPriority> Sounding() const { return manager_.Sounding(); }
   bool suppressed(int target_id) const { return target_alerts_.suppressed(target_id); }
+  // The alerts now, at the time of the last frame, with what Apply() changed since.
+  AlertSnapshot Snapshot() const;
   void Reset();
 
  private:

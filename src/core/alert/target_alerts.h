@@ -54,6 +54,8 @@ class TargetAlerts {
                                        const TargetAlertOptions& options);
   void Suppress(int target_id, bool suppressed);
   bool suppressed(int target_id) const { return suppressed_.count(target_id) > 0; }
+  // Every number suppressed (numbers no longer in use are forgotten at the next Evaluate).
+  const std::set<int>& suppressed_targets() const { return suppressed_; }
   void Reset();
 
  private:

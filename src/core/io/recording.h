@@ -35,6 +35,8 @@ struct RecordingInfo {
 //                         video_codec
 //   calibration.yaml      the rig calibration (core/geometry/rig_io.h)
 //   truth.jsonl           optional, one JSON object per frame (simulator ground truth)
+//   nav.nmea              optional, the navigation stream: "<time_s> <sentence>" per line
+//                         (core/io/nav_log.h), receive times on the clock of frames.csv
 //   scenario.yaml         optional, the scenario that produced it
 namespace recording_files {
 inline constexpr const char* kLeftVideo = "left.mkv";
@@ -43,6 +45,7 @@ inline constexpr const char* kFrames = "frames.csv";
 inline constexpr const char* kInfo = "recording.yaml";
 inline constexpr const char* kCalibration = "calibration.yaml";
 inline constexpr const char* kTruth = "truth.jsonl";
+inline constexpr const char* kNav = "nav.nmea";
 inline constexpr const char* kScenario = "scenario.yaml";
 }  // namespace recording_files
 
@@ -64,6 +67,10 @@ class RecordingWriter {
   void Write(const StereoFrame& frame);
   // Appends one line (no newline inside) to truth.jsonl, flushed.
   void AppendTruth(const std::string& json_line);
+  // Appends one received NMEA sentence with its receive time (the clock of the frames' times)
+  // to nav.nmea, flushed; the file is created by the first call. Throws lookout::Error for a
+  // time that is not finite, a sentence holding a line end, or a write failure.
+  void AppendNav(double time_s, const std::string& sentence);
   // Writes scenario.yaml.
   void WriteScenario(const std::string& scenario_yaml);
   // Closes the videos; further writes throw. Called by the destructor.
@@ -96,10 +103,13 @@ class RecordingReader {
   const RecordingInfo& info() const;
   int64_t frame_count() const;
   const std::string& dir() const;
-  // Paths inside the recording; HasTruth() tells whether truth.jsonl exists.
+  // Paths inside the recording; HasTruth() and HasNav() tell whether truth.jsonl and nav.nmea
+  // exist (ReadNavLog reads the latter).
   std::string CalibrationPath() const;
   std::string TruthPath() const;
   bool HasTruth() const;
+  std::string NavPath() const;
+  bool HasNav() const;
   // True when frames.csv was missing or cut and had to be rebuilt.
   bool IndexWasRebuilt() const;
   // What was repaired or worked around when opening (rebuilt index, a dropped unpaired last

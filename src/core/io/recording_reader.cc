@@ -301,6 +301,8 @@ std::string RecordingReader::TruthPath() const {
   return JoinPath(impl_->dir, recording_files::kTruth);
 }
 bool RecordingReader::HasTruth() const { return std::filesystem::is_regular_file(TruthPath()); }
+std::string RecordingReader::NavPath() const { return JoinPath(impl_->dir, recording_files::kNav); }
+bool RecordingReader::HasNav() const { return std::filesystem::is_regular_file(NavPath()); }
 bool RecordingReader::IndexWasRebuilt() const { return impl_->index_rebuilt; }
 const std::vector<std::string>& RecordingReader::warnings() const { return impl_->warnings; }
 

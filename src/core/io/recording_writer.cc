@@ -1,4 +1,5 @@
 #include "core/io/frame_index.h"
+#include "core/io/nav_log.h"
 #include "core/io/recording.h"
 #include "core/util/check.h"
 
@@ -269,6 +270,7 @@ struct RecordingWriter::Impl {
   std::unique_ptr<MatroskaVideoWriter> right;
   std::ofstream frames_csv;
   std::ofstream truth;  // opened by the first AppendTruth()
+  std::ofstream nav;    // opened by the first AppendNav()
 };
 
 RecordingWriter::RecordingWriter(const std::string& dir, const RecordingInfo& info,
@@ -294,6 +296,7 @@ RecordingWriter::RecordingWriter(const std::string& dir, const RecordingInfo& in
       << (error ? ": " + error.message() : std::string());
   // Optional files of an earlier recording in the same directory would describe other frames.
   std::filesystem::remove(JoinPath(dir_, recording_files::kTruth), error);
+  std::filesystem::remove(JoinPath(dir_, recording_files::kNav), error);
   std::filesystem::remove(JoinPath(dir_, recording_files::kScenario), error);
 
   WriteTextFile(JoinPath(dir_, recording_files::kInfo), InfoYaml(info_));
@@ -365,6 +368,17 @@ void RecordingWriter::AppendTruth(const std::string& json_line) {
   LOOKOUT_CHECK(impl_->truth.good()) << "cannot write '" << path << "'";
 }
 
+void RecordingWriter::AppendNav(double time_s, const std::string& sentence) {
+  const std::string path = JoinPath(dir_, recording_files::kNav);
+  LOOKOUT_CHECK(!closed_) << "recording '" << dir_ << "' is closed; cannot append to '" << path
+                          << "'";
+  const std::string line = FormatNavLogLine(time_s, sentence);
+  if (!impl_->nav.is_open()) impl_->nav.open(path, std::ios::binary | std::ios::app);
+  impl_->nav << line << '\n';
+  impl_->nav.flush();
+  LOOKOUT_CHECK(impl_->nav.good()) << "cannot write '" << path << "'";
+}
+
 void RecordingWriter::WriteScenario(const std::string& scenario_yaml) {
   LOOKOUT_CHECK(!closed_) << "recording '" << dir_ << "' is closed; cannot write "
                           << recording_files::kScenario;
@@ -376,6 +390,7 @@ void RecordingWriter::Close() {
   closed_ = true;
   impl_->frames_csv.close();
   if (impl_->truth.is_open()) impl_->truth.close();
+  if (impl_->nav.is_open()) impl_->nav.close();
   // Close both even if the first fails, then report the first failure.
   std::string failure;
   for (std::unique_ptr<MatroskaVideoWriter>* video : {&impl_->left, &impl_->right}) {

@@ -1,8 +1,10 @@
 #include "core/io/truth_file.h"
 
 #include "core/util/check.h"
+#include "core/util/units.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -124,6 +126,7 @@ TruthTarget ParseTarget(const JsonFields& target) {
   out.bearing_deg = target.Number("bearing_deg");
   out.course_deg = target.Number("course_deg");
   out.speed_kn = target.Number("speed_kn");
+  if (target.Has("mmsi")) out.mmsi = static_cast<uint32_t>(target.Number("mmsi"));
   const JsonFields views = target.Object("views");
   out.left = ParseView(views.Object("left"));
   out.right = ParseView(views.Object("right"));
@@ -145,13 +148,26 @@ std::vector<Attitude> ReadTruthAttitudes(const std::string& truth_path) {
   return attitudes;
 }
 
+Eigen::Vector2d TruthFrame::OwnVelocityMps() const {
+  const double speed_mps = own_speed_kn * kKnotMps;
+  if (!own_heading_deg || !own_cog_deg) return {0.0, speed_mps};
+  const double relative_rad = DegToRad(*own_cog_deg - *own_heading_deg);
+  return speed_mps * Eigen::Vector2d(std::sin(relative_rad), std::cos(relative_rad));
+}
+
 std::vector<TruthFrame> ReadTruthFrames(const std::string& truth_path) {
   std::vector<TruthFrame> frames;
   ForEachTruthLine(truth_path, [&frames](const JsonFields& line) {
     TruthFrame frame;
     frame.frame = static_cast<int64_t>(line.Number("frame"));
     frame.time_s = line.Number("time_s");
-    frame.own_speed_kn = line.Object("own_ship").Number("speed_kn");
+    const JsonFields own = line.Object("own_ship");
+    frame.own_speed_kn = own.Number("speed_kn");
+    if (own.Has("heading_deg")) frame.own_heading_deg = own.Number("heading_deg");
+    if (own.Has("cog_deg")) frame.own_cog_deg = own.Number("cog_deg");
+    if (own.Has("rot_deg_per_min")) frame.own_rot_deg_per_min = own.Number("rot_deg_per_min");
+    if (own.Has("lat_deg")) frame.own_lat_deg = own.Number("lat_deg");
+    if (own.Has("lon_deg")) frame.own_lon_deg = own.Number("lon_deg");
     for (const JsonFields& target : line.Objects("targets")) {
       frame.targets.push_back(ParseTarget(target));
     }

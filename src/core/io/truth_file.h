@@ -37,16 +37,28 @@ struct TruthTarget {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // waterline amidships
   double range_m = 0.0;
   double bearing_deg = 0.0;
-  double course_deg = 0.0;  // over ground
-  double speed_kn = 0.0;    // over ground
+  double course_deg = 0.0;       // over ground
+  double speed_kn = 0.0;         // over ground
+  std::optional<uint32_t> mmsi;  // when it sends AIS
   TruthView left, right;
 };
 
 struct TruthFrame {
   int64_t frame = 0;
   double time_s = 0.0;
-  double own_speed_kn = 0.0;         // over ground, along +Z
+  double own_speed_kn = 0.0;  // over ground (along +Z in truth files without own_cog_deg)
+  // Own ship's true heading (the world frame's Z) and course over ground, and position; empty
+  // in truth files written before the simulator had them.
+  std::optional<double> own_heading_deg;
+  std::optional<double> own_cog_deg;
+  std::optional<double> own_rot_deg_per_min;  // rate of turn of the heading
+  std::optional<double> own_lat_deg;
+  std::optional<double> own_lon_deg;
   std::vector<TruthTarget> targets;  // in the scenario's order, every frame
+
+  // Own velocity over ground in the world frame (X starboard, Z ahead): along the course over
+  // ground relative to the heading, or along +Z without them.
+  Eigen::Vector2d OwnVelocityMps() const;
 };
 
 // Every frame's targets and own speed.

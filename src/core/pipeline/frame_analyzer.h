@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <utility>
 
 #include <Eigen/Core>
@@ -39,6 +40,9 @@ class FrameAnalyzer {
     (void)command;
     return false;
   }
+  // The alerts now, after the commands applied since the last frame; nullopt when this
+  // analyzer raises none (a stand-in).
+  virtual std::optional<AlertSnapshot> CurrentAlerts() const { return std::nullopt; }
   // The rectification FrameResult's salient points and matches refer to; null when none.
   virtual const StereoRectification* rectification() const { return nullptr; }
 

@@ -4,6 +4,7 @@
 #include "core/detect/salient_points.h"
 #include "core/geometry/rotation.h"
 #include "core/horizon/ship_motion.h"
+#include "core/pipeline/own_ship_input.h"
 #include "core/stereo/measured_point.h"
 #include "core/stereo/ssd_matcher.h"
 #include "core/track/target.h"
@@ -41,6 +42,7 @@ struct FrameResult {
   std::vector<MeasuredPoint> points;
   std::vector<Cluster> clusters;           // this frame's clusters (ch. 6.2)
   std::vector<Target> targets;             // tracked targets after this frame, by id
+  OwnShipInput own_ship;                   // own ship as the tracker had it (set by Pipeline)
   std::vector<Alert> alerts;               // not normal after this frame, alarms first
   std::vector<AlertChange> alert_changes;  // since the last frame: for the log and ALF
   std::optional<AlertPriority> sounding;   // what the display sounds now

@@ -2,9 +2,16 @@
 
 #include "core/io/recording.h"
 #include "core/io/truth_file.h"
+#include "core/nav/nav_decoder.h"
 #include "core/util/check.h"
+#include "core/util/units.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <map>
+#include <mutex>
+#include <set>
 #include <sstream>
 #include <utility>
 
@@ -14,68 +21,242 @@ namespace {
 // Own ship per frame index (from a truth file), and for frames beyond it.
 class PerFrameOwnShip : public OwnShipSource {
  public:
-  PerFrameOwnShip(std::vector<OwnShipState> per_frame, OwnShipState fallback,
+  PerFrameOwnShip(std::vector<OwnShipInput> per_frame, OwnShipInput fallback,
                   std::string description)
       : per_frame_(std::move(per_frame)),
         fallback_(std::move(fallback)),
         description_(std::move(description)) {}
 
-  OwnShipState At(const StereoFrame& frame) const override {
+  OwnShipInput At(const StereoFrame& frame) const override {
     const auto i = static_cast<size_t>(frame.index);
     return frame.index >= 0 && i < per_frame_.size() ? per_frame_[i] : fallback_;
   }
   std::string Describe() const override { return description_; }
 
  private:
-  std::vector<OwnShipState> per_frame_;
-  OwnShipState fallback_;
+  std::vector<OwnShipInput> per_frame_;
+  OwnShipInput fallback_;
   std::string description_;
 };
 
+std::string DescribeAttitude(AttitudeFrom attitude) {
+  return std::string("attitude ") + (attitude == AttitudeFrom::kLevel ? "level (no roll or pitch)"
+                                     : attitude == AttitudeFrom::kTruth
+                                         ? "from truth.jsonl"
+                                         : "from the sea-sky line and hull points (ch. 7)");
+}
+
 std::string Describe(const OwnShipSetup& setup, bool has_truth) {
   std::ostringstream d;
-  d << "attitude "
-    << (setup.attitude == AttitudeFrom::kLevel   ? "level (no roll or pitch)"
-        : setup.attitude == AttitudeFrom::kTruth ? "from truth.jsonl"
-                                                 : "from the sea-sky line and hull points (ch. 7)")
-    << ", own speed ";
+  d << DescribeAttitude(setup.attitude) << ", own motion ";
   if (setup.speed_kn) {
-    d << *setup.speed_kn << " kn (given)";
+    d << *setup.speed_kn << " kn along the heading (given)";
   } else {
-    d << (has_truth ? "from truth.jsonl" : "0 kn (no truth; give the speed)");
+    d << (has_truth ? "from truth.jsonl (heading, COG/SOG, position)"
+                    : "unknown (no nav.nmea, no truth; give the speed): relative motion only");
   }
   return d.str();
 }
+
+// Speed along the heading, as the user gives it.
+OwnShipInput Given(double speed_kn) {
+  OwnShipInput in;
+  in.velocity_mps = Eigen::Vector2d(0.0, speed_kn * kKnotMps);
+  in.sog_kn = speed_kn;
+  in.heading_source = "given";
+  return in;
+}
+
+// The frame's capture time: the left camera's, or the right's when the left is missing.
+double CaptureTime(const StereoFrame& frame) {
+  return frame.left.empty() && !frame.right.empty() ? frame.right_time_s : frame.left_time_s;
+}
+
+// The addresses ("HEHDT") of the sentences that give each quantity.
+struct NavContents {
+  std::set<std::string> heading, velocity, position;
+  long ais_messages = 0;
+  NavInputStatus status;
+  double first_s = 0.0, last_s = 0.0;
+};
+
+NavContents Survey(const NavLog& log) {
+  NavContents c;
+  NavDecoder decoder;
+  for (const TimedSentence& s : log.sentences) {
+    const NavLine line = decoder.Decode(s.sentence, s.time_s);
+    if (line.ais) ++c.ais_messages;
+    if (!line.sentence.ok()) continue;
+    const NmeaData& d = line.sentence.data;
+    const std::string& source = line.sentence.source;
+    if (std::holds_alternative<HdtData>(d) || std::holds_alternative<ThsData>(d) ||
+        std::holds_alternative<HdgData>(d) || std::holds_alternative<OsdData>(d)) {
+      c.heading.insert(source);
+    }
+    if (std::holds_alternative<RmcData>(d) || std::holds_alternative<VtgData>(d) ||
+        std::holds_alternative<OsdData>(d)) {
+      c.velocity.insert(source);
+    }
+    if (std::holds_alternative<RmcData>(d) || std::holds_alternative<GgaData>(d) ||
+        std::holds_alternative<GllData>(d)) {
+      c.position.insert(source);
+    }
+  }
+  c.status = decoder.status();
+  if (!log.sentences.empty()) {
+    c.first_s = log.sentences.front().time_s;
+    c.last_s = log.sentences.back().time_s;
+  }
+  return c;
+}
+
+std::string Joined(const std::set<std::string>& names) {
+  if (names.empty()) return "none";
+  std::string text;
+  for (const std::string& n : names) text += (text.empty() ? "" : " ") + n;
+  return text;
+}
+
+class NavLogOwnShip : public OwnShipSource {
+ public:
+  NavLogOwnShip(const NavLog& log, const std::string& log_name,
+                std::unique_ptr<OwnShipSource> attitude, const OwnShipOptions& options)
+      : sentences_(log.sentences),
+        attitude_(std::move(attitude)),
+        options_(options),
+        state_(options) {
+    LOOKOUT_CHECK(attitude_ != nullptr) << "NavOwnShip: no attitude source";
+    // A rewind replays this much before the frame: every quantity is stale beyond it.
+    replay_s_ = 1.0 + std::max({options.heading_stale_s, options.position_stale_s,
+                                options.velocity_stale_s, options.rot_stale_s});
+    const NavContents c = Survey(log);
+    std::ostringstream d;
+    // The attitude part of the attitude source's line ("attitude from truth.jsonl").
+    const std::string attitude_text = attitude_->Describe();
+    d << attitude_text.substr(0, attitude_text.find(", own motion")) << ", own motion from "
+      << log_name << " (" << log.sentences.size() << " sentences over " << c.last_s - c.first_s
+      << " s: heading " << Joined(c.heading) << ", COG/SOG " << Joined(c.velocity) << ", position "
+      << Joined(c.position) << "; AIS messages " << c.ais_messages << "; rejected "
+      << c.status.rejected() << ", unknown " << c.status.unknown;
+    if (log.bad_lines > 0)
+      d << "; " << log.bad_lines << " unreadable lines, first: " << log.problems.front();
+    if (c.status.rejected() > 0) d << "; last rejected: " << c.status.last_error;
+    d << ")";
+    description_ = d.str();
+  }
+
+  OwnShipInput At(const StereoFrame& frame) const override {
+    OwnShipInput out;
+    out.attitude = attitude_->At(frame).attitude;
+    const double t = CaptureTime(frame);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (t < fed_until_s_) {
+      // Back in time (a seek, a loop): start over a little before the frame.
+      state_.Reset();
+      decoder_.Reset();
+      next_ = static_cast<size_t>(
+          std::lower_bound(sentences_.begin(), sentences_.end(), t - replay_s_,
+                           [](const TimedSentence& s, double time) { return s.time_s < time; }) -
+          sentences_.begin());
+    }
+    for (; next_ < sentences_.size() && sentences_[next_].time_s <= t; ++next_) {
+      const TimedSentence& s = sentences_[next_];
+      state_.Add(decoder_.Decode(s.sentence, s.time_s).sentence, s.time_s);
+    }
+    fed_until_s_ = t;
+    const OwnShipSnapshot snapshot = state_.At(t);
+    if (snapshot.heading_deg.valid()) {
+      out.heading_deg = *snapshot.heading_deg.value;
+      out.heading_source = snapshot.heading_deg.source;
+    }
+    if (snapshot.rot_deg_per_min.valid()) out.rot_deg_per_min = *snapshot.rot_deg_per_min.value;
+    if (snapshot.cog_deg.valid()) out.cog_deg = *snapshot.cog_deg.value;
+    if (snapshot.sog_kn.valid()) out.sog_kn = *snapshot.sog_kn.value;
+    if (snapshot.position.valid()) out.position = *snapshot.position.value;
+    if (out.sog_kn) {
+      // Along the course over ground relative to the heading; without both, along the heading.
+      // COG comes once a second and is held in between, while the heading turns on with the
+      // rate of turn: the angle between them (drift, leeway, yaw) is taken at COG's own time,
+      // or on a turn at 3 deg/s the velocity would point up to 3 deg off.
+      double relative_deg = 0.0;
+      if (out.cog_deg && out.heading_deg) {
+        const NavValue<double> then = state_.At(t - snapshot.cog_deg.age_s).heading_deg;
+        relative_deg = *out.cog_deg - (then.valid() ? *then.value : *out.heading_deg);
+      }
+      const double a = DegToRad(relative_deg);
+      out.velocity_mps = *out.sog_kn * kKnotMps * Eigen::Vector2d(std::sin(a), std::cos(a));
+    }
+    return out;
+  }
+  std::string Describe() const override { return description_; }
+
+ private:
+  std::vector<TimedSentence> sentences_;
+  std::unique_ptr<OwnShipSource> attitude_;
+  OwnShipOptions options_;
+  double replay_s_ = 0.0;
+  std::string description_;
+  mutable std::mutex mutex_;
+  mutable OwnShipState state_;
+  mutable NavDecoder decoder_;
+  mutable size_t next_ = 0;
+  mutable double fed_until_s_ = -INFINITY;
+};
 
 }  // namespace
 
 std::unique_ptr<OwnShipSource> TruthOwnShip(const std::vector<TruthFrame>& truth,
                                             const std::vector<Attitude>& attitudes,
                                             const OwnShipSetup& setup) {
-  OwnShipState fallback;
-  if (setup.speed_kn) fallback.speed_kn = *setup.speed_kn;
+  OwnShipInput fallback;
+  if (setup.speed_kn) fallback = Given(*setup.speed_kn);
   if (setup.attitude == AttitudeFrom::kLevel) fallback.attitude = Attitude{};
-  std::vector<OwnShipState> per_frame(std::max(truth.size(), attitudes.size()), fallback);
+  std::vector<OwnShipInput> per_frame(std::max(truth.size(), attitudes.size()), fallback);
   for (size_t i = 0; i < per_frame.size(); ++i) {
-    if (!setup.speed_kn && i < truth.size()) per_frame[i].speed_kn = truth[i].own_speed_kn;
+    OwnShipInput& in = per_frame[i];
+    if (!setup.speed_kn && i < truth.size()) {
+      const TruthFrame& f = truth[i];
+      in.velocity_mps = f.OwnVelocityMps();
+      in.sog_kn = f.own_speed_kn;
+      in.heading_deg = f.own_heading_deg;
+      in.cog_deg = f.own_cog_deg;
+      in.rot_deg_per_min = f.own_rot_deg_per_min;
+      if (f.own_lat_deg && f.own_lon_deg) in.position = LatLon{*f.own_lat_deg, *f.own_lon_deg};
+      in.heading_source = "truth";
+    }
     if (setup.attitude == AttitudeFrom::kTruth && i < attitudes.size()) {
-      per_frame[i].attitude = attitudes[i];
+      in.attitude = attitudes[i];
     }
   }
   return std::make_unique<PerFrameOwnShip>(std::move(per_frame), fallback,
                                            Describe(setup, !truth.empty()));
 }
 
+std::unique_ptr<OwnShipSource> NavOwnShip(const NavLog& log, const std::string& log_name,
+                                          std::unique_ptr<OwnShipSource> attitude,
+                                          const OwnShipOptions& options) {
+  return std::make_unique<NavLogOwnShip>(log, log_name, std::move(attitude), options);
+}
+
 std::unique_ptr<OwnShipSource> RecordingOwnShip(const RecordingReader& recording,
                                                 const OwnShipSetup& setup) {
-  if (!recording.HasTruth()) {
-    LOOKOUT_CHECK(setup.attitude != AttitudeFrom::kTruth)
-        << recording.dir() << ": attitude from the truth needs truth.jsonl, which this "
-        << "recording lacks";
-    return TruthOwnShip({}, {}, setup);
+  LOOKOUT_CHECK(recording.HasTruth() || setup.attitude != AttitudeFrom::kTruth)
+      << recording.dir() << ": attitude from the truth needs truth.jsonl, which this "
+      << "recording lacks";
+  const bool nav = !setup.speed_kn && recording.HasNav();
+  std::vector<TruthFrame> truth;
+  std::vector<Attitude> attitudes;
+  // With nav.nmea the truth gives the attitude at most (and only when asked to).
+  if (recording.HasTruth() && (!nav || setup.attitude == AttitudeFrom::kTruth)) {
+    if (!nav) truth = ReadTruthFrames(recording.TruthPath());
+    if (setup.attitude == AttitudeFrom::kTruth) {
+      attitudes = ReadTruthAttitudes(recording.TruthPath());
+    }
   }
-  return TruthOwnShip(ReadTruthFrames(recording.TruthPath()),
-                      ReadTruthAttitudes(recording.TruthPath()), setup);
+  std::unique_ptr<OwnShipSource> from_truth = TruthOwnShip(truth, attitudes, setup);
+  if (!nav) return from_truth;
+  return NavOwnShip(ReadNavLog(recording.NavPath()), recording_files::kNav, std::move(from_truth),
+                    setup.nav);
 }
 
 std::unique_ptr<OwnShipSource> LiveOwnShip(const OwnShipSetup& setup) {

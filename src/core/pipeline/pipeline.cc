@@ -3,6 +3,7 @@
 #include "core/track/template_follower.h"
 
 #include <chrono>
+#include <cmath>
 #include <map>
 
 namespace lookout {
@@ -18,13 +19,15 @@ struct Pipeline::State {
   State(const StereoRig& rig, std::unique_ptr<HullPointTracker> hull)
       : motion(rig, std::move(hull)),
         measurement(rig),
-        tracker(measurement.rectification().focal_px(), measurement.rectification().baseline_m()) {}
+        tracker(measurement.rectification().focal_px(), measurement.rectification().baseline_m()),
+        right_phi_deg(rig.right.phi_deg) {}
 
   ShipMotionEstimator motion;
   StereoMeasurement measurement;
   Tracker tracker;
   BridgeAlerts alerts;
   std::map<int, TemplateFollower> manual;  // by target number
+  Eigen::Vector3d right_phi_deg;           // the calibration's
   MeasurementOptions last_options;
   double last_time_s = 0.0;
   bool has_frame = false;
@@ -58,7 +61,7 @@ const StereoRectification& Pipeline::rectification() const {
   return state_->measurement.rectification();
 }
 
-FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipState& own_ship,
+FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipInput& own_ship,
                                    const PipelineOptions& options) {
   options.Check();
   State& s = *state_;
@@ -67,6 +70,20 @@ FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipState&
   RigPose pose{motion.attitude, {}};
   for (int c = 0; c < 2; ++c) {
     if (motion.cameras[c].has_phi()) pose.phi_deg[c] = motion.cameras[c].phi_deg;
+  }
+  // Cameras that are not synchronised: on a turn the right one took its image that much later,
+  // turned by the rate of turn times the delay (at 3 deg/s, 2 ms are 0.1 px of disparity on the
+  // dissertation's rig, 30 m of range at 1.5 km). The measurement, in the world frame of the
+  // left capture, takes that turn as part of the right camera's rotation to the ship: a yaw of
+  // the ship to starboard by e is phi_y - e (camera_from_ship = Rx Ry Rz, Eq. 7-2).
+  if (own_ship.rot_deg_per_min && !frame.right.empty() && !frame.left.empty()) {
+    const double turn_deg =
+        *own_ship.rot_deg_per_min / 60.0 * (frame.right_time_s - frame.left_time_s);
+    if (std::abs(turn_deg) > 1e-7) {
+      Eigen::Vector3d phi = pose.phi_deg[1].value_or(s.right_phi_deg);
+      phi.y() -= turn_deg;
+      pose.phi_deg[1] = phi;
+    }
   }
   FrameResult result = s.measurement.Measure(frame, pose, options.measurement);
   result.times.motion_ms = motion.time_ms;
@@ -85,7 +102,7 @@ FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipState&
 }
 
 // One camera lost (live input): nothing can be measured, the targets coast on their tracks.
-FrameResult Pipeline::CoastFrame(const StereoFrame& frame, const OwnShipState& own_ship,
+FrameResult Pipeline::CoastFrame(const StereoFrame& frame, const OwnShipInput& own_ship,
                                  const PipelineOptions& options) {
   State& s = *state_;
   FrameResult result;
@@ -121,12 +138,14 @@ void Pipeline::RaiseAlerts(const StereoFrame& frame, const PipelineOptions& opti
 }
 
 // The tracker's step on this frame's points and manual measurements (ch. 6.3).
-void Pipeline::Track(const std::vector<ManualMeasurement>& manual, const OwnShipState& own_ship,
+void Pipeline::Track(const std::vector<ManualMeasurement>& manual, const OwnShipInput& own_ship,
                      const PipelineOptions& options, FrameResult* result) {
   State& s = *state_;
   TrackerInput input;
   input.time_s = result->time_s;
-  input.own_speed_kn = own_ship.speed_kn;
+  input.own_velocity_mps = own_ship.velocity_mps;
+  input.own_heading_deg = own_ship.heading_deg;
+  result->own_ship = own_ship;
   input.points = &result->points;
   input.manual = &manual;
   TrackerOutput tracked = s.tracker.Update(input, options.tracking);
@@ -192,6 +211,8 @@ void Pipeline::CancelAllTargets() {
 bool Pipeline::ApplyAlertCommand(const AlertCommand& command) {
   return state_->alerts.Apply(command);
 }
+
+AlertSnapshot Pipeline::CurrentAlerts() const { return state_->alerts.Snapshot(); }
 
 void Pipeline::Reset() {
   state_->alerts.Reset();

@@ -3,6 +3,7 @@
 #include "core/alert/bridge_alerts.h"
 #include "core/horizon/ship_motion.h"
 #include "core/pipeline/measurement.h"
+#include "core/pipeline/own_ship_input.h"
 #include "core/track/tracker.h"
 
 #include <memory>
@@ -22,14 +23,6 @@ struct PipelineOptions {
   void Check() const;
 };
 
-// What the pipeline needs to know about own ship for one frame.
-struct OwnShipState {
-  // Roll and pitch from an IMU (or the simulator's truth); without it they are measured from
-  // the sea-sky line (MotionOptions).
-  std::optional<Attitude> attitude;
-  double speed_kn = 0.0;  // over ground, for true course and speed of targets
-};
-
 // The whole chain for one rig: measurement, then tracking; FrameResult carries everything the
 // displays draw. Not thread-safe: one instance per worker thread; commands such as manual
 // acquisition are applied between frames by the thread that owns it.
@@ -40,7 +33,7 @@ class Pipeline {
   ~Pipeline();
 
   // A frame with one image empty (a live camera lost) is not measured: the targets coast.
-  FrameResult ProcessFrame(const StereoFrame& frame, const OwnShipState& own_ship,
+  FrameResult ProcessFrame(const StereoFrame& frame, const OwnShipInput& own_ship,
                            const PipelineOptions& options);
 
   // The rectification FrameResult's salient points and matches refer to.
@@ -56,12 +49,15 @@ class Pipeline {
   // Acknowledge, silence, suppress (at the time of the last frame); the next FrameResult shows
   // the effect. A suppressed target raises no alert until it is dropped (the display marks it).
   bool ApplyAlertCommand(const AlertCommand& command);
+  // The alerts at the last frame's time with the commands applied since: what the display
+  // shows after a command without waiting for the next frame (playback paused).
+  AlertSnapshot CurrentAlerts() const;
   void Reset();
 
  private:
-  FrameResult CoastFrame(const StereoFrame& frame, const OwnShipState& own_ship,
+  FrameResult CoastFrame(const StereoFrame& frame, const OwnShipInput& own_ship,
                          const PipelineOptions& options);
-  void Track(const std::vector<ManualMeasurement>& manual, const OwnShipState& own_ship,
+  void Track(const std::vector<ManualMeasurement>& manual, const OwnShipInput& own_ship,
              const PipelineOptions& options, FrameResult* result);
   void RaiseAlerts(const StereoFrame& frame, const PipelineOptions& options, FrameResult* result);
   struct State;

@@ -40,6 +40,7 @@ class PipelineAnalyzer : public FrameAnalyzer {
   bool ApplyAlertCommand(const AlertCommand& command) override {
     return pipeline_.ApplyAlertCommand(command);
   }
+  std::optional<AlertSnapshot> CurrentAlerts() const override { return pipeline_.CurrentAlerts(); }
   const StereoRectification* rectification() const override { return &pipeline_.rectification(); }
 
  private:

@@ -84,7 +84,10 @@ SimulatedFrame StereoSimulator::Render(int frame) const {
     for (size_t i = 0; i < scene_.vessels().size(); ++i)
       poses_at[c].push_back(scene_.VesselAt(i, t));
     cams[c] = scene_.CameraAt(side, frame, t);
-    const SeaSkyShader shader(sc.environment, sc.seed, frame, c, t);
+    // The sun stays where it is on the sky while own ship turns under it.
+    EnvironmentSpec environment = sc.environment;
+    environment.sun_azimuth_deg -= scene_.TurnedDeg(t);
+    const SeaSkyShader shader(environment, sc.seed, frame, c, t);
     const ViewRenderer& renderer = side == Side::kLeft ? left_ : right_;
     const Attitude att = scene_.AttitudeAt(t);
     const std::vector<PlacedBoard> boards = PlaceHullMarkers(sc.rig.hull_markers, att);
@@ -156,13 +159,24 @@ SimulatedFrame StereoSimulator::Render(int frame) const {
          {"hidden_height_m", hidden},
          {"points", points},
          {"views", boxes}});
+    const LatLon at = scene_.VesselPositionAt(i, time_s);
+    targets.back()["lat_deg"] = at.lat_deg;
+    targets.back()["lon_deg"] = at.lon_deg;
+    if (spec.ais) targets.back()["mmsi"] = spec.ais->mmsi;
   }
+  const OwnShipPose own = scene_.OwnShipAt(time_s);
+  const LatLon own_at = scene_.OwnPositionAt(time_s);
   const json truth = {{"frame", frame},
                       {"time_s", time_s},
                       {"own_ship",
                        {{"roll_deg", att.roll_deg},
                         {"pitch_deg", att.pitch_deg},
-                        {"speed_kn", sc.own_ship.speed_kn}}},
+                        {"speed_kn", own.speed_kn},
+                        {"heading_deg", own.heading_deg},
+                        {"cog_deg", own.cog_deg},
+                        {"rot_deg_per_min", own.rot_deg_per_min},
+                        {"lat_deg", own_at.lat_deg},
+                        {"lon_deg", own_at.lon_deg}}},
                       {"cameras", cameras},
                       {"targets", targets}};
   out.truth_json = truth.dump();

@@ -4,7 +4,9 @@
 #include "core/util/check.h"
 #include "core/util/yaml_fields.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace lookout {
@@ -67,9 +69,113 @@ void DefaultColors(TargetSpec* t, size_t index) {
   for (int i = 0; i < 3; ++i) t->hull_color[i] = hull[i];
 }
 
+// 6-bit ASCII (ITU-R M.1371 Annex 8 Table 47): upper case, digits and some punctuation.
+bool IsSixBitText(const std::string& text) {
+  for (char c : text) {
+    if (c < 32 || c > 95) return false;
+  }
+  return true;
+}
+
+AisSpec ReadAis(const YamlFields& f, const TargetSpec& target) {
+  f.RejectUnknown({"mmsi", "name", "callsign", "class", "interval_s", "position_sd_m"});
+  if (target.fixed()) {
+    f.Fail("", std::string("a ") + VesselTypeName(target.type) +
+                   " sends AIS as an aid to navigation (message 21), which is not simulated");
+  }
+  AisSpec a;
+  const double mmsi = f.Double("mmsi");
+  if (mmsi < 1.0 || mmsi > 999999999.0 || mmsi != std::floor(mmsi)) {
+    f.Fail("mmsi", "must be a whole number of up to 9 digits");
+  }
+  a.mmsi = static_cast<uint32_t>(mmsi);
+  std::string name = target.name;
+  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  a.name = f.String("name", name.substr(0, 20));
+  if (a.name.size() > 20 || !IsSixBitText(a.name)) {
+    f.Fail("name", "must be at most 20 upper-case letters, digits, spaces or punctuation");
+  }
+  a.callsign = f.String("callsign", "");
+  if (a.callsign.size() > 7 || !IsSixBitText(a.callsign)) {
+    f.Fail("callsign", "must be at most 7 upper-case letters or digits");
+  }
+  const std::string cls = f.String("class", "A");
+  if (cls != "A" && cls != "B") f.Fail("class", "must be A or B, got '" + cls + "'");
+  a.class_b = cls == "B";
+  a.interval_s = f.DoubleIn("interval_s", a.class_b ? 30.0 : 10.0, 1.0, 360.0);
+  a.position_sd_m = f.DoubleIn("position_sd_m", a.position_sd_m, 0.0, 100.0);
+  return a;
+}
+
+ManoeuvreSpec ReadManoeuvre(const YamlFields& f) {
+  f.RejectUnknown({"start_s", "end_s", "turn_rate_deg_s", "speed_kn"});
+  ManoeuvreSpec m;
+  m.start_s = f.DoubleIn("start_s", 0.0, 0.0, 36000.0);
+  m.end_s = f.DoubleIn("end_s", 0.0, 0.0, 36000.0);
+  if (m.end_s <= m.start_s) f.Fail("end_s", "must be after start_s");
+  if (f.Has("turn_rate_deg_s")) m.turn_rate_deg_s = f.DoubleIn("turn_rate_deg_s", 0.0, -10.0, 10.0);
+  if (f.Has("speed_kn")) m.speed_kn = f.DoubleIn("speed_kn", 0.0, 0.0, 50.0);
+  if (!m.turn_rate_deg_s && !m.speed_kn) {
+    f.Fail("", "a manoeuvre needs turn_rate_deg_s (a turn) or speed_kn (a change of speed)");
+  }
+  return m;
+}
+
+// Turns must not overlap each other, nor speed changes each other.
+void CheckManoeuvres(const YamlFields& own, const std::vector<ManoeuvreSpec>& manoeuvres) {
+  for (size_t i = 0; i < manoeuvres.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      const ManoeuvreSpec& a = manoeuvres[i];
+      const ManoeuvreSpec& b = manoeuvres[j];
+      const bool overlap = a.start_s < b.end_s && b.start_s < a.end_s;
+      if (!overlap) continue;
+      if (a.turn_rate_deg_s && b.turn_rate_deg_s) {
+        own.Fail("manoeuvres[" + std::to_string(i) + "]",
+                 "turns overlap manoeuvres[" + std::to_string(j) + "]");
+      }
+      if (a.speed_kn && b.speed_kn) {
+        own.Fail("manoeuvres[" + std::to_string(i) + "]",
+                 "speed changes overlap manoeuvres[" + std::to_string(j) + "]");
+      }
+    }
+  }
+}
+
+NavSensorSpec ReadNavSensors(const YamlFields& f) {
+  f.RejectUnknown({"position_sd_m", "sog_sd_kn", "cog_sd_deg", "heading_sd_deg", "gnss_latency_s",
+                   "gyro_latency_s"});
+  NavSensorSpec n;
+  n.position_sd_m = f.DoubleIn("position_sd_m", n.position_sd_m, 0.0, 100.0);
+  n.sog_sd_kn = f.DoubleIn("sog_sd_kn", n.sog_sd_kn, 0.0, 5.0);
+  n.cog_sd_deg = f.DoubleIn("cog_sd_deg", n.cog_sd_deg, 0.0, 20.0);
+  n.heading_sd_deg = f.DoubleIn("heading_sd_deg", n.heading_sd_deg, 0.0, 10.0);
+  n.gnss_latency_s = f.DoubleIn("gnss_latency_s", n.gnss_latency_s, 0.0, 2.0);
+  n.gyro_latency_s = f.DoubleIn("gyro_latency_s", n.gyro_latency_s, 0.0, 2.0);
+  return n;
+}
+
+// "2024-06-21T12:00:00Z" (the Z optional, seconds may have a fraction).
+void ReadUtcStart(const YamlFields& top, Scenario* s) {
+  if (!top.Has("utc_start")) return;
+  const std::string text = top.String("utc_start");
+  int year = 0, month = 0, day = 0, hour = 0, minute = 0;
+  double second = 0.0;
+  char z = 0;
+  const int n = std::sscanf(text.c_str(), "%4d-%2d-%2dT%2d:%2d:%lf%c", &year, &month, &day, &hour,
+                            &minute, &second, &z);
+  if (n < 6 || (n == 7 && z != 'Z') || year < 2000 || year > 2099 || month < 1 || month > 12 ||
+      day < 1 || day > 31 || hour > 23 || minute > 59 || second < 0.0 || second >= 60.0) {
+    top.Fail("utc_start", "must be a UTC time like 2024-06-21T12:00:00Z, got '" + text + "'");
+  }
+  s->utc_year = year;
+  s->utc_month = month;
+  s->utc_day = day;
+  s->utc_seconds_of_day = hour * 3600.0 + minute * 60.0 + second;
+}
+
 TargetSpec ReadTarget(const YamlFields& f, size_t index) {
   f.RejectUnknown({"name", "type", "length_m", "beam_m", "height_m", "start", "course_deg",
-                   "speed_kn", "turn_rate_deg_s", "hull_color", "superstructure_color"});
+                   "speed_kn", "turn_rate_deg_s", "hull_color", "superstructure_color", "ais"});
   TargetSpec t;
   t.name = f.String("name", "target" + std::to_string(index + 1));
   t.type = ParseType(f);
@@ -91,6 +197,7 @@ TargetSpec ReadTarget(const YamlFields& f, size_t index) {
   DefaultColors(&t, index);
   ReadColor(f, "hull_color", t.hull_color);
   ReadColor(f, "superstructure_color", t.super_color);
+  if (f.Has("ais")) t.ais = ReadAis(f.Map("ais"), t);
   return t;
 }
 
@@ -130,8 +237,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file_lab
   const YAML::Node root = ParseYamlText(yaml_text, file_label);
   if (!root.IsMap()) throw Error(file_label + ": a scenario must be a map of key: value");
   const YamlFields top(root, file_label, "");
-  top.RejectUnknown(
-      {"duration_s", "fps", "seed", "supersampling", "rig", "own_ship", "environment", "targets"});
+  top.RejectUnknown({"duration_s", "fps", "seed", "supersampling", "utc_start", "rig", "own_ship",
+                     "environment", "targets"});
   Scenario s;
   s.source_file = file_label;
   s.yaml_text = yaml_text;
@@ -139,6 +246,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file_lab
   s.fps = top.DoubleIn("fps", s.fps, 0.5, 120.0);
   s.seed = static_cast<unsigned>(top.Int("seed", 1, 0, 1 << 30));
   s.supersampling = top.Int("supersampling", s.supersampling, 4, 16);
+  ReadUtcStart(top, &s);
 
   const YamlFields rig = top.MapOrEmpty("rig");
   rig.RejectUnknown({"baseline_m", "height_m", "tilt_deg", "camera", "misalignment_deg",
@@ -183,10 +291,19 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file_lab
   }
 
   const YamlFields own = top.MapOrEmpty("own_ship");
-  own.RejectUnknown({"speed_kn", "roll", "pitch"});
-  s.own_ship.speed_kn = own.DoubleIn("speed_kn", s.own_ship.speed_kn, 0.0, 50.0);
-  s.own_ship.roll = ReadSinusoid(own.MapOrEmpty("roll"), s.own_ship.roll);
-  s.own_ship.pitch = ReadSinusoid(own.MapOrEmpty("pitch"), s.own_ship.pitch);
+  own.RejectUnknown({"speed_kn", "lat_deg", "lon_deg", "heading_deg", "roll", "pitch", "yaw",
+                     "manoeuvres", "nav"});
+  OwnShipSpec& o = s.own_ship;
+  o.speed_kn = own.DoubleIn("speed_kn", o.speed_kn, 0.0, 50.0);
+  o.lat_deg = own.DoubleIn("lat_deg", o.lat_deg, -85.0, 85.0);
+  o.lon_deg = own.DoubleIn("lon_deg", o.lon_deg, -180.0, 180.0);
+  o.heading_deg = own.DoubleIn("heading_deg", o.heading_deg, 0.0, 360.0);
+  o.roll = ReadSinusoid(own.MapOrEmpty("roll"), o.roll);
+  o.pitch = ReadSinusoid(own.MapOrEmpty("pitch"), o.pitch);
+  o.yaw = ReadSinusoid(own.MapOrEmpty("yaw"), o.yaw);
+  for (const YamlFields& m : own.List("manoeuvres")) o.manoeuvres.push_back(ReadManoeuvre(m));
+  CheckManoeuvres(own, o.manoeuvres);
+  o.nav = ReadNavSensors(own.MapOrEmpty("nav"));
 
   const YamlFields env = top.MapOrEmpty("environment");
   env.RejectUnknown({"sun", "sea_state", "glitter", "haze_visibility_km", "clouds", "noise_sigma",

@@ -3,6 +3,7 @@
 #include "core/geometry/camera.h"
 #include "core/geometry/rig.h"
 #include "core/geometry/rotation.h"
+#include "core/nav/geodesy.h"
 #include "core/sim/scenario.h"
 #include "core/sim/vessel_model.h"
 #include "core/util/units.h"
@@ -13,6 +14,23 @@
 #include <Eigen/Core>
 
 namespace lookout {
+
+// Own ship at one instant on the ground plane (x east, y north, metres from its start).
+struct OwnShipPose {
+  Eigen::Vector2d east_north_m = Eigen::Vector2d::Zero();
+  double heading_deg = 0.0;      // true, 0..360, yaw included: the world frame's Z
+  double cog_deg = 0.0;          // true course over ground, 0..360 (the manoeuvres' course)
+  double speed_kn = 0.0;         // over ground
+  double rot_deg_per_min = 0.0;  // rate of turn of the heading, positive to starboard
+};
+
+// A vessel on the ground plane: what its AIS station reports.
+struct VesselTrack {
+  Eigen::Vector2d east_north_m = Eigen::Vector2d::Zero();
+  double course_deg = 0.0;  // true, 0..360
+  double speed_kn = 0.0;
+  double turn_rate_deg_s = 0.0;
+};
 
 // Where a vessel is at one instant, in the world frame (relative to own ship).
 struct VesselPose {
@@ -46,7 +64,16 @@ class SceneModel {
   const std::vector<VesselModel>& vessels() const { return vessels_; }
 
   Attitude AttitudeAt(double time_s) const;
+  // Own ship's track, heading and speed; its position as latitude and longitude.
+  OwnShipPose OwnShipAt(double time_s) const;
+  LatLon OwnPositionAt(double time_s) const;
+  // How far own heading has turned since t = 0 (wrapped to [-180, 180)): the scene turns the
+  // other way about own ship (the sun's azimuth relative to the heading too).
+  double TurnedDeg(double time_s) const;
   VesselPose VesselAt(size_t index, double time_s) const;
+  VesselTrack VesselTrackAt(size_t index, double time_s) const;
+  LatLon VesselPositionAt(size_t index, double time_s) const;
+  const LocalTangentPlane& ground() const { return ground_; }
   // The camera as it really was at capture time of frame `frame`, vibration included.
   Camera CameraAt(Side side, int frame, double time_s) const;
   // Its true rotation to the ship in frame `frame`: the calibration's φ plus the vibration.
@@ -63,10 +90,18 @@ class SceneModel {
 
  private:
   Eigen::Vector3d VibrationDeg(Side side, int frame) const;
+  double CourseDeg(double time_s) const;  // own course over ground, manoeuvres only
+  double SpeedKn(double time_s) const;
+  Eigen::Vector2d VelocityMps(double time_s) const;  // over ground, east and north
+  double YawDeg(double time_s) const;
 
   Scenario scenario_;
   StereoRig rig_;
   std::vector<VesselModel> vessels_;
+  LocalTangentPlane ground_;
+  // Own ship's track integrated at kTrackStepS from t = 0 (ground plane, metres).
+  std::vector<Eigen::Vector2d> track_m_;
+  double heading0_deg_ = 0.0;  // own heading at t = 0, yaw included
 };
 
 // A repeatable pseudo-random value in [0, 1) from integer keys (no shared state: thread-safe).

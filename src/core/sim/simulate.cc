@@ -3,6 +3,7 @@
 #include "core/geometry/rig_io.h"
 #include "core/io/recording.h"
 #include "core/sim/frame_renderer.h"
+#include "core/sim/nav_stream.h"
 #include "core/util/check.h"
 
 #include <algorithm>
@@ -48,12 +49,23 @@ int64_t SimulateRecording(const Scenario& scenario, const std::string& out_dir,
   RecordingWriter writer(out_dir, info, RigToYaml(simulator.scene().rig()));
   writer.WriteScenario(scenario.yaml_text);
   WriteHullTemplates(simulator, out_dir);
+  // The navigation stream in step with the frames: before each frame, what was received
+  // since the last one; after the last, up to the next frame's time.
+  double nav_until_s = 0.0;
+  const auto append_nav = [&](double until_s) {
+    for (const TimedSentence& s : SimulateNavSentences(simulator.scene(), nav_until_s, until_s)) {
+      writer.AppendNav(s.time_s, s.sentence);
+    }
+    nav_until_s = until_s;
+  };
   for (int64_t i = 0; i < total; ++i) {
     const SimulatedFrame frame = simulator.Render(static_cast<int>(i));
+    append_nav(std::max(nav_until_s, std::min(frame.frame.left_time_s, frame.frame.right_time_s)));
     writer.Write(frame.frame);
     writer.AppendTruth(frame.truth_json);
     if (progress && !progress(i + 1, total)) break;
   }
+  append_nav(static_cast<double>(writer.frames_written()) / scenario.fps);
   writer.Close();
   return writer.frames_written();
 }

@@ -23,8 +23,8 @@ class StereoSimulator;
 void WriteHullTemplates(const StereoSimulator& simulator, const std::string& dir);
 
 // Renders `scenario` into a stereo recording at `out_dir` (core/io/recording.h) with
-// calibration.yaml, scenario.yaml and truth.jsonl. Returns the number of frames written.
-// Throws lookout::Error when the directory cannot be written.
+// calibration.yaml, scenario.yaml, truth.jsonl and nav.nmea (sim/nav_stream.h). Returns the number
+// of frames written. Throws lookout::Error when the directory cannot be written.
 int64_t SimulateRecording(const Scenario& scenario, const std::string& out_dir,
                           const SimulateOptions& options = {},
                           const SimulateProgress& progress = {});

@@ -1,5 +1,6 @@
 #include "core/track/cluster_tracks.h"
 
+#include "core/track/kalman.h"
 #include "core/track/tracker.h"
 
 #include <algorithm>
@@ -20,6 +21,15 @@ constexpr double kMaxCandidateCost = 0.5;
 void ClusterTracks::Reset() {
   tracks_.clear();
   next_id_ = 1;
+}
+
+void ClusterTracks::Turn(double bearing_change_deg, double focal_px) {
+  if (bearing_change_deg == 0.0) return;
+  const double du_px = focal_px * bearing_change_deg * 3.14159265358979323846 / 180.0;
+  for (ClusterTrack& track : tracks_) {
+    track.position.u += du_px;
+    track.xz_m = TurnBearing(track.xz_m, bearing_change_deg);
+  }
 }
 
 void ClusterTracks::Update(std::vector<FrameCluster>* clusters, double time_s,

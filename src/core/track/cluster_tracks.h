@@ -39,6 +39,9 @@ class ClusterTracks {
  public:
   // Associates the frame's clusters, sets each one's cluster.track_id.
   void Update(std::vector<FrameCluster>* clusters, double time_s, const TrackerOptions& options);
+  // The world frame turned (own ship turned): every bearing grows by `bearing_change_deg`, each
+  // track's levelled column by as much times the focal length.
+  void Turn(double bearing_change_deg, double focal_px);
   std::vector<ClusterTrack>& tracks() { return tracks_; }
   const std::vector<ClusterTrack>& tracks() const { return tracks_; }
   void Reset();

@@ -1,12 +1,38 @@
 #include "core/track/kalman.h"
 
+#include <cmath>
+
 #include <Eigen/Dense>
 
 namespace lookout {
 
+namespace {
+
+// Rotation of (x, z) that adds `by_deg` to the bearing atan2(x, z).
+Eigen::Matrix2d BearingRotation(double by_deg) {
+  const double a = by_deg * 3.14159265358979323846 / 180.0;
+  Eigen::Matrix2d r;
+  r << std::cos(a), std::sin(a), -std::sin(a), std::cos(a);
+  return r;
+}
+
+}  // namespace
+
+Eigen::Vector2d TurnBearing(const Eigen::Vector2d& xz, double by_deg) {
+  return BearingRotation(by_deg) * xz;
+}
+
+void ConstantVelocityKalman::Turn(double bearing_change_deg) {
+  if (bearing_change_deg == 0.0) return;
+  Matrix4 r = Matrix4::Zero();
+  r.topLeftCorner<2, 2>() = r.bottomRightCorner<2, 2>() = BearingRotation(bearing_change_deg);
+  x_ = r * x_;
+  p_ = r * p_ * r.transpose();
+}
+
 void ConstantVelocityKalman::Init(const Eigen::Vector2d& xz_m, const Eigen::Matrix2d& covariance,
-                                  double velocity_sd_mps) {
-  x_ << xz_m, 0.0, 0.0;
+                                  double velocity_sd_mps, const Eigen::Vector2d& velocity_mps) {
+  x_ << xz_m, velocity_mps;
   p_.setZero();
   p_.topLeftCorner<2, 2>() = covariance;
   p_.bottomRightCorner<2, 2>() = Eigen::Matrix2d::Identity() * velocity_sd_mps * velocity_sd_mps;

@@ -43,13 +43,17 @@ struct Target {
   double time_s = 0.0;  // of the estimate
   double first_seen_s = 0.0;
   Eigen::Vector2d xz_m = Eigen::Vector2d::Zero();              // filtered position
-  Eigen::Vector2d velocity_rel_mps = Eigen::Vector2d::Zero();  // relative to own ship
+  Eigen::Vector2d velocity_rel_mps = Eigen::Vector2d::Zero();  // relative to own ship, world
   Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();        // of (x, z, vx, vz)
   double range_m = 0.0;
   double bearing_deg = 0.0;
   double range_sd_m = 0.0;
-  double course_deg = 0.0;  // true (over ground)
+  // Over ground (ARPA's true vector) when true_motion_valid; without own ship's velocity over
+  // ground they are the relative ones, as if own ship lay stopped, and displays must not call
+  // them true.
+  double course_deg = 0.0;  // relative to own heading, clockwise
   double speed_kn = 0.0;
+  bool true_motion_valid = false;  // own ship's velocity over ground was known
   double course_sd_deg = 0.0;
   double speed_sd_kn = 0.0;
   double rel_course_deg = 0.0;  // relative motion, as ARPA's relative vector

@@ -16,7 +16,8 @@ double CourseDeg(const Eigen::Vector2d& v) {
 
 }  // namespace
 
-void DescribeMotion(const ConstantVelocityKalman& filter, double own_speed_kn, bool motion_known,
+void DescribeMotion(const ConstantVelocityKalman& filter,
+                    const std::optional<Eigen::Vector2d>& own_velocity_mps, bool motion_known,
                     Target* target) {
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
   const Eigen::Vector2d p = filter.position();
@@ -28,14 +29,16 @@ void DescribeMotion(const ConstantVelocityKalman& filter, double own_speed_kn, b
   const Eigen::Vector2d along = p.normalized();
   target->range_sd_m = std::sqrt(std::max(0.0, along.dot(cov.topLeftCorner<2, 2>() * along)));
   if (!motion_known) {
+    target->true_motion_valid = own_velocity_mps.has_value();
     target->velocity_rel_mps.setZero();
     target->course_deg = target->speed_kn = target->course_sd_deg = target->speed_sd_kn = kNan;
     target->rel_course_deg = target->rel_speed_kn = kNan;
     target->cpa_m = target->tcpa_s = target->bcr_m = target->bct_s = kNan;
     return;
   }
-  const Eigen::Vector2d v_rel = filter.velocity();
-  const Eigen::Vector2d v_true = v_rel + Eigen::Vector2d(0.0, own_speed_kn * kKnotMps);
+  target->true_motion_valid = own_velocity_mps.has_value();
+  const Eigen::Vector2d v_true = filter.velocity();
+  const Eigen::Vector2d v_rel = v_true - own_velocity_mps.value_or(Eigen::Vector2d::Zero());
   const Eigen::Matrix2d v_cov = cov.bottomRightCorner<2, 2>();
   target->velocity_rel_mps = v_rel;
   target->rel_speed_kn = v_rel.norm() / kKnotMps;

@@ -71,6 +71,10 @@ struct Tracker::State {
   std::vector<Target> published;
   double time_s = 0.0;
   bool started = false;
+  // Own ship in the last frame: the filters' velocities are over ground while its velocity is
+  // known, relative otherwise.
+  std::optional<Eigen::Vector2d> own_velocity_mps;
+  std::optional<double> own_heading_deg;
 
   // Covariance of a stereo position measurement at xz: range along the line of sight,
   // bearing across it.
@@ -188,7 +192,9 @@ struct Tracker::State {
     t.out.id = id;
     t.out.origin = origin;
     t.out.first_seen_s = time_s;
-    t.filter.Init(xz, MeasurementCovariance(xz, o), kInitialVelocitySdMps);
+    // At rest relative to own ship until measured, whether over ground or relative.
+    t.filter.Init(xz, MeasurementCovariance(xz, o), kInitialVelocitySdMps,
+                  own_velocity_mps.value_or(Eigen::Vector2d::Zero()));
     t.last_update_s = time_s;
     t.next_trail_s = time_s;
     targets.push_back(t);
@@ -205,6 +211,7 @@ struct Tracker::State {
     }
   }
 
+  void FollowOwnShip(const TrackerInput& input, double dt, const TrackerOptions& o);
   void AssignShips(std::vector<ShipMeasurement>* ships, const TrackerOptions& o);
   void UpdateTargets(std::vector<ShipMeasurement>& ships, const TrackerOptions& o);
   void DescribeExtent(TargetTrack& target, const std::vector<int>& members);
@@ -213,6 +220,38 @@ struct Tracker::State {
   void ApplyManual(const std::vector<ManualMeasurement>& manual, const TrackerOptions& o);
   void Publish(const TrackerInput& input, const TrackerOptions& o);
 };
+
+// Predicts every target to this frame with own ship's motion since the last: the filters'
+// velocities are over ground while own velocity is known, so each target moves by its own
+// velocity less own ship's displacement (the mean of both frames' velocities); then the world
+// frame turns with own heading, and every target, trail and cluster track with it the other
+// way. A change between known and unknown own velocity converts the velocities.
+void Tracker::State::FollowOwnShip(const TrackerInput& input, double dt, const TrackerOptions& o) {
+  double turn_deg = 0.0;
+  if (input.own_heading_deg && own_heading_deg) {
+    turn_deg = std::remainder(*input.own_heading_deg - *own_heading_deg, 360.0);
+  }
+  // Own velocity of this frame in the last frame's axes.
+  std::optional<Eigen::Vector2d> now_mps;
+  if (input.own_velocity_mps) now_mps = TurnBearing(*input.own_velocity_mps, turn_deg);
+  Eigen::Vector2d shift_m = Eigen::Vector2d::Zero();
+  if (own_velocity_mps)
+    shift_m = 0.5 * dt * (*own_velocity_mps + now_mps.value_or(*own_velocity_mps));
+  for (TargetTrack& t : targets) {
+    t.filter.Predict(dt, o.acceleration_sd_mps2);
+    t.filter.ShiftPosition(-shift_m);
+    if (own_velocity_mps && !now_mps) t.filter.ShiftVelocity(-*own_velocity_mps);
+    if (!own_velocity_mps && now_mps) t.filter.ShiftVelocity(*now_mps);
+    t.updated = false;
+    if (turn_deg == 0.0) continue;
+    t.filter.Turn(-turn_deg);
+    for (auto& [id, offset] : t.offsets) offset = TurnBearing(offset, -turn_deg);
+    for (TrailPoint& p : t.out.trail) p.xz_m = TurnBearing(p.xz_m, -turn_deg);
+  }
+  clusters.Turn(-turn_deg, focal_px);
+  own_velocity_mps = input.own_velocity_mps;
+  if (input.own_heading_deg) own_heading_deg = input.own_heading_deg;
+}
 
 // Each ship measurement goes to the target most of its clusters belonged to; groups that
 // join two targets merge them into the older; groups no target knows are gated against the
@@ -473,7 +512,7 @@ void Tracker::State::Publish(const TrackerInput& input, const TrackerOptions& o)
   published.clear();
   for (TargetTrack& t : targets) {
     t.out.time_s = time_s;
-    DescribeMotion(t.filter, input.own_speed_kn, t.out.state != TrackState::kAcquiring, &t.out);
+    DescribeMotion(t.filter, input.own_velocity_mps, t.out.state != TrackState::kAcquiring, &t.out);
     const int recent_hits = __builtin_popcount(t.recent & ((1u << kConfidenceFrames) - 1u));
     const double frames = std::min<double>(kConfidenceFrames, std::max(1, t.updates));
     t.out.confidence = std::min(1.0, recent_hits / frames) *
@@ -513,10 +552,7 @@ TrackerOutput Tracker::Update(const TrackerInput& input, const TrackerOptions& o
   const double dt = s.started ? input.time_s - s.time_s : 0.0;
   s.started = true;
   s.time_s = input.time_s;
-  for (TargetTrack& t : s.targets) {
-    t.filter.Predict(dt, options.acceleration_sd_mps2);
-    t.updated = false;
-  }
+  s.FollowOwnShip(input, dt, options);
   static const std::vector<MeasuredPoint> kNoPoints;
   std::vector<FrameCluster> frame_clusters =
       ClusterPoints(input.points ? *input.points : kNoPoints, s.focal_px, options.cluster);

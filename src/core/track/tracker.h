@@ -6,6 +6,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace lookout {
@@ -86,7 +87,13 @@ struct ManualMeasurement {
 // One frame's input to the tracker.
 struct TrackerInput {
   double time_s = 0.0;
-  double own_speed_kn = 0.0;  // over ground, along own heading (true vectors, ARPA)
+  // Own ship's velocity over ground in the world frame (X starboard, Z ahead): its SOG along
+  // its COG relative to the heading. Targets' true course and speed come from it (ARPA's true
+  // vectors); empty: unknown, and targets' motion is relative only (true_motion_valid false).
+  std::optional<Eigen::Vector2d> own_velocity_mps;
+  // Own true heading. When it changes between frames own ship turned, and with it the world
+  // frame: the tracker turns its state by as much the other way. Empty: taken as unchanged.
+  std::optional<double> own_heading_deg;
   const std::vector<MeasuredPoint>* points = nullptr;
   const std::vector<ManualMeasurement>* manual = nullptr;
 };

@@ -49,5 +49,47 @@ TEST(AlertLog, RoundTripsEveryField) {
   std::filesystem::remove(path);
 }
 
+// A live log: appended to across openings, the header written once.
+TEST(AlertLogFile, AppendsAcrossOpeningsWithOneHeader) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("alerts_live_" + std::to_string(getpid()) + ".csv"))
+                               .string();
+  std::filesystem::remove(path);
+  AlertChange c;
+  c.time_s = 1.0;
+  c.alert.key = {10011, 1};
+  c.alert.priority = AlertPriority::kAlarm;
+  c.alert.state = AlertState::kActiveUnacknowledged;
+  c.alert.text = "The left camera delivers no images";
+  c.cause = "raised";
+  {
+    AlertLogFile log(path);
+    log.Append({c});
+  }
+  c.time_s = 2.0;
+  c.alert.state = AlertState::kActiveAcknowledged;
+  c.cause = "acknowledged";
+  {
+    AlertLogFile log(path);
+    EXPECT_EQ(log.path(), path);
+    log.Append({c});
+  }
+  const std::vector<AlertChange> read = ReadAlertLog(path);  // one header, or it throws
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_EQ(read[0].cause, "raised");
+  EXPECT_EQ(read[1].alert.state, AlertState::kActiveAcknowledged);
+  std::filesystem::remove(path);
+
+  const std::string missing = (std::filesystem::temp_directory_path() /
+                               ("no_such_dir_" + std::to_string(getpid())) / "alerts.csv")
+                                  .string();
+  try {
+    AlertLogFile bad(missing);
+    FAIL() << "a log in a missing folder was opened";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace lookout

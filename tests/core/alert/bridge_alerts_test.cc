@@ -89,5 +89,42 @@ TEST(BridgeAlerts, CommandsApplyAtTheLastFrameTime) {
   EXPECT_DOUBLE_EQ(changes.back().time_s, 32.0);
 }
 
+// What the display shows after a command, before the next frame (playback paused).
+TEST(BridgeAlerts, SnapshotShowsACommandAtOnce) {
+  BridgeAlerts alerts;
+  AlertOptions o;
+  SensorStatus gone;
+  gone.left_camera = false;
+  alerts.Update(0.0, {}, gone, o);
+  alerts.Update(2.0, {}, gone, o);
+  const AlertKey key{static_cast<int>(AlertKind::kCameraLost), 1};
+  AlertSnapshot before = alerts.Snapshot();
+  EXPECT_DOUBLE_EQ(before.time_s, 2.0);
+  ASSERT_EQ(before.alerts.size(), 1u);
+  EXPECT_EQ(before.alerts[0].state, AlertState::kActiveUnacknowledged);
+  EXPECT_EQ(before.sounding, AlertPriority::kAlarm);
+  AlertCommand ack;
+  ack.key = key;
+  ASSERT_TRUE(alerts.Apply(ack));
+  const AlertSnapshot after = alerts.Snapshot();
+  ASSERT_EQ(after.alerts.size(), 1u);
+  EXPECT_EQ(after.alerts[0].state, AlertState::kActiveAcknowledged);
+  EXPECT_FALSE(after.sounding.has_value());
+  EXPECT_DOUBLE_EQ(after.time_s, 2.0);
+  // The change is still reported with the next frame, for the log and ALF.
+  const std::vector<AlertChange> changes = alerts.TakeChanges();
+  ASSERT_FALSE(changes.empty());
+  EXPECT_EQ(changes.back().cause, "acknowledged");
+
+  AlertCommand suppress;
+  suppress.kind = AlertCommand::Kind::kSuppressTarget;
+  suppress.target_id = 7;
+  ASSERT_TRUE(alerts.Apply(suppress));
+  EXPECT_EQ(alerts.Snapshot().suppressed, std::vector<int>{7});
+  suppress.kind = AlertCommand::Kind::kUnsuppressTarget;
+  ASSERT_TRUE(alerts.Apply(suppress));
+  EXPECT_TRUE(alerts.Snapshot().suppressed.empty());
+}
+
 }  // namespace
 }  // namespace lookout

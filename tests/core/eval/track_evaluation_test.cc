@@ -319,6 +319,194 @@ TEST(EvaluateTracks, TwoTracksOnOneShipOneIsFalse) {
   EXPECT_NEAR(e.targets[0].all.position_rmse_m, 0.0, 1e-9);
 }
 
+// Issue 20's figures. Ferry 1500 m ahead, 300 m to port (gate 120 + 50 = 170 m), and a
+// neighbour on the same course 150 m to starboard of it: a row on the neighbour is inside the
+// ferry's gate too, but lies on the neighbour, which is nearer.
+TEST(EvaluateTracks, DuplicatesTheirShareAndLongestRun) {
+  const auto truth =
+      Truth({{"ferry", -300, 1500, 90, 12}, {"neighbour", -150, 1500, 90, 12}}, 20, 10);
+  std::vector<TrackRow> rows;
+  AddTrack(truth, 0, 1, 0, 200, &rows);
+  AddTrack(truth, 1, 4, 0, 200, &rows);
+  const auto behind = [](TrackRow* r) { r->z_m += 30.0; };
+  AddTrack(truth, 0, 2, 50, 80, &rows, behind);    // 30 frames: 3.0 s
+  AddTrack(truth, 0, 3, 120, 130, &rows, behind);  // 10 frames: 1.0 s
+  const TrackEvaluation e = EvaluateTracks(truth, rows, {});
+  const TargetEvaluation& ferry = e.targets[0];
+  EXPECT_EQ(ferry.scored_frames, 200);
+  EXPECT_EQ(ferry.duplicate_frames, 40);
+  EXPECT_NEAR(ferry.duplicate_share, 0.2, 1e-12);
+  EXPECT_NEAR(ferry.longest_duplicate_s, 3.0, 1e-9);
+  EXPECT_THAT(ferry.tracks_on, ElementsAre(1, 2, 3));
+  EXPECT_EQ(e.targets[1].duplicate_frames, 0);
+  EXPECT_THAT(e.targets[1].tracks_on, ElementsAre(4));
+  // 40 of 400 target-frames, 40 of 200 frames.
+  EXPECT_EQ(e.duplicates.scored_target_frames, 400);
+  EXPECT_NEAR(e.duplicates.share, 0.1, 1e-12);
+  EXPECT_EQ(e.duplicates.frames_with_duplicates, 40);
+  EXPECT_NEAR(e.duplicates.frame_share, 0.2, 1e-12);
+  EXPECT_NEAR(e.duplicates.longest_s, 3.0, 1e-9);
+  EXPECT_EQ(e.duplicates.longest_target, "ferry");
+  EXPECT_NEAR(e.tracks_per_target, (3 + 1) / 2.0, 1e-12);
+  // CLEAR-MOT: 400 truths all matched at 0 m, the 40 duplicate rows false positives.
+  EXPECT_EQ(e.clear_mot.false_positives, 40);
+  EXPECT_EQ(e.clear_mot.switches, 0);
+  EXPECT_NEAR(e.clear_mot.mota, 1.0 - 40.0 / 400.0, 1e-12);
+  EXPECT_NEAR(e.clear_mot.motp_m, 0.0, 1e-9);
+  // Identity: 400 truth and 440 hypothesis detections, IDTP 400: IDF1 = 800 / 840.
+  EXPECT_EQ(e.identity.idtp, 400);
+  EXPECT_NEAR(e.identity.idf1, 800.0 / 840.0, 1e-12);
+}
+
+TEST(EvaluateTracks, AFragmentOfTwoFramesIsNoTrackOnTheTarget) {
+  const auto truth = Truth({{"ferry", -300, 1500, 90, 12}}, 10, 10);
+  std::vector<TrackRow> rows;
+  AddTrack(truth, 0, 1, 0, 100, &rows);
+  AddTrack(truth, 0, 2, 40, 42, &rows);  // below false_track_min_frames
+  const TrackEvaluation e = EvaluateTracks(truth, rows, {});
+  EXPECT_THAT(e.targets[0].tracks_on, ElementsAre(1));
+  EXPECT_EQ(e.targets[0].duplicate_frames, 2);  // still two tracks on it in those frames
+  EXPECT_NEAR(e.tracks_per_target, 1.0, 1e-12);
+}
+
+// Two ships far apart. a: number 1, then number 3 from frame 100 (a switch); b: number 2,
+// 10 m off throughout; number 5: 20 frames on nothing. CLEAR-MOT: Σg 400, Σc 400, Σfp 20,
+// Σmme 1: MOTA = 1 - 21/400; MOTP = 200 · 10 / 400 = 5 m. Identity: truth 400, hypotheses
+// 420, IDTP = 100 (a with 1 or 3) + 200 (b with 2): IDF1 = 600/820, IDP 300/420, IDR 0.75.
+TEST(EvaluateTracks, MotaAndIdf1OfHandMadeTracks) {
+  const auto truth = Truth({{"a", -500, 1000, 90, 10}, {"b", 800, 2500, 270, 10}}, 20, 10);
+  std::vector<TrackRow> rows;
+  AddTrack(truth, 0, 1, 0, 100, &rows);
+  AddTrack(truth, 0, 3, 100, 200, &rows);
+  AddTrack(truth, 1, 2, 0, 200, &rows, [](TrackRow* r) { r->x_m += 10.0; });
+  AddTrack(truth, 0, 5, 50, 70, &rows, [](TrackRow* r) {
+    r->x_m = 20.0;
+    r->z_m = 600.0;
+  });
+  const TrackEvaluation e = EvaluateTracks(truth, rows, {});
+  const ClearMot& m = e.clear_mot;
+  EXPECT_EQ(m.truth, 400);
+  EXPECT_EQ(m.matches, 400);
+  EXPECT_EQ(m.misses, 0);
+  EXPECT_EQ(m.false_positives, 20);
+  EXPECT_EQ(m.switches, 1);
+  EXPECT_NEAR(m.mota, 1.0 - 21.0 / 400.0, 1e-12);
+  EXPECT_NEAR(m.motp_m, 5.0, 1e-9);
+  const IdentityScores& id = e.identity;
+  EXPECT_EQ(id.truth, 400);
+  EXPECT_EQ(id.hypotheses, 420);
+  EXPECT_EQ(id.idtp, 300);
+  EXPECT_NEAR(id.idf1, 600.0 / 820.0, 1e-12);
+  EXPECT_NEAR(id.idp, 300.0 / 420.0, 1e-12);
+  EXPECT_NEAR(id.idr, 0.75, 1e-12);
+  EXPECT_EQ(e.duplicates.duplicate_target_frames, 0);
+  EXPECT_NEAR(e.tracks_per_target, 1.5, 1e-12);  // a: 1 and 3, b: 2
+}
+
+// Targets that are not scored are don't-care: a track on a ship beyond max_range_m, or on
+// one hidden behind another, is no false positive, and a hidden stretch breaks no identity.
+TEST(EvaluateTracks, TracksOnUnscoredTargetsAreDontCare) {
+  Mover hidden{"hidden", 500, 2000, 0, 8};
+  hidden.visible_to_s = 5.0;
+  auto truth = Truth({{"near", -300, 1500, 90, 12}, {"far", 0, 3500, 0, 12}, hidden}, 20, 10);
+  for (size_t f = 100; f < truth.size(); ++f) {
+    truth[f].targets[2].left.state = TruthViewState::kVisible;  // hidden 5 s .. 10 s
+  }
+  std::vector<TrackRow> rows;
+  for (size_t t = 0; t < 3; ++t) AddTrack(truth, t, 1 + static_cast<int>(t), 0, 200, &rows);
+  const TrackEvaluation e = EvaluateTracks(truth, rows, {});
+  EXPECT_EQ(e.clear_mot.truth, 200 + 150);
+  EXPECT_EQ(e.clear_mot.false_positives, 0);
+  EXPECT_EQ(e.clear_mot.switches, 0);
+  EXPECT_DOUBLE_EQ(e.clear_mot.mota, 1.0);
+  EXPECT_EQ(e.identity.hypotheses, 350);
+  EXPECT_DOUBLE_EQ(e.identity.idf1, 1.0);
+  // Through the occlusion the hidden ship's track is kept, but with a new number after it
+  // is a switch for CLEAR-MOT (the truth's last correspondence was another hypothesis).
+  rows.clear();
+  AddTrack(truth, 0, 1, 0, 200, &rows);
+  AddTrack(truth, 2, 3, 0, 50, &rows);
+  AddTrack(truth, 2, 7, 100, 200, &rows);
+  const TrackEvaluation renumbered = EvaluateTracks(truth, rows, {});
+  EXPECT_EQ(renumbered.clear_mot.switches, 1);
+  ASSERT_EQ(renumbered.targets[2].mot_switches.size(), 1u);
+  EXPECT_NEAR(renumbered.targets[2].mot_switches[0].time_s, 10.0, 1e-9);
+  EXPECT_EQ(renumbered.targets[2].mot_switches[0].from_id, 3);
+  EXPECT_EQ(renumbered.targets[2].mot_switches[0].to_id, 7);
+  EXPECT_EQ(renumbered.id_switches, 0);  // the older count forgets across a hidden stretch
+  // IDTP 200 + 100 (hidden with 7) of 350 each way.
+  EXPECT_NEAR(renumbered.identity.idf1, 300.0 / 350.0, 1e-12);
+}
+
+// Course +5° off until 6 s, +1° until 12 s, +5° again for half a second, then +2°, and +4°
+// from 30 s on; speed +0.2 kn, -0.3 kn from 30 s. With 3°, 0.5 kn held for 10 s the vector
+// is valid from 12.5 s (the run from 6 s breaks at 12 s). Once valid (12.5 .. 39.9 s, 275
+// rows): course |errors| 175 x 2° and 100 x 4°: median (index 137) 2°, p95 (index 260.3) 4°;
+// speed 175 x 0.2 and 100 x 0.3 kn: median 0.2, p95 0.3.
+TEST(EvaluateTracks, TimeToValidVectorAndErrorsOnceValid) {
+  const auto truth = Truth({{"crosser", -1200, 2000, 100, 15}}, 40, 12);
+  std::vector<TrackRow> rows;
+  AddTrack(truth, 0, 2, 20, 400, &rows, [](TrackRow* r) {
+    const double t = r->time_s;
+    r->course_deg += t < 6.0 ? 5.0 : t < 12.0 ? 1.0 : t < 12.5 ? 5.0 : t < 30.0 ? 2.0 : 4.0;
+    r->speed_kn += t < 30.0 ? 0.2 : -0.3;
+  });
+  const TrackEvaluation e = EvaluateTracks(truth, rows, {});
+  const TargetEvaluation& t = e.targets[0];
+  EXPECT_NEAR(t.first_valid_vector_s, 12.5, 1e-9);
+  EXPECT_NEAR(t.time_to_valid_vector_s, 12.5, 1e-9);
+  EXPECT_EQ(t.vector_errors.course_deg.count, 275);
+  EXPECT_NEAR(t.vector_errors.course_deg.median, 2.0, 1e-9);
+  EXPECT_NEAR(t.vector_errors.course_deg.p95, 4.0, 1e-9);
+  EXPECT_NEAR(t.vector_errors.speed_kn.median, 0.2, 1e-9);
+  EXPECT_NEAR(t.vector_errors.speed_kn.p95, 0.3, 1e-9);
+  EXPECT_EQ(e.targets_with_valid_vector, 1);
+  EXPECT_EQ(e.targets_without_valid_vector, 0);
+  EXPECT_NEAR(e.time_to_valid_vector_median_s, 12.5, 1e-9);
+  EXPECT_NEAR(e.vector_errors.course_deg.p95, 4.0, 1e-9);
+  EXPECT_THAT(e.valid_vector_rule, HasSubstr("against the truth"));
+
+  // Held for 9.9 s only, then off: never valid. A tighter hold finds the 6 s start.
+  rows.clear();
+  AddTrack(truth, 0, 2, 0, 400, &rows,
+           [](TrackRow* r) { r->course_deg += r->time_s < 5.0 || r->time_s >= 14.9 ? 6.0 : 0.0; });
+  const TrackEvaluation never = EvaluateTracks(truth, rows, {});
+  EXPECT_TRUE(std::isnan(never.targets[0].first_valid_vector_s));
+  EXPECT_TRUE(std::isnan(never.targets[0].time_to_valid_vector_s));
+  EXPECT_EQ(never.vector_errors.course_deg.count, 0);
+  EXPECT_EQ(never.targets_without_valid_vector, 1);
+  EXPECT_TRUE(std::isnan(never.time_to_valid_vector_max_s));
+  TrackEvaluationOptions shorter;
+  shorter.valid_hold_s = 5.0;
+  EXPECT_NEAR(EvaluateTracks(truth, rows, shorter).targets[0].first_valid_vector_s, 5.0, 1e-9);
+}
+
+TEST(EvaluateTracks, SlowTargetsVectorIsItsSpeedOnly) {
+  // A buoy (0.5 kn drift, below min_course_speed_kn): any course, speed within 0.5 kn.
+  const auto truth = Truth({{"buoy", 200, 800, 45, 0.5}}, 15, 10);
+  std::vector<TrackRow> rows;
+  AddTrack(truth, 0, 1, 0, 150, &rows, [](TrackRow* r) {
+    r->course_deg = 200.0;
+    r->speed_kn = 0.9;
+  });
+  const TrackEvaluation e = EvaluateTracks(truth, rows, {});
+  EXPECT_NEAR(e.targets[0].first_valid_vector_s, 0.0, 1e-9);
+  EXPECT_EQ(e.targets[0].vector_errors.course_deg.count, 0);
+  EXPECT_NEAR(e.targets[0].vector_errors.speed_kn.median, 0.4, 1e-9);
+}
+
+TEST(AbsoluteErrorQuantiles, InterpolatesBetweenOrderStatistics) {
+  // |errors| sorted 1, 2, 3, 4: the median at 1.5 is 2.5, the 95th percentile at 2.85 is 3.85.
+  const ErrorQuantiles q = AbsoluteErrorQuantiles({-4.0, 1.0, std::nan(""), 2.0, -3.0});
+  EXPECT_EQ(q.count, 4);
+  EXPECT_NEAR(q.median, 2.5, 1e-12);
+  EXPECT_NEAR(q.p95, 3.85, 1e-12);
+  const ErrorQuantiles one = AbsoluteErrorQuantiles({-7.0});
+  EXPECT_DOUBLE_EQ(one.median, 7.0);
+  EXPECT_DOUBLE_EQ(one.p95, 7.0);
+  EXPECT_TRUE(std::isnan(AbsoluteErrorQuantiles({}).median));
+}
+
 TEST(EvaluateTracks, RowsOfAnotherRecordingAreAnError) {
   const auto truth = Truth({{"ferry", -300, 1500, 90, 12}}, 1, 10);
   TrackRow row = RowOn(truth[0], 0, 1);
@@ -343,6 +531,9 @@ TEST(TrackEvaluationOptions, CheckNamesTheField) {
   }
   options = {};
   options.gate.range_share = 2.0;
+  EXPECT_THROW(options.Check(), Error);
+  options = {};
+  options.valid_speed_kn = -1.0;
   EXPECT_THROW(options.Check(), Error);
 }
 

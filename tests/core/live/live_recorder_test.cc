@@ -53,13 +53,28 @@ class LiveRecorderTest : public ::testing::Test {
     }
   }
 
+  // Waits for the writer to take what was submitted (bounded by a count, never a time
+  // assertion): on a loaded machine it starts late.
+  static void WaitForWriter(const LiveRecorder& recorder) {
+    for (int i = 0; i < 3000 && recorder.status().recording && recorder.status().backlog > 0; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  // No pair dropped however late the writer starts: these tests are about what is written;
+  // dropping has its own test (ABurstBeyondTheBacklogIsDroppedNotWaitedFor).
+  static RecorderOptions Patient() {
+    RecorderOptions options;
+    options.max_backlog_s = 1000.0;
+    return options;
+  }
+
   std::string dir() const { return dir_.string(); }
   fs::path dir_;
 };
 
 TEST_F(LiveRecorderTest, WritesEveryPairWithTimesFromTheFirst) {
   {
-    LiveRecorder recorder(dir(), Info(), "calibration: test\n");
+    LiveRecorder recorder(dir(), Info(), "calibration: test\n", Patient());
     SubmitPaced(&recorder, 0, 30);
     StereoFrame lost_right = Pair(30);
     lost_right.right = cv::Mat();
@@ -89,13 +104,15 @@ TEST_F(LiveRecorderTest, WritesEveryPairWithTimesFromTheFirst) {
 // directory, and what was written before stays readable.
 TEST_F(LiveRecorderTest, StopsCleanlyWhenTheDiskFillsUp) {
   std::atomic<uint64_t> free_bytes{uint64_t{1} << 30};
-  RecorderOptions options;
+  RecorderOptions options = Patient();
   options.min_free_mb = 100.0;
   options.free_bytes = [&](const std::string&) { return free_bytes.load(); };
   LiveRecorder recorder(dir(), Info(), "calibration: test\n", options);
   SubmitPaced(&recorder, 0, 25);
+  WaitForWriter(recorder);
   free_bytes = uint64_t{50} << 20;
   SubmitPaced(&recorder, 25, 20);
+  WaitForWriter(recorder);
   const RecorderStatus status = recorder.status();
   EXPECT_FALSE(status.recording);
   EXPECT_NE(status.stopped_because.find("nearly full"), std::string::npos)

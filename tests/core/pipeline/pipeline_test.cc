@@ -3,6 +3,7 @@
 
 #include "core/sim/frame_renderer.h"
 #include "core/sim/scenario.h"
+#include "core/util/units.h"
 
 #include <cmath>
 
@@ -24,7 +25,10 @@ TEST(Pipeline, ManualTargetFollowsASimulatedShip) {
   Pipeline pipeline(sim.scene().rig());
   const PipelineOptions options;
   const auto own_ship = [&](const StereoFrame& f) {
-    return OwnShipState{sim.scene().AttitudeAt(f.left_time_s), scenario.own_ship.speed_kn};
+    OwnShipInput in;
+    in.attitude = sim.scene().AttitudeAt(f.left_time_s);
+    in.velocity_mps = Eigen::Vector2d(0.0, scenario.own_ship.speed_kn * kKnotMps);
+    return in;
   };
   // Frame 0: no automatic target yet; pick the ship's left end, halfway up its box.
   SimulatedFrame first = sim.Render(0);
@@ -74,7 +78,10 @@ TEST(Pipeline, TargetsCoastWhileOneCameraIsLost) {
   Pipeline pipeline(sim.scene().rig());
   const PipelineOptions options;
   const auto own_ship = [&](const StereoFrame& f) {
-    return OwnShipState{sim.scene().AttitudeAt(f.left_time_s), 0.0};
+    OwnShipInput in;
+    in.attitude = sim.scene().AttitudeAt(f.left_time_s);
+    in.velocity_mps = Eigen::Vector2d::Zero();
+    return in;
   };
   FrameResult result;
   for (int f = 0; f < 25; ++f) {

@@ -76,6 +76,67 @@ TEST(Scenario, BundledScenariosParse) {
   EXPECT_NEAR(demo.duration_s, 30.0, 5.0);
 }
 
+TEST(Scenario, OwnShipNavigationAndAis) {
+  const Scenario s = ParseScenario(
+      "utc_start: 2025-01-31T23:59:30Z\n"
+      "own_ship: {speed_kn: 10, lat_deg: 54.3, lon_deg: 10.2, heading_deg: 300,\n"
+      "  yaw: {amplitude_deg: 1.5, period_s: 9},\n"
+      "  manoeuvres: [{start_s: 5, end_s: 15, turn_rate_deg_s: -3},\n"
+      "               {start_s: 10, end_s: 20, speed_kn: 6}],\n"
+      "  nav: {heading_sd_deg: 0.1}}\n"
+      "targets:\n"
+      "  - {name: Pride of Kent, type: ferry, start: {x_m: 0, z_m: 900},\n"
+      "     ais: {mmsi: 235012345}}\n"
+      "  - {name: yacht, type: speedboat, start: {x_m: 90, z_m: 700},\n"
+      "     ais: {mmsi: 244123456, class: B, name: SEA SPRAY, callsign: PD1234}}\n"
+      "  - {name: dinghy, type: speedboat, start: {x_m: 50, z_m: 500}}\n",
+      "nav.yaml");
+  EXPECT_EQ(s.utc_year, 2025);
+  EXPECT_EQ(s.utc_day, 31);
+  EXPECT_DOUBLE_EQ(s.utc_seconds_of_day, 86370.0);
+  EXPECT_DOUBLE_EQ(s.own_ship.lat_deg, 54.3);
+  EXPECT_DOUBLE_EQ(s.own_ship.heading_deg, 300.0);
+  EXPECT_DOUBLE_EQ(s.own_ship.yaw.amplitude_deg, 1.5);
+  ASSERT_EQ(s.own_ship.manoeuvres.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.own_ship.manoeuvres[0].turn_rate_deg_s.value(), -3.0);
+  EXPECT_FALSE(s.own_ship.manoeuvres[0].speed_kn);
+  EXPECT_DOUBLE_EQ(s.own_ship.manoeuvres[1].speed_kn.value(), 6.0);
+  EXPECT_DOUBLE_EQ(s.own_ship.nav.heading_sd_deg, 0.1);
+  ASSERT_TRUE(s.targets[0].ais);
+  EXPECT_EQ(s.targets[0].ais->mmsi, 235012345u);
+  EXPECT_EQ(s.targets[0].ais->name, "PRIDE OF KENT");  // the target's name, upper case
+  EXPECT_FALSE(s.targets[0].ais->class_b);
+  EXPECT_DOUBLE_EQ(s.targets[0].ais->interval_s, 10.0);
+  EXPECT_TRUE(s.targets[1].ais->class_b);
+  EXPECT_DOUBLE_EQ(s.targets[1].ais->interval_s, 30.0);
+  EXPECT_EQ(s.targets[1].ais->callsign, "PD1234");
+  EXPECT_FALSE(s.targets[2].ais);
+}
+
+TEST(Scenario, BadNavigationIsNamed) {
+  EXPECT_NE(ErrorOf("own_ship: {manoeuvres: [{start_s: 5, end_s: 4, turn_rate_deg_s: 1}]}\n")
+                .find("own_ship.manoeuvres[0].end_s: must be after start_s"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("own_ship: {manoeuvres: [{start_s: 0, end_s: 10, turn_rate_deg_s: 1},\n"
+                    "  {start_s: 5, end_s: 15, turn_rate_deg_s: -1}]}\n")
+                .find("own_ship.manoeuvres[1]: turns overlap manoeuvres[0]"),
+            std::string::npos);
+  EXPECT_NE(
+      ErrorOf("own_ship: {manoeuvres: [{start_s: 0, end_s: 10}]}\n").find("needs turn_rate_deg_s"),
+      std::string::npos);
+  EXPECT_NE(ErrorOf("targets: [{start: {x_m: 0, z_m: 90}, ais: {mmsi: 1234567890}}]\n")
+                .find("targets[0].ais.mmsi"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("targets: [{start: {x_m: 0, z_m: 90}, ais: {mmsi: 1, class: C}}]\n")
+                .find("targets[0].ais.class: must be A or B"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("targets: [{type: buoy, start: {x_m: 0, z_m: 90}, ais: {mmsi: 1}}]\n")
+                .find("aid to navigation"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("utc_start: yesterday\n").find("utc_start: must be a UTC time"),
+            std::string::npos);
+}
+
 TEST(Scenario, RigHasTheBaselineAndHeight) {
   const StereoRig rig = ScenarioRig(ParseScenario(kIssueExample, "example.yaml"));
   EXPECT_NEAR(rig.BaselineM(), 8.14, 1e-12);

@@ -14,11 +14,12 @@ using testing::kBaselineM;
 using testing::kFocalPx;
 using testing::ShipPoints;
 
+// Own ship on a steady heading at `own_speed_kn` over ground (known: true vectors).
 TrackerOutput Step(Tracker& tracker, const std::vector<MeasuredPoint>& points, double time_s,
                    double own_speed_kn = 0.0, const TrackerOptions& options = {}) {
   TrackerInput input;
   input.time_s = time_s;
-  input.own_speed_kn = own_speed_kn;
+  input.own_velocity_mps = Eigen::Vector2d(0.0, own_speed_kn * kKnotMps);
   input.points = &points;
   return tracker.Update(input, options);
 }
@@ -64,6 +65,108 @@ TEST(Tracker, TrueVectorAddsOwnSpeed) {
   EXPECT_NEAR(std::remainder(out.targets[0].course_deg, 360.0), 0.0, 1.0);
   EXPECT_NEAR(out.targets[0].rel_speed_kn, 0.0, 0.1);
   EXPECT_NEAR(out.targets[0].cpa_m, std::hypot(100.0, 800.0), 2.0);
+}
+
+// A vector of the ground (east, north) as seen from a heading: world (x starboard, z ahead).
+Eigen::Vector2d WorldFromGround(const Eigen::Vector2d& east_north, double heading_rad) {
+  return {std::cos(heading_rad) * east_north.x() - std::sin(heading_rad) * east_north.y(),
+          std::sin(heading_rad) * east_north.x() + std::cos(heading_rad) * east_north.y()};
+}
+
+// ShipPoints of a ship at world `xz`, its hull turned across the line of sight (broadside
+// whatever its bearing).
+std::vector<MeasuredPoint> BroadsidePoints(const Eigen::Vector2d& xz, double length_m) {
+  std::vector<MeasuredPoint> points = ShipPoints(0.0, xz.norm(), length_m);
+  const double bearing_rad = std::atan2(xz.x(), xz.y());
+  std::vector<MeasuredPoint> turned;
+  for (const MeasuredPoint& p : points) {
+    const double c = std::cos(bearing_rad), s = std::sin(bearing_rad);
+    const Eigen::Vector2d q(c * p.world_m.x() + s * p.world_m.z(),
+                            -s * p.world_m.x() + c * p.world_m.z());
+    turned.push_back(testing::PointAt(q.x(), p.height_m, q.y(), p.match.polarity));
+  }
+  return turned;
+}
+
+TEST(Tracker, TrueMotionWhileOwnShipTurns) {
+  // Own ship at 10 kn holds north for 10 s, then turns to starboard at 3 deg/s for 20 s; a
+  // 60 m ship 1500 m ahead crosses eastward at 12 kn. The scene turns about own ship: in the
+  // world frame the target swings 60 deg to port, while over ground it goes straight on.
+  constexpr double kOwnMps = 10.0 * kKnotMps, kRateRadS = 3.0 * M_PI / 180.0;
+  constexpr double kTargetMps = 12.0 * kKnotMps;
+  Tracker tracker(kFocalPx, kBaselineM);
+  TrackerOutput out;
+  for (int frame = 0; frame <= 300; ++frame) {
+    const double t = 0.1 * frame;
+    const double turning_s = std::max(0.0, t - 10.0);
+    const double heading = kRateRadS * turning_s;
+    const double radius = kOwnMps / kRateRadS;
+    const Eigen::Vector2d own(radius * (1.0 - std::cos(heading)),
+                              kOwnMps * std::min(t, 10.0) + radius * std::sin(heading));
+    const Eigen::Vector2d target(-300.0 + kTargetMps * t, 1500.0);
+    const Eigen::Vector2d xz = WorldFromGround(target - own, heading);
+    const std::vector<MeasuredPoint> points = BroadsidePoints(xz, 60.0);
+    TrackerInput input;
+    input.time_s = t;
+    input.own_velocity_mps = Eigen::Vector2d(0.0, kOwnMps);  // COG is the heading here
+    input.own_heading_deg = heading * 180.0 / M_PI;
+    input.points = &points;
+    out = tracker.Update(input, TrackerOptions{});
+    if (t < 12.0) continue;
+    ASSERT_EQ(out.targets.size(), 1u) << "t " << t;
+    const Target& target_out = out.targets[0];
+    ASSERT_TRUE(target_out.true_motion_valid);
+    // Course over ground relative to the heading: 90 deg true less the heading.
+    const double true_course = target_out.course_deg + heading * 180.0 / M_PI;
+    EXPECT_NEAR(std::remainder(true_course - 90.0, 360.0), 0.0, 2.0) << "t " << t;
+    EXPECT_NEAR(target_out.speed_kn, 12.0, 0.5) << "t " << t;
+    EXPECT_NEAR((target_out.xz_m - xz).norm(), 0.0, 15.0) << "t " << t;
+  }
+  // At the end of the turn, settled: a degree and a fifth of a knot.
+  const Target& target_out = out.targets[0];
+  EXPECT_NEAR(std::remainder(target_out.course_deg + 60.0 - 90.0, 360.0), 0.0, 1.0);
+  EXPECT_NEAR(target_out.speed_kn, 12.0, 0.2);
+}
+
+TEST(Tracker, WithoutOwnShipDataMotionIsRelative) {
+  // The boat keeping station beside us, own velocity unknown: nothing is true, and the "true"
+  // figures are the relative ones (as if we lay stopped).
+  Tracker tracker(kFocalPx, kBaselineM);
+  TrackerOutput out;
+  for (int frame = 0; frame <= 300; ++frame) {
+    const std::vector<MeasuredPoint> points = ShipPoints(100.0, 800.0, 20.0);
+    TrackerInput input;
+    input.time_s = 0.1 * frame;
+    input.points = &points;
+    out = tracker.Update(input, TrackerOptions{});
+  }
+  ASSERT_EQ(out.targets.size(), 1u);
+  EXPECT_FALSE(out.targets[0].true_motion_valid);
+  EXPECT_NEAR(out.targets[0].speed_kn, 0.0, 0.1);
+  EXPECT_DOUBLE_EQ(out.targets[0].speed_kn, out.targets[0].rel_speed_kn);
+}
+
+TEST(Tracker, OwnVelocityArrivingLaterTurnsRelativeIntoTrueMotion) {
+  // Own velocity (10 kn ahead) known only from 20 s on: the target keeps station beside us, so
+  // from then its true motion is ours, at once.
+  Tracker tracker(kFocalPx, kBaselineM);
+  TrackerOutput out;
+  for (int frame = 0; frame <= 300; ++frame) {
+    const std::vector<MeasuredPoint> points = ShipPoints(100.0, 800.0, 20.0);
+    TrackerInput input;
+    input.time_s = 0.1 * frame;
+    if (frame >= 200) input.own_velocity_mps = Eigen::Vector2d(0.0, 10.0 * kKnotMps);
+    input.points = &points;
+    out = tracker.Update(input, TrackerOptions{});
+    if (frame == 201) {
+      ASSERT_EQ(out.targets.size(), 1u);
+      EXPECT_TRUE(out.targets[0].true_motion_valid);
+      EXPECT_NEAR(out.targets[0].speed_kn, 10.0, 0.1);
+      EXPECT_NEAR(out.targets[0].rel_speed_kn, 0.0, 0.1);
+    }
+  }
+  EXPECT_NEAR(out.targets[0].speed_kn, 10.0, 0.1);
+  EXPECT_NEAR(std::remainder(out.targets[0].course_deg, 360.0), 0.0, 1.0);
 }
 
 TEST(Tracker, GlitterThatNeverRepeatsMakesNoTarget) {
