@@ -64,7 +64,7 @@ class LiveRecorderTest : public ::testing::Test {
   // dropping has its own test (ABurstBeyondTheBacklogIsDroppedNotWaitedFor).
   static RecorderOptions Patient() {
     RecorderOptions options;
-    options.max_backlog_s = 1000.0;
+    options.max_backlog_s = 60.0;  // the most RecorderOptions allows
     return options;
   }
 
