@@ -74,9 +74,14 @@ function(lookout_add_library)
   lookout_target_defaults(${ARG_NAME})
 endfunction()
 
-# lookout_add_test(NAME name SRCS ... LINK ...): one gtest binary, tests discovered by CTest.
+# lookout_add_test(NAME name [SERIAL] SRCS ... LINK ...): one gtest binary, tests discovered by
+# CTest. SERIAL: its tests run alone (real-time cameras starve beside a test processing flat out).
 function(lookout_add_test)
-  cmake_parse_arguments(ARG "" "NAME" "SRCS;LINK" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "NAME" "SRCS;LINK" ${ARGN})
+  set(serial FALSE)
+  if(ARG_SERIAL)
+    set(serial TRUE)
+  endif()
   add_executable(${ARG_NAME} ${ARG_SRCS})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LINK} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${ARG_NAME} PRIVATE
@@ -84,5 +89,6 @@ function(lookout_add_test)
     LOOKOUT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   lookout_target_defaults(${ARG_NAME})
   gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "LOOKOUT_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output")
+    PROPERTIES ENVIRONMENT "LOOKOUT_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output"
+               RUN_SERIAL ${serial})
 endfunction()

@@ -14,11 +14,11 @@ target_link_libraries(lookout_rtsp_test_server
   PRIVATE PkgConfig::GST Threads::Threads)
 lookout_target_defaults(lookout_rtsp_test_server)
 
-lookout_add_test(NAME live_rtsp_server_test SRCS rtsp_test_server_test.cc
+lookout_add_test(NAME live_rtsp_server_test SERIAL SRCS rtsp_test_server_test.cc
   LINK lookout_rtsp_test_server)
 
 # The live source and `lookout record` end to end against the server; runs the CLI.
-lookout_add_test(NAME live_cameras_test SRCS live_cameras_test.cc
+lookout_add_test(NAME live_cameras_test SERIAL SRCS live_cameras_test.cc
   LINK lookout_rtsp_test_server Threads::Threads)
 target_compile_definitions(live_cameras_test PRIVATE LOOKOUT_CLI="$<TARGET_FILE:lookout>")
 add_dependencies(live_cameras_test lookout)
