@@ -37,3 +37,7 @@ lookout_add_gui_test(NAME gui_connect_cameras_dialog_test SRCS connect_cameras_d
 # Real-time cameras: a test processing flat out beside them starves their threads, and the
 # pairing then drops images the live tests count on.
 set_tests_properties(gui_live_window_test gui_connect_cameras_dialog_test PROPERTIES RUN_SERIAL TRUE)
+# These generate the demo recording into test-output the first time and read it after: one at
+# a time, or one reads what the other is still writing.
+set_tests_properties(gui_main_window_test gui_alert_display_test gui_demo_recording_test
+                     PROPERTIES RESOURCE_LOCK demo_recording)
