@@ -5,15 +5,11 @@
 
 namespace lookout::testing {
 
-// A data set of ../shared/data (see its README) next to the source tree, else under
-// /work/shared/data; empty when neither has it, so the test can skip.
+// A data set of ../shared/data (see its README) next to the source tree, found through the
+// CMake-given LOOKOUT_SHARED_DATA_DIR; empty when it is not there, so the test can skip.
 inline std::string SharedData(const std::string& set) {
-  namespace fs = std::filesystem;
-  for (const std::string& root :
-       {std::string(LOOKOUT_SHARED_DATA_DIR), std::string("/work/shared/data")}) {
-    if (fs::is_directory(fs::path(root) / set)) return (fs::path(root) / set).string();
-  }
-  return "";
+  const std::filesystem::path dir = std::filesystem::path(LOOKOUT_SHARED_DATA_DIR) / set;
+  return std::filesystem::is_directory(dir) ? dir.string() : std::string();
 }
 
 }  // namespace lookout::testing

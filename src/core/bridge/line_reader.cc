@@ -1,5 +1,6 @@
 #include "core/bridge/line_reader.h"
 
+#include "core/bridge/socket_address.h"
 #include "core/util/check.h"
 
 #include <cerrno>
@@ -90,29 +91,13 @@ class FdReader : public LineReader {
   LineSplitter lines_;
 };
 
-addrinfo* Resolve(const Endpoint& e, int type, bool passive) {
-  addrinfo hints{};
-  hints.ai_family = AF_INET;
-  hints.ai_socktype = type;
-  if (passive) hints.ai_flags = AI_PASSIVE;
-  addrinfo* found = nullptr;
-  const std::string port = std::to_string(e.port);
-  const int rc =
-      getaddrinfo(e.host.empty() ? nullptr : e.host.c_str(), port.c_str(), &hints, &found);
-  LOOKOUT_CHECK(rc == 0) << e.url << ": cannot resolve '" << e.host << "': " << gai_strerror(rc);
-  return found;
-}
-
 std::unique_ptr<LineReader> OpenUdp(const Endpoint& e) {
-  addrinfo* a = Resolve(e, SOCK_DGRAM, true);
-  const int fd = socket(a->ai_family, a->ai_socktype, 0);
-  if (fd < 0) {
-    freeaddrinfo(a);
-    throw Error(e.url + ": " + Why());
-  }
-  const int rc = bind(fd, a->ai_addr, a->ai_addrlen);
+  socklen_t length = 0;
+  const sockaddr_storage address = ResolveEndpoint(e, SOCK_DGRAM, true, &length);
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) throw Error(e.url + ": " + Why());
+  const int rc = bind(fd, reinterpret_cast<const sockaddr*>(&address), length);
   const int bind_errno = errno;
-  freeaddrinfo(a);
   if (rc != 0) {
     close(fd);
     errno = bind_errno;
@@ -123,11 +108,11 @@ std::unique_ptr<LineReader> OpenUdp(const Endpoint& e) {
 }
 
 std::unique_ptr<LineReader> OpenTcp(const Endpoint& e) {
-  addrinfo* a = Resolve(e, SOCK_STREAM, false);
-  const int fd = socket(a->ai_family, a->ai_socktype, 0);
-  const int rc = fd < 0 ? -1 : connect(fd, a->ai_addr, a->ai_addrlen);
+  socklen_t length = 0;
+  const sockaddr_storage address = ResolveEndpoint(e, SOCK_STREAM, false, &length);
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  const int rc = fd < 0 ? -1 : connect(fd, reinterpret_cast<const sockaddr*>(&address), length);
   const int connect_errno = errno;
-  freeaddrinfo(a);
   if (rc != 0) {
     if (fd >= 0) close(fd);
     errno = connect_errno;

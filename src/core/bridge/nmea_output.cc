@@ -1,5 +1,6 @@
 #include "core/bridge/nmea_output.h"
 
+#include "core/bridge/socket_address.h"
 #include "core/util/check.h"
 
 #include <cerrno>
@@ -18,29 +19,12 @@ namespace {
 
 std::string Why() { return std::strerror(errno); }
 
-sockaddr_storage Address(const Endpoint& e, int type, bool passive, socklen_t* length) {
-  addrinfo hints{};
-  hints.ai_family = AF_INET;
-  hints.ai_socktype = type;
-  if (passive) hints.ai_flags = AI_PASSIVE;
-  addrinfo* found = nullptr;
-  const std::string port = std::to_string(e.port);
-  const int rc =
-      getaddrinfo(e.host.empty() ? nullptr : e.host.c_str(), port.c_str(), &hints, &found);
-  LOOKOUT_CHECK(rc == 0) << e.url << ": cannot resolve '" << e.host << "': " << gai_strerror(rc);
-  sockaddr_storage address{};
-  std::memcpy(&address, found->ai_addr, found->ai_addrlen);
-  *length = found->ai_addrlen;
-  freeaddrinfo(found);
-  return address;
-}
-
 class UdpOutput : public NmeaOutput {
  public:
   explicit UdpOutput(const Endpoint& e) {
     status_.url = e.url;
     LOOKOUT_CHECK(!e.host.empty()) << e.url << ": a UDP output needs a host (udp://HOST:PORT)";
-    to_ = Address(e, SOCK_DGRAM, false, &to_length_);
+    to_ = ResolveEndpoint(e, SOCK_DGRAM, false, &to_length_);
     fd_ = socket(AF_INET, SOCK_DGRAM, 0);
     LOOKOUT_CHECK(fd_ >= 0) << e.url << ": " << Why();
     const int on = 1;  // a broadcast address (x.x.x.255) needs it; harmless otherwise
@@ -70,7 +54,7 @@ class TcpServerOutput : public NmeaOutput {
   explicit TcpServerOutput(const Endpoint& e) {
     status_.url = e.url;
     socklen_t length = 0;
-    const sockaddr_storage address = Address(e, SOCK_STREAM, true, &length);
+    const sockaddr_storage address = ResolveEndpoint(e, SOCK_STREAM, true, &length);
     listen_fd_ = socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
     LOOKOUT_CHECK(listen_fd_ >= 0) << e.url << ": " << Why();
     const int on = 1;
