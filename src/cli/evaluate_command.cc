@@ -1,8 +1,11 @@
 #include "cli/command.h"
+#include "core/alert/alert_log.h"
+#include "core/eval/alarm_evaluation.h"
 #include "core/eval/track_evaluation.h"
 #include "core/io/recording.h"
 #include "core/io/track_csv.h"
 #include "core/io/truth_file.h"
+#include "core/pipeline/options_io.h"
 #include "core/util/check.h"
 
 #include <cmath>
@@ -18,6 +21,8 @@ struct EvaluateArgs {
   std::string recording;
   std::string tracks;
   TrackEvaluationOptions options;
+  std::string alerts;        // the run's alerts.csv: score its CPA alarms; empty: not
+  std::string options_file;  // the run's pipeline options (its CPA and TCPA limits)
 };
 
 // NaN (unknown) is null in JSON and "-" in the table.
@@ -229,6 +234,53 @@ std::string Summary(const TrackEvaluation& e) {
   return text.str();
 }
 
+// Issue 19's figures: per target with a true CPA condition, the delay to its alarm.
+std::string AlarmText(const AlarmEvaluation& a, const AlarmEvaluationOptions& o) {
+  std::ostringstream text;
+  char row[200];
+  text << "CPA alarms (limits " << o.limits.cpa_limit_m << " m, " << o.limits.tcpa_limit_s
+       << " s; false: on a target never within " << o.false_factor << "x of them):\n";
+  std::snprintf(row, sizeof(row), "  %-16s %11s %12s %8s %8s  %s\n", "target", "condition_s",
+                "confirmed_s", "alarm_s", "delay_s", "");
+  text << row;
+  for (const TargetAlarm& t : a.targets) {
+    if (!t.condition && std::isnan(t.alarm_s)) continue;
+    std::snprintf(row, sizeof(row), "  %-16s %11s %12s %8s %8s  %s\n", t.name.substr(0, 16).c_str(),
+                  Cell("%.1f", t.condition_s).c_str(), Cell("%.1f", t.confirmed_s).c_str(),
+                  Cell("%.1f", t.alarm_s).c_str(), Cell("%.1f", t.delay_s).c_str(),
+                  t.missed ? "MISSED" : (!t.near ? "false (never near)" : ""));
+    text << row;
+  }
+  text << "alarms: " << a.alarms << ", delay median " << Cell("%.1f", a.median_delay_s)
+       << " s, worst " << Cell("%.1f", a.worst_delay_s) << " s; missed " << a.missed << "; false "
+       << a.false_alarms << " (" << Cell("%.1f", a.false_per_hour) << " per hour)\n";
+  for (const std::string& f : a.false_alarm_texts) text << "  false: " << f << "\n";
+  return text.str();
+}
+
+nlohmann::json AlarmJson(const AlarmEvaluation& a) {
+  nlohmann::json targets = nlohmann::json::array();
+  for (const TargetAlarm& t : a.targets) {
+    targets.push_back({{"name", t.name},
+                       {"condition", t.condition},
+                       {"near", t.near},
+                       {"condition_s", Value(t.condition_s)},
+                       {"confirmed_s", Value(t.confirmed_s)},
+                       {"alarm_s", Value(t.alarm_s)},
+                       {"delay_s", Value(t.delay_s)},
+                       {"missed", t.missed}});
+  }
+  return {{"targets", targets},
+          {"alarms", a.alarms},
+          {"false_alarms", a.false_alarms},
+          {"false_alarm_texts", a.false_alarm_texts},
+          {"missed", a.missed},
+          {"median_delay_s", Value(a.median_delay_s)},
+          {"worst_delay_s", Value(a.worst_delay_s)},
+          {"hours", a.hours},
+          {"false_per_hour", a.false_per_hour}};
+}
+
 void RunEvaluate(const EvaluateArgs& args, const GlobalOptions& global) {
   CheckNamingFlags([&args] { args.options.Check(); });
   const RecordingReader reader(args.recording);
@@ -271,6 +323,16 @@ void RunEvaluate(const EvaluateArgs& args, const GlobalOptions& global) {
                          {"id_switches", e.id_switches},
                          {"missed_targets", e.missed_targets}};
   json.update(SummaryJson(e));
+  if (!args.alerts.empty()) {
+    AlarmEvaluationOptions alarm_options;
+    if (!args.options_file.empty())
+      alarm_options.limits = LoadPipelineOptions(args.options_file).alerts.targets;
+    const AlarmEvaluation alarms =
+        EvaluateAlarms(truth, rows, AssociateTracks(truth, rows, args.options.gate),
+                       ReadAlertLog(args.alerts), alarm_options);
+    text << "\n" << AlarmText(alarms, alarm_options);
+    json["alarms"] = AlarmJson(alarms);
+  }
   Emit(global, json, text.str());
 }
 
@@ -295,6 +357,11 @@ void AddEvaluateCommand(CLI::App& app, const GlobalOptions& global) {
                   "... and its speed within this, kn (default 0.5)");
   sub->add_option("--valid-hold-s", args->options.valid_hold_s,
                   "... for this long, s (default 10)");
+  sub->add_option("--alerts", args->alerts,
+                  "The run's alert log (lookout process --alerts): score its CPA alarms against "
+                  "the true CPA and TCPA (delay, missed, false per hour)");
+  sub->add_option("--options", args->options_file,
+                  "The run's pipeline options file, for its CPA and TCPA limits");
   sub->callback([args, &global] { RunEvaluate(*args, global); });
 }
 

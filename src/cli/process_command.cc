@@ -1,12 +1,13 @@
 // lookout process: the whole pipeline over a recording, one CSV row per target per frame.
+#include "cli/ais_summary.h"
 #include "cli/command.h"
 #include "core/alert/alert_log.h"
 #include "core/bridge/bridge_reporter.h"
-#include "core/bridge/nmea_output.h"
 #include "core/horizon/motion_csv.h"
 #include "core/io/nav_log.h"
 #include "core/io/recording.h"
 #include "core/io/track_csv.h"
+#include "core/pipeline/bridge_link.h"
 #include "core/pipeline/options_io.h"
 #include "core/pipeline/recording_analyzer.h"
 #include "core/pipeline/track_rows.h"
@@ -28,6 +29,7 @@ struct ProcessArgs {
   std::string alerts;      // alert log to write; empty: none
   std::string nmea_out;    // TTM and ALF stream: a file (timed lines) or an output URL
   std::string attitude = "auto";
+  bool tll = false;            // TLL beside each TTM in the NMEA output
   double own_speed_kn = -1.0;  // < 0: from nav.nmea, else the truth, else unknown (relative)
   int64_t frames = -1;
 };
@@ -73,24 +75,14 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
   }
   // Targets and alerts as the bridge would get them: into a file as timed lines (the nav.nmea
   // format, replayable by `lookout nav file:`), or live to an output URL.
-  std::ofstream nmea_file;
-  std::unique_ptr<NmeaOutput> nmea_output;
-  BridgeReporter reporter;
-  int64_t sentences = 0;
-  if (!args.nmea_out.empty()) {
-    const bool url = args.nmea_out.find("://") != std::string::npos;
-    if (url) {
-      nmea_output = OpenNmeaOutput(ParseEndpoint(args.nmea_out));
-    } else {
-      const std::string path =
-          args.nmea_out.rfind("file:", 0) == 0 ? args.nmea_out.substr(5) : args.nmea_out;
-      nmea_file.open(path);
-      if (!nmea_file) throw Error(path + ": cannot write the NMEA output");
-    }
-  }
+  BridgeReportOptions report_options;
+  report_options.tll = args.tll;
+  BridgeOutput bridge(args.nmea_out, report_options);
   std::vector<AlertChange> raised;  // every alert raised, for the summary
   std::map<int, Target> last_of;    // by number, the last report of each target seen
   std::map<int, int> lives;         // how many targets carried each number
+  AisSummary ais;
+  AisResiduals residuals;
   StereoFrame frame;
   while (frames < total && reader.ReadNext(&frame)) {
     const FrameResult r = analyzer->Analyze(frame);
@@ -99,20 +91,13 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
     track_ms += r.times.track_ms;
     ++attitude_sources[AttitudeSourceName(r.motion.source)];
     if (motion_csv.is_open()) WriteMotionCsvRow(motion_csv, r.frame_index, r.time_s, r.motion);
-    if (nmea_file.is_open() || nmea_output) {
-      OwnShipFix fix;
-      fix.heading_deg = r.own_ship.heading_deg;
-      for (const std::string& s :
-           reporter.Update(r.time_s, r.targets, r.alert_changes, r.alerts, fix)) {
-        if (nmea_output) nmea_output->Send(s);
-        if (nmea_file.is_open()) nmea_file << FormatNavLogLine(r.time_s, s) << "\n";
-        ++sentences;
-      }
-    }
+    bridge.Send(r);
     for (const AlertChange& c : r.alert_changes) {
       if (alert_log.is_open()) WriteAlertLogRow(alert_log, c);
       if (c.cause == "raised") raised.push_back(c);
     }
+    ais.Add(r);
+    residuals = r.ais_residuals;
     for (const Target& t : r.targets) {
       WriteTrackCsvRow(csv, ToTrackRow(r, t));
       ++rows;
@@ -126,8 +111,7 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
   if (!csv) throw Error(args.output + ": write failed (disk full?)");
   if (motion_csv.is_open() && !motion_csv.flush())
     throw Error(args.motion_csv + ": write failed (disk full?)");
-  if (nmea_file.is_open() && !nmea_file.flush())
-    throw Error(args.nmea_out + ": write failed (disk full?)");
+  bridge.Finish();
   if (alert_log.is_open() && !alert_log.flush())
     throw Error(args.alerts + ": write failed (disk full?)");
 
@@ -151,26 +135,31 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
                   t.course_deg, t.speed_kn, t.true_motion_valid ? "" : " (relative)", t.cpa_m,
                   t.tcpa_s);
     text << line;
+    const TargetIdentity* identity = ais.LastIdentity(id);
+    const bool fused = identity != nullptr && identity->source == TargetSource::kFused;
+    if (fused) text << "        AIS " << identity->mmsi << " " << identity->name << "\n";
     const auto number = [](double v) {
       return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
     };
-    targets.push_back({{"id", id},
-                       {"state", TrackStateName(t.state)},
-                       {"first_seen_s", t.first_seen_s},
-                       {"range_m", number(t.range_m)},
-                       {"bearing_deg", number(t.bearing_deg)},
-                       {"course_deg", number(t.course_deg)},
-                       {"speed_kn", number(t.speed_kn)},
-                       {"true_motion", t.true_motion_valid},
-                       {"cpa_m", number(t.cpa_m)},
-                       {"tcpa_s", number(t.tcpa_s)},
-                       {"numbered_targets", lives[id]}});
+    targets.push_back(
+        {{"id", id},
+         {"state", TrackStateName(t.state)},
+         {"first_seen_s", t.first_seen_s},
+         {"range_m", number(t.range_m)},
+         {"bearing_deg", number(t.bearing_deg)},
+         {"course_deg", number(t.course_deg)},
+         {"speed_kn", number(t.speed_kn)},
+         {"true_motion", t.true_motion_valid},
+         {"cpa_m", number(t.cpa_m)},
+         {"tcpa_s", number(t.tcpa_s)},
+         {"numbered_targets", lives[id]},
+         {"source", TargetSourceName(fused ? TargetSource::kFused : TargetSource::kCamera)},
+         {"mmsi", fused ? nlohmann::json(identity->mmsi) : nlohmann::json()},
+         {"name", fused ? identity->name : ""}});
   }
+  text << ais.Text(residuals);
   text << "  alerts raised: " << raised.size() << "\n";
-  if (!args.nmea_out.empty()) {
-    text << "  NMEA out: " << sentences << " sentences (TTM, ALF, ALC, HBT) -> " << args.nmea_out
-         << "\n";
-  }
+  if (bridge.enabled()) text << "  " << bridge.Summary() << "\n";
   nlohmann::json alerts = nlohmann::json::array();
   for (const AlertChange& c : raised) {
     std::snprintf(line, sizeof(line), "    %6.1f s  %-7s  %s\n", c.time_s,
@@ -193,6 +182,7 @@ void RunProcess(const ProcessArgs& args, const GlobalOptions& global) {
         {"attitude_sources", attitude_sources},
         {"track_ms_per_frame", frames ? track_ms / frames : 0.0},
         {"own_ship", own_ship_text},
+        {"ais", ais.Json(residuals)},
         {"targets", targets}},
        text.str());
 }
@@ -212,14 +202,20 @@ void AddProcessCommand(CLI::App& app, const GlobalOptions& global) {
       "Also write each frame's attitude, sea-sky lines and hull-point camera rotations (CSV)");
   sub->add_option("--alerts", args->alerts,
                   "Also write every change of an alert's state (alerts.csv format)");
-  sub->add_option("--nmea-out", args->nmea_out,
-                  "Also give the targets (TTM, 1 Hz each, L when dropped) and alert changes (ALF) "
-                  "as the bridge would get them: a file (lines '<time_s> <sentence>') or an "
-                  "output URL (udp://HOST:PORT, tcp-server://:PORT)");
+  sub->add_option(
+      "--nmea-out", args->nmea_out,
+      "Also give the targets (TTM, 1 Hz each, L when dropped; a fused target under its AIS "
+      "name) and alert changes (ALF) "
+      "as the bridge would get them: a file (lines '<time_s> <sentence>') or an "
+      "output URL (udp://HOST:PORT, tcp-server://:PORT)");
   sub->add_option("--attitude", args->attitude,
                   "Own-ship attitude: auto (measured from the sea-sky line and hull points), "
                   "level, truth (simulations)")
       ->check(CLI::IsMember({"auto", "level", "truth"}));
+  sub->add_flag("--tll", args->tll,
+                "With --nmea-out, also a TLL (latitude and longitude) beside each TTM while own "
+                "position and heading are valid (off by default: OpenCPN lets a TLL overwrite the "
+                "TTM's course and speed)");
   sub->add_option("--own-speed-kn", args->own_speed_kn,
                   "Own speed over ground along the heading for true vectors (default: heading, "
                   "COG and SOG from the recording's nav.nmea, else its truth, else unknown: "

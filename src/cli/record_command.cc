@@ -4,6 +4,7 @@
 #include "core/geometry/rig_io.h"
 #include "core/live/live_recorder.h"
 #include "core/live/live_stereo_source.h"
+#include "core/pipeline/bridge_link.h"
 #include "core/util/check.h"
 
 #include <atomic>
@@ -32,6 +33,7 @@ struct RecordArgs {
   std::string codec = "h264";
   int crf = 14;
   RecorderOptions recorder;
+  std::vector<std::string> nav;  // navigation inputs, into nav.nmea
 };
 
 double SecondsSince(Clock::time_point start) {
@@ -47,6 +49,7 @@ void RunRecord(RecordArgs args, const GlobalOptions& global) {
       << "--duration-s must be >= 0, got " << args.duration_s;
   if (!args.rig.empty()) LoadRig(args.rig);  // a bad rig file is named before connecting
 
+  BridgeInputs nav(args.nav, nullptr);  // started now: a serial port or port in use is named early
   CatchInterrupts();
   LiveStereoSource source(args.live);
   const std::optional<StereoFrame> first =
@@ -62,6 +65,7 @@ void RunRecord(RecordArgs args, const GlobalOptions& global) {
   LiveRecordingSpec spec{args.output, args.rig, args.codec, args.crf, args.recorder};
   const std::unique_ptr<LiveRecorder> recorder =
       StartLiveRecording(spec, args.live.left, args.live.right, size, fps);
+  nav.SetRecorder([r = recorder.get()](double t, const std::string& s) { r->SubmitNav(t, s); });
   const Clock::time_point start = Clock::now();
   Clock::time_point last_line = start;
   int64_t size_mismatches = 0;
@@ -80,8 +84,10 @@ void RunRecord(RecordArgs args, const GlobalOptions& global) {
     if (!global.json && SecondsSince(last_line) >= 1.0) {
       last_line = Clock::now();
       std::cerr << LiveStatusLine(source, &status) << "\n";
+      if (!args.nav.empty()) std::cerr << "  " << nav.StatusLine() << "\n";
     }
   }
+  nav.SetRecorder(nullptr);
   recorder->Stop();
   const LiveStatus live = source.status();
   source.Stop();
@@ -102,6 +108,11 @@ void RunRecord(RecordArgs args, const GlobalOptions& global) {
        << live.pairing.tolerance_s * 1e3 << " ms\n"
        << "  reconnections: left " << live.cameras[0].reconnects << ", right "
        << live.cameras[1].reconnects << "\n";
+  if (!args.nav.empty()) {
+    text << "  " << nav.StatusLine() << "; into nav.nmea";
+    if (status.nav_dropped > 0) text << " (" << status.nav_dropped << " lines dropped: backlog)";
+    text << "\n";
+  }
   if (size_mismatches > 0) {
     text << "  left out: " << size_mismatches << " pairs of another image size\n";
   }
@@ -140,6 +151,10 @@ void AddRecordCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("-o,--output", args->output, "Recording directory to create")->required();
   cmd->add_option("--rig", args->rig, "Rig calibration to store with the recording");
   cmd->add_option("--duration-s", args->duration_s, "Stop after this many seconds (0: Ctrl-C)");
+  cmd->add_option("--nav", args->nav,
+                  "Navigation input recorded into nav.nmea with receive times, repeatable: "
+                  "udp://:10110, tcp://HOST:PORT, serial:///dev/ttyUSB0?baud=38400, "
+                  "gpsd://localhost:2947");
   cmd->add_option("--fps", args->fps, "Nominal frame rate for recording.yaml (default: measured)");
   cmd->add_option("--codec", args->codec,
                   "Video coding: h264 (intra-only, near-lossless, small; default), utvideo "

@@ -1,10 +1,12 @@
 // lookout watch LEFT RIGHT --rig RIG: the whole pipeline on live cameras, headless (issue 8):
 // a target line each second, each alert change as it happens (issue 19), optionally a tracks
-// file, an alert log and a recording of the watch.
+// file, an alert log and a recording of the watch; own ship and alert commands from the bridge's
+// navigation inputs, targets and alerts out to it (issue 18).
 #include "cli/command.h"
 #include "cli/live_common.h"
 #include "core/alert/alert_log.h"
 #include "core/io/track_csv.h"
+#include "core/pipeline/bridge_link.h"
 #include "core/pipeline/options_io.h"
 #include "core/pipeline/recording_analyzer.h"
 #include "core/pipeline/track_rows.h"
@@ -28,9 +30,11 @@ using Clock = std::chrono::steady_clock;
 struct WatchArgs {
   LiveOptions live;
   std::string rig;
-  std::string tracks;  // empty: no tracks file
-  std::string record;  // empty: no recording
-  std::string alerts;  // alert log to write; empty: none
+  std::string tracks;            // empty: no tracks file
+  std::string record;            // empty: no recording
+  std::string alerts;            // alert log to write; empty: none
+  std::vector<std::string> nav;  // navigation input URLs
+  std::string nmea_out;          // TTM and alert sentences: an output URL or a file
   std::string options_file;
   std::string attitude = "auto";
   double duration_s = 0.0;  // 0: until Ctrl-C
@@ -74,7 +78,9 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
       args.options_file.empty() ? PipelineOptions{} : LoadPipelineOptions(args.options_file);
   OwnShipSetup own_ship;
   if (args.attitude == "level") own_ship.attitude = AttitudeFrom::kLevel;
-  std::unique_ptr<FrameAnalyzer> analyzer = MakeLiveAnalyzer(args.rig, own_ship);
+  auto nav_feed = std::make_shared<NavFeed>(own_ship.nav);
+  std::unique_ptr<FrameAnalyzer> analyzer =
+      MakeLiveAnalyzer(args.rig, own_ship, args.nav.empty() ? nullptr : nav_feed);
   analyzer->SetOptions(std::make_shared<const PipelineOptions>(options));
   std::ofstream tracks;
   if (!args.tracks.empty()) {
@@ -84,6 +90,9 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
   }
   std::unique_ptr<AlertLogFile> alert_log;
   if (!args.alerts.empty()) alert_log = std::make_unique<AlertLogFile>(args.alerts);
+
+  BridgeOutput bridge_out(args.nmea_out);
+  BridgeInputs bridge_in(args.nav, nav_feed);
 
   CatchInterrupts();
   LiveStereoSource source(args.live);
@@ -98,6 +107,8 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
     spec.codec = args.codec;
     recorder = StartLiveRecording(spec, args.live.left, args.live.right, first->left.size(),
                                   PairRate(source, 0.0));
+    bridge_in.SetRecorder(
+        [r = recorder.get()](double t, const std::string& s) { r->SubmitNav(t, s); });
   }
 
   const Clock::time_point start = Clock::now();
@@ -111,8 +122,12 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
     StereoFrame frame;
     if (!source.NextFor(&frame, std::chrono::milliseconds(100))) continue;
     if (recorder) recorder->Submit(frame);
+    // A central alert display's acknowledgements (ACN) before the frame that reports them.
+    for (const AlertCommand& command : bridge_in.TakeCommands())
+      analyzer->ApplyAlertCommand(command);
     try {
       const FrameResult result = analyzer->Analyze(frame);
+      bridge_out.Send(result);
       ++frames;
       process_ms += result.times.total_ms;
       for (const Target& t : result.targets) {
@@ -128,15 +143,18 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
       if (!global.json && seconds() - last_line_s >= 1.0) {
         last_line_s = seconds();
         const RecorderStatus recording = recorder ? recorder->status() : RecorderStatus{};
-        std::cerr << LiveStatusLine(source, recorder ? &recording : nullptr) << "\n  "
-                  << TargetsLine(result) << "\n";
+        std::cerr << LiveStatusLine(source, recorder ? &recording : nullptr) << "\n  ";
+        if (!args.nav.empty()) std::cerr << bridge_in.StatusLine() << "\n  ";
+        std::cerr << TargetsLine(result) << "\n";
       }
     } catch (const Error& e) {
       ++failed;  // one bad frame (another image size, say) must not end the watch
       last_failure = e.what();
     }
   }
+  bridge_in.SetRecorder(nullptr);
   if (recorder) recorder->Stop();
+  bridge_out.Finish();
   const LiveStatus live = source.status();
   source.Stop();
   if (tracks.is_open() && !tracks.flush()) throw Error(args.tracks + ": write failed (disk full?)");
@@ -149,6 +167,8 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
        << " reconnections\n";
   if (failed) text << "  " << failed << " frames failed; the last: " << last_failure << "\n";
   text << "  alerts raised: " << alerts_raised << "\n";
+  if (!args.nav.empty()) text << "  " << bridge_in.StatusLine() << "\n";
+  if (bridge_out.enabled()) text << "  " << bridge_out.Summary() << "\n";
   nlohmann::json targets = nlohmann::json::array();
   for (const auto& [id, t] : last_of) {
     text << "  #" << id << " " << TrackStateName(t.state) << ", last at " << std::setprecision(0)
@@ -170,6 +190,7 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
         {"single_frames", live.single_frames},
         {"dropped", live.dropped},
         {"alerts_raised", alerts_raised},
+        {"nmea_sentences", bridge_out.sentences()},
         {"offset_ms", live.pairing.offset_s * 1e3},
         {"targets", targets}},
        text.str());
@@ -191,6 +212,13 @@ void AddWatchCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--record", args->record, "Also record the cameras into this directory");
   cmd->add_option("--alerts", args->alerts,
                   "Append every alert change to this alert log (alerts.csv format)");
+  cmd->add_option("--nav", args->nav,
+                  "Navigation input (own ship, AIS, ACN), repeatable: udp://:10110, "
+                  "tcp://HOST:PORT, serial:///dev/ttyUSB0?baud=38400, gpsd://localhost:2947, "
+                  "file:LOG; recorded into nav.nmea with --record");
+  cmd->add_option("--nmea-out", args->nmea_out,
+                  "Targets (TTM) and alerts (ALF, ALC, HBT) to the bridge: udp://HOST:PORT, "
+                  "tcp-server://:PORT or a file of timed lines");
   cmd->add_option("--codec", args->codec, "Recording video coding: h264, utvideo or ffv1")
       ->check(CLI::IsMember({"h264", "utvideo", "ffv1"}));
   cmd->add_option("--options", args->options_file, "Pipeline options file");

@@ -5,7 +5,7 @@
 # folder's CMakeLists.txt, and sees only their headers (cmake/Helpers.cmake, include roots), so
 # an upward #include does not compile. docs/ARCHITECTURE.md lists the layers in this order.
 set(LOOKOUT_CORE_LAYERS
-    util geometry image detect stereo calib io nav horizon sim live track alert bridge pipeline eval)
+    util geometry image detect stereo calib io nav horizon sim live track fusion alert bridge pipeline eval)
 # tests/core builds a test binary per layer, in the same order.
 set_property(GLOBAL PROPERTY LOOKOUT_CORE_LAYERS ${LOOKOUT_CORE_LAYERS})
 foreach(layer ${LOOKOUT_CORE_LAYERS})

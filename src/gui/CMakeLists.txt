@@ -40,6 +40,8 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     main_window_alerts.cc
     main_window_live.cc
     main_window_menus.cc
+    main_window_navigation.cc
+    navigation_dialog.cc
     media_icons.cc
     offscreen_vtk_window.cc
     options_panel.cc
@@ -56,11 +58,13 @@ lookout_add_library(NAME lookout_gui ALIAS lookout::gui
     status_readout.cc
     target_table.cc
     target_selection.h
+    target_rows.cc
     target_table_model.cc
     video_overlays.cc
     video_view.cc
     ${PROJECT_SOURCE_DIR}/ui/alert_list.ui
     ${PROJECT_SOURCE_DIR}/ui/connect_cameras_dialog.ui
+    ${PROJECT_SOURCE_DIR}/ui/navigation_dialog.ui
     ${PROJECT_SOURCE_DIR}/ui/calibration/hull_click_page.ui
     ${PROJECT_SOURCE_DIR}/ui/calibration/hull_source_page.ui
     ${PROJECT_SOURCE_DIR}/ui/calibration/hull_track_page.ui

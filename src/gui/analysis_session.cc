@@ -1,6 +1,7 @@
 #include "gui/analysis_session.h"
 
 #include "core/pipeline/analysis_loop.h"
+#include "core/pipeline/bridge_link.h"
 #include "core/pipeline/frame_analyzer.h"
 #include "gui/image_convert.h"
 #include "gui/overlay_geometry.h"
@@ -63,6 +64,15 @@ void AnalysisSession::RunAnalysis(const std::function<void()>& produce) {
 void AnalysisSession::Deliver(PlaybackFrame&& frame, FrameResult&& result) {
   failing_ = false;
   OnResult(result);
+  std::shared_ptr<BridgeOutput> nmea;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    nmea = nmea_output_;
+  }
+  if (nmea) {
+    std::lock_guard<std::mutex> lock(nmea_mutex_);
+    nmea->Send(result);
+  }
   // Conversion and overlay mapping happen here, on the processing thread: the GUI only paints.
   auto display = std::make_shared<DisplayFrame>();
   display->index = frame.frame.index;
@@ -119,6 +129,32 @@ void AnalysisSession::SetOptions(std::shared_ptr<const PipelineOptions> options)
   std::lock_guard<std::mutex> lock(mutex_);
   options_ = options;
   if (analyzer_) analyzer_->SetOptions(std::move(options));
+}
+
+QString AnalysisSession::SetNmeaOutput(const QString& destination) {
+  std::shared_ptr<BridgeOutput> output;
+  QString error;
+  if (!destination.trimmed().isEmpty()) {
+    try {
+      output = std::make_shared<BridgeOutput>(destination.trimmed().toStdString());
+    } catch (const std::exception& e) {
+      error = tr("NMEA output %1: %2").arg(destination, QString::fromStdString(e.what()));
+    }
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  nmea_output_ = std::move(output);
+  return error;
+}
+
+QString AnalysisSession::nmea_output_summary() const {
+  std::shared_ptr<BridgeOutput> output;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    output = nmea_output_;
+  }
+  if (!output) return {};
+  std::lock_guard<std::mutex> lock(nmea_mutex_);
+  return QString::fromStdString(output->Summary());
 }
 
 }  // namespace lookout::gui

@@ -18,6 +18,7 @@
 #include <QString>
 
 namespace lookout {
+class BridgeOutput;
 class FrameAnalyzer;
 class AnalysisLoop;
 struct PipelineOptions;
@@ -55,6 +56,12 @@ class AnalysisSession : public QObject {
   // The pipeline options from the next frame on; may be set before the analyzer exists (it
   // gets them once built). Thread-safe, never waits on a frame. Null keeps the current ones.
   void SetOptions(std::shared_ptr<const PipelineOptions> options);
+  // Targets and alerts to the bridge (TTM, ALF, ALC, HBT) from the next frame on: an output
+  // URL (udp://, tcp-server://) or a file; empty stops. Thread-safe. An empty string, or why
+  // it could not be opened (the output is then off).
+  QString SetNmeaOutput(const QString& destination);
+  // "NMEA out: 120 sentences … -> udp://…", empty without an output. Thread-safe.
+  QString nmea_output_summary() const;
 
  signals:
   void OpenFailed(const QString& message);
@@ -105,6 +112,9 @@ class AnalysisSession : public QObject {
   std::unique_ptr<AnalysisLoop> loop_;
   FrameAnalyzer* analyzer_ = nullptr;               // owned by loop_
   std::shared_ptr<const PipelineOptions> options_;  // the last SetOptions()
+  // Used by the processing thread; replaced under mutex_ (the summary reads it there too).
+  std::shared_ptr<BridgeOutput> nmea_output_;
+  mutable std::mutex nmea_mutex_;  // the output's counters, read by the summary
   std::atomic<bool> stop_{false};
 
   // Processing thread only.

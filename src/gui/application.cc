@@ -195,7 +195,7 @@ int RunApplication(int argc, char** argv) {
   window.show();
 
   if (line->live) {
-    window.ConnectLive({line->left_spec, line->right_spec, line->rig});
+    window.ConnectLive({line->left_spec, line->right_spec, line->rig, {}});
     return QApplication::exec();
   }
   QString recording = line->recording;

@@ -62,7 +62,8 @@ ConnectCamerasDialog::ConnectCamerasDialog(QWidget* parent)
   QSettings settings;
   SetConnection({settings.value(settings::kLiveLeftSpec).toString(),
                  settings.value(settings::kLiveRightSpec).toString(),
-                 settings.value(settings::kLiveRig).toString()});
+                 settings.value(settings::kLiveRig).toString(),
+                 {}});
   connect(&poll_, &QTimer::timeout, this, &ConnectCamerasDialog::Poll);
   poll_.start(kPollMs);
   Poll();
@@ -105,8 +106,10 @@ void ConnectCamerasDialog::SetConnection(const LiveConnection& connection) {
 }
 
 LiveConnection ConnectCamerasDialog::connection() const {
-  return {cameras_[0].spec->currentText().trimmed(), cameras_[1].spec->currentText().trimmed(),
-          ui_->rig->text().trimmed()};
+  return {cameras_[0].spec->currentText().trimmed(),
+          cameras_[1].spec->currentText().trimmed(),
+          ui_->rig->text().trimmed(),
+          {}};
 }
 
 void ConnectCamerasDialog::Test(Side side) {

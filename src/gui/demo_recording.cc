@@ -5,6 +5,7 @@
 #include "core/sim/simulate.h"
 #include "core/util/check.h"
 #include "core/util/resources.h"
+#include "core/util/yaml_fields.h"
 
 #include <algorithm>
 #include <atomic>
@@ -31,6 +32,20 @@ bool RecordingExists(const QString& dir) {
   return fs::is_regular_file(fs::path(dir.toStdString()) / recording_files::kInfo, ec);
 }
 
+namespace {
+
+// The demo recording was rendered from the bundled scenario as it is now.
+bool DemoIsCurrent(const fs::path& dir) {
+  try {
+    return ReadTextFile((dir / recording_files::kScenario).string(), "the demo's scenario") ==
+           LoadScenario(ResourcePath("scenarios/demo.yaml")).yaml_text;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
 DemoResult EnsureDemoRecording(QWidget* parent) {
   DemoResult result;
   fs::path final_dir;
@@ -42,8 +57,14 @@ DemoResult EnsureDemoRecording(QWidget* parent) {
   }
   result.dir = QString::fromStdString(final_dir.string());
   if (RecordingExists(result.dir)) {
-    result.ok = true;
-    return result;
+    if (DemoIsCurrent(final_dir)) {
+      result.ok = true;
+      return result;
+    }
+    // Rendered from an older demo.yaml (before AIS, say): rendered again, so a new user meets
+    // what the README describes.
+    std::error_code ec;
+    fs::remove_all(final_dir, ec);
   }
 
   const fs::path partial_dir = final_dir.string() + ".partial";

@@ -20,6 +20,7 @@ struct DisplayColors {
   QColor target;  // tracking
   QColor target_acquiring;
   QColor target_lost;
+  QColor ais;       // AIS stations the cameras do not see (IEC 62288 triangles)
   QColor selected;  // highlight of the selected target, in every view
   QColor trail;
   QColor cpa;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include <QObject>
+
 namespace lookout::gui {
 namespace {
 
@@ -53,6 +55,51 @@ QString FormatTcpa(double tcpa_s) {
       .arg(tcpa_s < 0.0 && total > 0 ? QStringLiteral("-") : QString())
       .arg(total / 60)
       .arg(total % 60, 2, 10, QLatin1Char('0'));
+}
+
+namespace {
+
+QString DegreesMinutes(double value_deg, int degree_digits, QChar positive, QChar negative) {
+  if (!std::isfinite(value_deg)) return QStringLiteral("—");
+  const double magnitude = std::abs(value_deg);
+  int degrees = static_cast<int>(magnitude);
+  double minutes = (magnitude - degrees) * 60.0;
+  if (minutes >= 59.9995) {  // would print as 60.000
+    ++degrees;
+    minutes = 0.0;
+  }
+  return QStringLiteral("%1°%2′%3")
+      .arg(degrees, degree_digits, 10, QLatin1Char('0'))
+      .arg(minutes, 6, 'f', 3, QLatin1Char('0'))
+      .arg(value_deg < 0.0 ? negative : positive);
+}
+
+}  // namespace
+
+QString FormatLatitude(double lat_deg) {
+  return DegreesMinutes(lat_deg, 2, QLatin1Char('N'), QLatin1Char('S'));
+}
+
+QString FormatLongitude(double lon_deg) {
+  return DegreesMinutes(lon_deg, 3, QLatin1Char('E'), QLatin1Char('W'));
+}
+
+QString OwnShipText(const OwnShipInput& own) {
+  if (!own.heading_deg && !own.sog_kn && !own.position)
+    return QObject::tr("no own-ship data: relative motion");
+  const auto value = [](const std::optional<double>& v) { return v ? *v : NAN; };
+  QString text = QObject::tr("HDG %1").arg(
+      own.heading_deg ? QStringLiteral("%1°").arg(*own.heading_deg, 5, 'f', 1, QLatin1Char('0'))
+                      : QStringLiteral("—"));
+  if (own.heading_deg && !own.heading_source.empty())
+    text += QLatin1Char(' ') + QString::fromStdString(own.heading_source);
+  text += QObject::tr(" · COG %1 SOG %2")
+              .arg(FormatAngle(value(own.cog_deg)), FormatSpeed(value(own.sog_kn)));
+  if (own.position) {
+    text += QStringLiteral(" · %1 %2")
+                .arg(FormatLatitude(own.position->lat_deg), FormatLongitude(own.position->lon_deg));
+  }
+  return text;
 }
 
 }  // namespace lookout::gui

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/pipeline/own_ship_input.h"
+
 #include <QString>
 
 namespace lookout::gui {
@@ -14,5 +16,11 @@ QString FormatRangeMetres(double range_m);  // "1520 m"
 QString FormatAngle(double angle_deg);      // "045°", wrapped into [0, 360)
 QString FormatSpeed(double speed_kn);       // "14.0 kn"
 QString FormatTcpa(double tcpa_s);          // "12:30" (min:s), "-0:40" once passed
+// "54°31.200′N", "010°25.200′E": degrees and decimal minutes, as on a chart plotter.
+QString FormatLatitude(double lat_deg);
+QString FormatLongitude(double lon_deg);
+// "HDG 040.0° HEHDT · COG 041° SOG 12.0 kn · 54°31.200′N 010°25.200′E"; without any navigation
+// data "no own-ship data: relative motion".
+QString OwnShipText(const OwnShipInput& own);
 
 }  // namespace lookout::gui

@@ -99,4 +99,9 @@ bool LiveRecording::closed() const {
   return !recorder_ && !closing_;
 }
 
+void LiveRecording::SubmitNav(double receive_time_s, const std::string& sentence) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (recorder_) recorder_->SubmitNav(receive_time_s, sentence);
+}
+
 }  // namespace lookout::gui

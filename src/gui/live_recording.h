@@ -33,6 +33,9 @@ class LiveRecording {
   // Source thread: applies what was asked, then submits `frame` while recording (never
   // blocks). `fps` gives the nominal rate, asked when a recording starts.
   void Feed(const StereoFrame& frame, const std::function<double()>& fps);
+  // Any thread (the navigation inputs'): a received navigation sentence into the recording's
+  // nav.nmea while recording (never blocks); dropped when none runs.
+  void SubmitNav(double receive_time_s, const std::string& sentence);
   // Source thread, at the end: stops the recorder and waits for its writer.
   void Close();
 

@@ -1,7 +1,9 @@
 #include "gui/live_session.h"
 
 #include "core/geometry/rig_io.h"
+#include "core/pipeline/bridge_link.h"
 #include "core/pipeline/frame_analyzer.h"
+#include "core/pipeline/nav_feed.h"
 #include "core/pipeline/recording_analyzer.h"
 #include "core/util/check.h"
 
@@ -41,7 +43,11 @@ double NominalFps(const std::deque<double>& periods, const LiveStatus& status) {
 LiveSession::LiveSession(const LiveConnection& connection, AnalyzerFactory factory, QObject* parent)
     : AnalysisSession(parent), connection_(connection), factory_(std::move(factory)) {
   qRegisterMetaType<LiveSummary>();
-  if (!factory_) factory_ = [](const std::string& rig) { return MakeLiveAnalyzer(rig); };
+  if (!factory_) {
+    factory_ = [](const std::string& rig, std::shared_ptr<const NavFeed> nav) {
+      return MakeLiveAnalyzer(rig, OwnShipSetup{}, std::move(nav));
+    };
+  }
   SetErrorRepeatInterval(kErrorRepeat);
   SetAlertLogDir(QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
                      .filePath(QStringLiteral("alerts")));
@@ -72,6 +78,7 @@ void LiveSession::SourceMain() {
   options.right = connection_.right.toStdString();
   std::unique_ptr<FrameAnalyzer> analyzer;
   std::unique_ptr<LiveStereoSource> source;
+  std::unique_ptr<BridgeInputs> nav_inputs;
   LiveSummary summary;
   summary.connection = connection_;
   QDateTime epoch_wall;
@@ -80,7 +87,16 @@ void LiveSession::SourceMain() {
     const Intrinsics rig_camera = LoadRig(rig_path).camera(Side::kLeft).intrinsics;
     summary.width_px = rig_camera.width_px;
     summary.height_px = rig_camera.height_px;
-    analyzer = factory_(rig_path);
+    std::shared_ptr<NavFeed> feed;
+    if (!connection_.nav_inputs.isEmpty()) {
+      std::vector<std::string> urls;
+      for (const QString& url : connection_.nav_inputs) urls.push_back(url.trimmed().toStdString());
+      feed = std::make_shared<NavFeed>();
+      nav_inputs = std::make_unique<BridgeInputs>(urls, feed);
+      nav_inputs->SetRecorder(
+          [this](double time_s, const std::string& line) { recording_.SubmitNav(time_s, line); });
+    }
+    analyzer = factory_(rig_path, feed);
     recording_.SetRig(options.left, options.right, rig_path);
     epoch_wall = QDateTime::currentDateTime();
     source = std::make_unique<LiveStereoSource>(options);  // the cameras open on their threads
@@ -92,6 +108,7 @@ void LiveSession::SourceMain() {
   LiveStereoSource* running = source.get();
   const bool begun = BeginAnalysis(std::move(analyzer), [&] {
     source_ = std::move(source);
+    nav_inputs_ = std::move(nav_inputs);
     epoch_wall_ = epoch_wall;
   });
   if (!begun) {
@@ -103,10 +120,13 @@ void LiveSession::SourceMain() {
 
   // The cameras' and the recorder's threads end here, so no join ever reaches the GUI thread.
   std::unique_ptr<LiveStereoSource> ending;
+  std::unique_ptr<BridgeInputs> ending_nav;
   {
     std::lock_guard<std::mutex> lock(mutex());
     ending.swap(source_);
+    ending_nav.swap(nav_inputs_);
   }
+  ending_nav.reset();  // joins the inputs' threads before the recording closes
   ending->Stop();
   recording_.Close();
   ending.reset();
@@ -125,12 +145,28 @@ void LiveSession::Pump(LiveStereoSource* source) {
     if (periods.size() > kRecentPeriods) periods.pop_front();
     last_time_s = time_s;
     recording_.Feed(frame, [&] { return NominalFps(periods, source->status()); });
+    ApplyCentralCommands();
     PlaybackFrame taken;
     taken.frame = std::move(frame);
     taken.restart = std::exchange(first, false);
     taken.read_at = std::chrono::steady_clock::now();
     if (!slot().Put(std::move(taken))) return;  // closed: stopping
   }
+}
+
+// Acknowledgements and silences from a central alert display (ACN on a navigation input).
+void LiveSession::ApplyCentralCommands() {
+  std::vector<AlertCommand> commands;
+  {
+    std::lock_guard<std::mutex> lock(mutex());
+    if (nav_inputs_) commands = nav_inputs_->TakeCommands();
+  }
+  for (const AlertCommand& command : commands) ApplyAlertCommand(command);
+}
+
+QString LiveSession::nav_status() const {
+  std::lock_guard<std::mutex> lock(mutex());
+  return nav_inputs_ ? QString::fromStdString(nav_inputs_->StatusLine()) : QString();
 }
 
 std::optional<LiveStatus> LiveSession::status() const {

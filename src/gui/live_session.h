@@ -14,9 +14,12 @@
 #include <QDateTime>
 #include <QMetaType>
 #include <QString>
+#include <QStringList>
 
 namespace lookout {
+class BridgeInputs;
 class FrameAnalyzer;
+class NavFeed;
 }  // namespace lookout
 
 namespace lookout::gui {
@@ -26,6 +29,9 @@ struct LiveConnection {
   QString left;  // source specs (core/live/source_spec.h)
   QString right;
   QString rig_path;  // a calibration.yaml
+  // Navigation inputs (own ship, AIS, ACN from a central alert display): URLs of
+  // core/bridge/endpoint.h; recorded into nav.nmea while recording.
+  QStringList nav_inputs;
 };
 
 // What the window needs to know once the live cameras started.
@@ -45,8 +51,10 @@ class LiveSession : public AnalysisSession {
   Q_OBJECT
 
  public:
-  // Builds the processing for the rig file; runs on the source thread, may throw.
-  using AnalyzerFactory = std::function<std::unique_ptr<FrameAnalyzer>(const std::string& rig)>;
+  // Builds the processing for the rig file, own ship from `nav` (null without navigation
+  // inputs); runs on the source thread, may throw.
+  using AnalyzerFactory = std::function<std::unique_ptr<FrameAnalyzer>(
+      const std::string& rig, std::shared_ptr<const NavFeed> nav)>;
 
   // `factory` empty: MakeLiveAnalyzer (attitude from the images). Start() loads the rig and
   // starts the cameras on the source thread: Opened() or OpenFailed() follows.
@@ -70,6 +78,9 @@ class LiveSession : public AnalysisSession {
   bool recording_closed() const { return recording_.closed(); }
 
   const LiveConnection& connection() const { return connection_; }
+  // The navigation inputs' status line (BridgeInputs::StatusLine); empty without inputs.
+  // Thread-safe.
+  QString nav_status() const;
   // Where the day's alert log goes (alerts-yyyy-MM-dd.csv): by default "alerts" in
   // QStandardPaths' AppDataLocation. Set before Start(). While recording, alerts.csv in the
   // recording gets every change too.
@@ -87,11 +98,13 @@ class LiveSession : public AnalysisSession {
  private:
   // Takes frames until a stop; `source` is this thread's.
   void Pump(LiveStereoSource* source);
+  void ApplyCentralCommands();
 
   const LiveConnection connection_;
   AnalyzerFactory factory_;
 
   std::unique_ptr<LiveStereoSource> source_;  // guarded by mutex(); replaced on the source thread
+  std::unique_ptr<BridgeInputs> nav_inputs_;  // guarded by mutex(); set on the source thread
   // The wall-clock time of the live clock's zero (LiveStereoSource's epoch, to within the
   // microseconds of its construction); guarded by mutex().
   QDateTime epoch_wall_;

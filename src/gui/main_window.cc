@@ -13,6 +13,7 @@
 #include "gui/recent_recordings.h"
 #include "gui/settings.h"
 #include "gui/status_readout.h"
+#include "gui/target_rows.h"
 #include "gui/target_selection.h"
 #include "gui/target_table.h"
 #include "gui/video_view.h"
@@ -109,6 +110,7 @@ void MainWindow::CreateWidgets() {
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);  // shown, it takes the whole left side
   setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
   options_ = options_panel_->applied();
+  navigation_ = NavigationSettings::Load();
   ApplyAlertOptions();
 
   status_ = new StatusReadout(statusBar(), probe_);
@@ -188,6 +190,7 @@ void MainWindow::OpenRecording(const QString& dir) {
   session->SetRate(bar_->rate());
   session->SetLoop(bar_->loop());
   session->SetOptions(options_);
+  StartNmeaOutput(session);
   session->Start();
 }
 
@@ -279,6 +282,7 @@ void MainWindow::MakeCurrent(AnalysisSession* session) {
   video_->Clear();
   video_->ResetZoom();
   plan_->SetTargets({});
+  plan_->SetAisContacts({});
   ClearAlerts();
   plan_->Render();
   table_->SetTargets({});
@@ -333,7 +337,13 @@ void MainWindow::Present() {
   const std::vector<Target>& targets = shown_->result ? shown_->result->targets : kNone;
   video_->SetFrame(shown_);
   plan_->SetTargets(targets);
-  table_->SetTargets(targets);
+  if (shown_->result) {
+    plan_->SetAisContacts(shown_->result->ais);
+    table_->SetRows(MakeTargetRows(*shown_->result));
+  } else {
+    plan_->SetAisContacts({});
+    table_->SetTargets(targets);
+  }
   if (alerts_after_command_) {
     ShowAlerts(*alerts_after_command_, false);
   } else if (shown_->result) {

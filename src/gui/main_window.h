@@ -2,6 +2,7 @@
 
 #include "gui/alert_marks.h"
 #include "gui/display_frame.h"
+#include "gui/navigation_dialog.h"
 #include "gui/palette.h"
 #include "gui/playback_session.h"
 
@@ -128,6 +129,11 @@ class MainWindow : public QMainWindow {
   QWidget* OpenHullPointsWizard();
   // File ▸ Connect cameras…: non-modal; Connect calls ConnectLive().
   QWidget* OpenConnectDialog();
+  // Tools ▸ Navigation and bridge network…: non-modal; OK applies (main_window_navigation.cc).
+  QWidget* OpenNavigationDialog();
+  // The bridge network from now on: the output for this and every later session, the inputs
+  // for live cameras (connected again when they are running and the inputs changed).
+  void ApplyNavigation(const lookout::gui::NavigationSettings& settings);
   // Every recording is processed with the rig file `rig_path` from now on, instead of its own
   // calibration.yaml; the open recording is opened again with it.
   void ApplyRig(const QString& rig_path);
@@ -182,6 +188,10 @@ class MainWindow : public QMainWindow {
   // The recording on screen, or null (live, or nothing).
   PlaybackSession* playback() const;
   void SetLiveMode(bool live);
+  // The session's NMEA output as navigation_ says; a failure is reported.
+  void StartNmeaOutput(AnalysisSession* session);
+  // Inputs and output status of the current session, for the navigation dialog.
+  QString NavigationStatus() const;
   // The live status timer: status bar, live bar, the video's waiting text, recorder stops.
   void PollLive();
 
@@ -194,6 +204,7 @@ class MainWindow : public QMainWindow {
   RecordingSummary summary_;
   QString last_error_;
   QString applied_rig_;
+  NavigationSettings navigation_;  // the bridge network every session gets
 
   std::shared_ptr<const DisplayFrame> newest_;
   std::shared_ptr<const DisplayFrame> shown_;

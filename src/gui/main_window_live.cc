@@ -40,10 +40,13 @@ void MainWindow::ConnectLive(const LiveConnection& connection) {
       tr("Starting the cameras %1 | %2…").arg(connection.left, connection.right));
   if (pending_) Retire(pending_);
   QSettings().setValue(settings::kLiveRig, connection.rig_path);
-  auto* session = new LiveSession(connection, {}, this);
+  LiveConnection with_nav = connection;
+  with_nav.nav_inputs = navigation_.inputs;
+  auto* session = new LiveSession(with_nav, {}, this);
   pending_ = session;
   AttachLive(session);
   session->SetOptions(options_);
+  StartNmeaOutput(session);
   session->Start();
 }
 

@@ -191,6 +191,12 @@ void MainWindow::CreateMenus() {
   QAction* hull = tools->addAction(tr("&Hull points…"));
   hull->setObjectName(QStringLiteral("hull_points_action"));
   connect(hull, &QAction::triggered, this, &MainWindow::OpenHullPointsWizard);
+  QAction* navigation = tools->addAction(tr("&Navigation and bridge network…"));
+  navigation->setObjectName(QStringLiteral("navigation_action"));
+  navigation->setStatusTip(
+      tr("Own ship and AIS from the bridge's NMEA network; targets and alerts out to ECDIS, "
+         "OpenCPN or a central alert display"));
+  connect(navigation, &QAction::triggered, this, &MainWindow::OpenNavigationDialog);
 
   QMenu* targets = menuBar()->addMenu(tr("&Targets"));
   acquire_action_ = targets->addAction(tr("&Acquire target (click it in the left video)"));

@@ -109,6 +109,30 @@ std::vector<Polyline> SquareCorners(const Eigen::Vector2d& centre, double half_s
   return corners;
 }
 
+std::vector<Polyline> AisTriangle(const Eigen::Vector2d& centre, double heading_deg,
+                                  double size_m) {
+  const double a = heading_deg * kPi / 180.0;
+  const Eigen::Vector2d ahead(std::sin(a), std::cos(a));
+  const Eigen::Vector2d right(ahead.y(), -ahead.x());
+  const Eigen::Vector2d apex = centre + ahead * (size_m * 0.6);
+  const Eigen::Vector2d base = centre - ahead * (size_m * 0.4);
+  const Eigen::Vector2d half = right * (size_m * 0.35);
+  return {{apex, base + half, base - half, apex}, {apex, apex + ahead * (size_m * 2.0)}};
+}
+
+std::vector<Polyline> VectorCone(const Eigen::Vector2d& from, const Eigen::Vector2d& tip,
+                                 double spread_deg) {
+  const Eigen::Vector2d d = tip - from;
+  std::vector<Polyline> sides;
+  for (const double sign : {-1.0, 1.0}) {
+    const double a = sign * spread_deg * kPi / 180.0;
+    const Eigen::Vector2d turned(d.x() * std::cos(a) + d.y() * std::sin(a),
+                                 -d.x() * std::sin(a) + d.y() * std::cos(a));
+    sides.push_back({from, from + turned});
+  }
+  return sides;
+}
+
 std::vector<Polyline> Dashes(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double dash_m,
                              double gap_m) {
   std::vector<Polyline> dashes;

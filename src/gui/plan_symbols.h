@@ -22,6 +22,14 @@ std::vector<Polyline> BrokenCircle(const Eigen::Vector2d& centre, double radius_
 std::vector<Polyline> Cross(const Eigen::Vector2d& centre, double half_size_m);
 // Selected: the four corners of a square around the symbol.
 std::vector<Polyline> SquareCorners(const Eigen::Vector2d& centre, double half_size_m);
+// An AIS target (IEC 62288): an isosceles triangle about `centre` whose apex points along
+// `heading_deg` (clockwise from own heading, plan y up), `size_m` long, and its heading line
+// twice as long ahead of the apex.
+std::vector<Polyline> AisTriangle(const Eigen::Vector2d& centre, double heading_deg, double size_m);
+// The uncertainty of a valid vector: two lines from `from` to the tip turned by ±`spread_deg`
+// about `from` (a cone of the course's ±2 s.d.).
+std::vector<Polyline> VectorCone(const Eigen::Vector2d& from, const Eigen::Vector2d& tip,
+                                 double spread_deg);
 // A dashed line from `a` to `b`.
 std::vector<Polyline> Dashes(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double dash_m,
                              double gap_m);

@@ -116,6 +116,13 @@ void PlanView::RemoveTarget(int id) {
 }
 
 void PlanView::SetTargets(const std::vector<Target>& targets) {
+  // Without own ship's velocity over ground a "true" vector is the relative one: say so.
+  if (!targets.empty()) {
+    const bool known = std::all_of(targets.begin(), targets.end(),
+                                   [](const Target& t) { return t.true_motion_valid; });
+    if (known != own_motion_known_) frame_dirty_ = true;
+    own_motion_known_ = known;
+  }
   std::set<int> present;
   for (const Target& t : targets) {
     present.insert(t.id);
@@ -127,6 +134,39 @@ void PlanView::SetTargets(const std::vector<Target>& targets) {
   }
   for (const int id : gone) RemoveTarget(id);
   targets_dirty_ = true;
+}
+
+void PlanView::SetAisContacts(const std::vector<AisContact>& contacts) {
+  ais_.clear();
+  for (const AisContact& c : contacts) {
+    if (c.placed && c.fused_target == 0) ais_.push_back(c);
+  }
+  targets_dirty_ = true;
+}
+
+void PlanView::AddAisSymbols(double radius_m, double range_m) {
+  ais_symbols_ = 0;
+  for (const AisContact& c : ais_) {
+    if (c.xz_m.norm() > range_m) continue;
+    const QColor& color = c.lost ? colors_.target_lost : colors_.ais;
+    // The heading when the station sends one, else its course over ground.
+    const double heading_deg = std::isfinite(c.heading_true_deg) && std::isfinite(c.course_deg) &&
+                                       std::isfinite(c.course_true_deg)
+                                   ? c.course_deg + (c.heading_true_deg - c.course_true_deg)
+                                   : c.course_deg;
+    symbols_->Add(
+        AisTriangle(c.xz_m, std::isfinite(heading_deg) ? heading_deg : 0.0, radius_m * 2.2), color);
+    if (c.lost) {
+      symbols_->Add(Cross(c.xz_m, radius_m * 1.3), color);
+    } else {
+      const Eigen::Vector2d v = true_vectors_ ? c.velocity_mps : c.velocity_rel_mps;
+      const Eigen::Vector2d tip = c.xz_m + v * (vector_min_ * 60.0);
+      if (v.allFinite() && (tip - c.xz_m).norm() > radius_m) {
+        if (const auto inside = ClipToDisc(c.xz_m, tip, range_m)) vectors_->Add(*inside, color);
+      }
+    }
+    ++ais_symbols_;
+  }
 }
 
 void PlanView::SetSelectedTarget(int id) {
@@ -268,7 +308,9 @@ void PlanView::RebuildFrame() {
   caption_->SetInput(tr("HEAD UP   %1 NM   rings %2 NM\nvectors %3 min %4")
                          .arg(NmText(range_nm_), NmText(RingIntervalNm(range_nm_)))
                          .arg(vector_min_)
-                         .arg(true_vectors_ ? tr("true") : tr("relative"))
+                         .arg(!true_vectors_      ? tr("relative")
+                              : own_motion_known_ ? tr("true")
+                                                  : tr("relative (own motion unknown)"))
                          .toUtf8()
                          .constData());
   SetColor(caption_, colors_.plan_text);
@@ -315,12 +357,21 @@ void PlanView::RebuildTargets() {
         symbols_->Add(Cross(at, radius_m * 1.3), color);
         break;
     }
-    // A lost target has no vector: its motion is no longer measured.
-    if (target.state != TrackState::kLost) {
+    // A lost target has no vector: its motion is no longer measured; nor has one whose
+    // vector is not yet valid: better none than a confident wrong one. A valid one carries the
+    // cone of its course's ±2 s.d.
+    if (target.state != TrackState::kLost && target.vector_valid) {
       if (const auto tip = VectorTip(target, vector_min_ * 60.0, true_vectors_)) {
         const Eigen::Vector2d dir = *tip - at;
-        if (dir.norm() > radius_m)
-          add_clipped(vectors_.get(), at + dir.normalized() * radius_m, *tip, color);
+        if (dir.norm() > radius_m) {
+          const Eigen::Vector2d from = at + dir.normalized() * radius_m;
+          add_clipped(vectors_.get(), from, *tip, color);
+          const double spread_deg = std::min(30.0, 2.0 * target.course_sd_deg);
+          if (std::isfinite(spread_deg) && spread_deg > 0.5) {
+            for (const Polyline& side : VectorCone(from, *tip, spread_deg))
+              add_clipped(trails_.get(), side.front(), side.back(), colors_.trail);
+          }
+        }
       }
     }
     const double outer_m = alert ? radius_m * 1.35 : radius_m;  // clear of the doubled ring
@@ -346,6 +397,7 @@ void PlanView::RebuildTargets() {
       add_clipped(highlight_.get(), {0.0, 0.0}, *cpa, line);
     }
   }
+  AddAisSymbols(radius_m, range_m);
   trails_->Commit();
   vectors_->Commit();
   symbols_->Commit();

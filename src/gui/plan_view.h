@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/fusion/ais_contact.h"
 #include "core/track/target.h"
 #include "gui/alert_marks.h"
 #include "gui/display_colors.h"
@@ -75,6 +76,11 @@ class PlanView : public QWidget {
   void SetGuardZone(const std::optional<PlanGuardZone>& zone);
   const std::optional<PlanGuardZone>& guard_zone() const { return guard_zone_; }
   size_t target_count() const { return targets_.size(); }
+  // AIS stations (issue 18): those placed and not fused with a target are drawn with the
+  // IEC 62288 AIS symbol (a triangle pointing along the heading, its heading line, the
+  // COG/SOG vector); a lost one crossed out.
+  void SetAisContacts(const std::vector<AisContact>& contacts);
+  size_t ais_symbol_count() const { return ais_symbols_; }
 
   void SetRangeNm(double range_nm);  // snapped to the nearest of PlanRangesNm()
   double range_nm() const { return range_nm_; }
@@ -114,6 +120,7 @@ class PlanView : public QWidget {
   void RebuildFrame();  // rings, bearing ring, own ship, captions, guard zone
   std::vector<PlanBatch*> Batches() const;
   void RebuildTargets();  // symbols, vectors, trails, labels, CPA
+  void AddAisSymbols(double radius_m, double range_m);
   vtkTextActor* AddText(int size_px, bool world);
 
   OffscreenVtkWindow window_;  // first: destroyed last, after what it draws
@@ -128,6 +135,9 @@ class PlanView : public QWidget {
   vtkSmartPointer<vtkTextActor> caption_;
 
   std::map<int, Target> targets_;
+  std::vector<AisContact> ais_;   // placed, unfused
+  bool own_motion_known_ = true;  // the targets' true motion is over ground (own SOG known)
+  size_t ais_symbols_ = 0;        // drawn at the last rebuild
   int selected_id_ = 0;
   TargetAlertMarks alert_marks_;
   std::optional<PlanGuardZone> guard_zone_;

@@ -1,9 +1,11 @@
 #include "gui/status_readout.h"
 
+#include "gui/display_format.h"
 #include "gui/display_frame.h"
 #include "gui/event_loop_probe.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <QDir>
 #include <QFileInfo>
@@ -27,6 +29,7 @@ StatusReadout::StatusReadout(QStatusBar* bar, const EventLoopProbe* probe)
       latency_(new QLabel(bar)),
       times_(new QLabel(bar)),
       attitude_(new QLabel(bar)),
+      own_ship_(new QLabel(bar)),
       lag_(new QLabel(bar)),
       file_(new QLabel(bar)) {
   rate_->setToolTip(tr("Frames processed per second"));
@@ -40,11 +43,15 @@ StatusReadout::StatusReadout(QStatusBar* bar, const EventLoopProbe* probe)
       tr("Own ship's roll (+ starboard down) and pitch (+ bow up), and where they came from: "
          "the sea-sky line, held from the last line, level (no line), or given (IMU); "
          "'hull' when the hull points fixed the cameras' rotations"));
+  own_ship_->setToolTip(
+      tr("Own ship from the navigation data (nav.nmea of a recording, or the navigation inputs): "
+         "true heading and its sentence, course and speed over ground, position. A value that is "
+         "missing or stale reads —; without speed over ground targets' motion is relative"));
   lag_->setToolTip(
       tr("How late the display's event loop ran (99th percentile / maximum); "
          "it should stay below 20 ms"));
   file_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  for (QLabel* label : {rate_, dropped_, latency_, times_, attitude_, lag_, file_}) {
+  for (QLabel* label : {rate_, dropped_, latency_, times_, attitude_, own_ship_, lag_, file_}) {
     label->setContentsMargins(6, 0, 6, 0);
     bar->addPermanentWidget(label);
   }
@@ -88,6 +95,7 @@ void StatusReadout::ShowFrame(const DisplayFrame& frame) {
                          .arg(motion.attitude.pitch_deg, 0, 'f', 1)
                          .arg(QString::fromLatin1(AttitudeSourceName(motion.source)))
                          .arg(hull ? tr(", hull") : QString()));
+  own_ship_->setText(OwnShipText(frame.result->own_ship));
   const StageTimes& t = frame.result->times;
   times_->setText(tr("%1 ms (motion %8 · rect %2 · pre %3 · det %4 · match %5 · tri %6 · track %7)")
                       .arg(t.total_ms, 0, 'f', 0)
@@ -108,6 +116,7 @@ void StatusReadout::Clear() {
   latency_->setText(tr("latency – ms"));
   times_->setText(QString());
   attitude_->setText(QString());
+  own_ship_->setText(QString());
 }
 
 void StatusReadout::UpdateLag() {

@@ -15,7 +15,8 @@ struct DisplayFrame;
 class EventLoopProbe;
 
 // The status bar's permanent figures: processed frame rate, dropped frames, latency from
-// the source to the screen, the pipeline's stage times, how late the GUI thread runs, the file.
+// the source to the screen, the pipeline's stage times, own ship's attitude and navigation data
+// (heading, COG/SOG, position, with their source), how late the GUI thread runs, the file.
 class StatusReadout : public QObject {
   Q_OBJECT
 
@@ -41,6 +42,7 @@ class StatusReadout : public QObject {
   QLabel* latency_;
   QLabel* times_;
   QLabel* attitude_;
+  QLabel* own_ship_;
   QLabel* lag_;
   QLabel* file_;
   std::deque<std::chrono::steady_clock::time_point> arrivals_;  // the last 2 s

@@ -45,9 +45,11 @@ TargetTable::TargetTable(TargetSelection* selection, QWidget* parent)
   connect(selection_, &TargetSelection::Changed, this, &TargetTable::ShowSelection);
 }
 
-void TargetTable::SetTargets(const std::vector<Target>& targets) {
+void TargetTable::SetTargets(const std::vector<Target>& targets) { SetRows(CameraRows(targets)); }
+
+void TargetTable::SetRows(const std::vector<TargetRow>& rows) {
   updating_ = true;
-  model_->SetTargets(targets);
+  model_->SetRows(rows);
   updating_ = false;
   // The shared selection stays while its target is away (it may be back next frame).
   ShowSelection(selection_->selected_id());

@@ -2,6 +2,7 @@
 
 #include "core/track/target.h"
 #include "gui/alert_marks.h"
+#include "gui/target_rows.h"
 
 #include <vector>
 
@@ -24,6 +25,8 @@ class TargetTable : public QTableView {
   TargetTable(TargetSelection* selection, QWidget* parent = nullptr);
 
   void SetTargets(const std::vector<Target>& targets);
+  // The frame's rows: its targets with their AIS identities, and the AIS-only stations.
+  void SetRows(const std::vector<TargetRow>& rows);
   void SetAlertMarks(const TargetAlertMarks& marks);
   TargetTableModel* target_model() const { return model_; }
 

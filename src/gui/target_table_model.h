@@ -2,6 +2,7 @@
 
 #include "core/track/target.h"
 #include "gui/alert_marks.h"
+#include "gui/target_rows.h"
 
 #include <vector>
 
@@ -9,8 +10,10 @@
 
 namespace lookout::gui {
 
-// The tracked targets as table rows, one per target number; updated in place frame by frame
-// so that sorting (through a proxy) and the selection survive updates.
+// The tracked targets as table rows, one per target number, and the AIS stations the cameras
+// do not see; updated in place frame by frame so that sorting (through a proxy) and the
+// selection survive updates. Course, speed, CPA and TCPA show with their ± once the vector is
+// valid; before, in parentheses and grey: provisional.
 class TargetTableModel : public QAbstractTableModel {
   Q_OBJECT
 
@@ -18,6 +21,8 @@ class TargetTableModel : public QAbstractTableModel {
   enum Column {
     kNumber,
     kState,
+    kSource,
+    kName,
     kRangeNm,
     kRangeM,
     kBearing,
@@ -25,6 +30,8 @@ class TargetTableModel : public QAbstractTableModel {
     kSpeed,
     kCpa,
     kTcpa,
+    kBcr,
+    kBct,
     kConfidence,
     kColumnCount
   };
@@ -37,7 +44,10 @@ class TargetTableModel : public QAbstractTableModel {
 
   // Replaces the rows with `targets`: rows of numbers still present are updated, the others
   // removed, new numbers appended.
-  void SetTargets(const std::vector<Target>& targets);
+  void SetTargets(const std::vector<Target>& targets) { SetRows(CameraRows(targets)); }
+  void SetRows(const std::vector<TargetRow>& rows);
+  const std::vector<TargetRow>& rows() const { return rows_; }
+  // The camera targets among the rows (AIS-only stations left out), as of the last SetRows().
   const std::vector<Target>& targets() const { return targets_; }
   // The targets' alerts: a row whose alert is unacknowledged flashes in the alert's colour,
   // one acknowledged keeps its text in that colour; suppressed targets say so in State.
@@ -53,7 +63,8 @@ class TargetTableModel : public QAbstractTableModel {
                       int role = Qt::DisplayRole) const override;
 
  private:
-  std::vector<Target> targets_;
+  std::vector<TargetRow> rows_;
+  std::vector<Target> targets_;  // the camera targets of rows_
   TargetAlertMarks marks_;
 };
 

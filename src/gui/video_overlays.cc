@@ -3,6 +3,7 @@
 #include "gui/display_format.h"
 
 #include <algorithm>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -113,8 +114,14 @@ void PaintLabel(QPainter& painter, const QRectF& box, const QString& text, const
   painter.drawText(label.adjusted(5, 3, -5, -3), Qt::AlignLeft | Qt::AlignTop, text);
 }
 
-void PaintTargets(QPainter& painter, const OverlayPane& pane, const std::vector<Target>& targets,
+void PaintTargets(QPainter& painter, const OverlayPane& pane, const FrameResult& result,
                   int selected_id, const DisplayColors& colors, const TargetAlertMarks& marks) {
+  const std::vector<Target>& targets = result.targets;
+  std::map<int, QString> names;  // fused targets: the AIS name, or the MMSI until it arrives
+  for (const TargetIdentity& i : result.identities) {
+    if (i.source != TargetSource::kFused) continue;
+    names[i.target_id] = i.name.empty() ? QString::number(i.mmsi) : QString::fromStdString(i.name);
+  }
   const auto box_of = [&pane](const Target& t) {
     return BoxOnScreen(pane.image_to_widget, t.u_min_px, t.v_min_px, t.u_max_px, t.v_max_px)
         .adjusted(-3, -3, 3, 3);
@@ -154,7 +161,10 @@ void PaintTargets(QPainter& painter, const OverlayPane& pane, const std::vector<
     const Target& target = targets[i];
     const std::optional<QColor>& alert = alert_colors[i];
     const QColor* frame = alert ? &*alert : target.id == selected_id ? &colors.selected : nullptr;
-    PaintLabel(painter, box_of(target), TargetLabel(target), pane.clip, colors, frame, &taken);
+    const auto name = names.find(target.id);
+    PaintLabel(painter, box_of(target),
+               TargetLabel(target, name == names.end() ? QString() : name->second), pane.clip,
+               colors, frame, &taken);
   };
   if (selected) label(static_cast<size_t>(selected - targets.data()));
   for (size_t i = 0; i < targets.size(); ++i) {
@@ -167,11 +177,16 @@ void PaintTargets(QPainter& painter, const OverlayPane& pane, const std::vector<
 
 }  // namespace
 
-QString TargetLabel(const Target& target) {
-  return QStringLiteral("%1  %2  %3\n%4  %5")
-      .arg(target.id)
-      .arg(FormatRangeNm(target.range_m), FormatAngle(target.bearing_deg),
-           FormatSpeed(target.speed_kn), FormatAngle(target.course_deg));
+QString TargetLabel(const Target& target, const QString& ais_name) {
+  // The vector in parentheses until it is valid: provisional.
+  QString vector =
+      QStringLiteral("%1  %2").arg(FormatSpeed(target.speed_kn), FormatAngle(target.course_deg));
+  if (!target.vector_valid) vector = QStringLiteral("(%1)").arg(vector);
+  QString text = QStringLiteral("%1  %2  %3\n%4")
+                     .arg(target.id)
+                     .arg(FormatRangeNm(target.range_m), FormatAngle(target.bearing_deg), vector);
+  if (!ais_name.isEmpty()) text += QLatin1Char('\n') + ais_name;
+  return text;
 }
 
 void PaintOverlays(QPainter& painter, const OverlayPane& pane, const DisplayFrame& frame,
@@ -204,8 +219,7 @@ void PaintOverlays(QPainter& painter, const OverlayPane& pane, const DisplayFram
   }
   if (frame.result && pane.left) {
     if (switches.clusters) PaintClusters(painter, t, frame.result->clusters, colors.cluster);
-    if (switches.targets)
-      PaintTargets(painter, pane, frame.result->targets, selected_id, colors, marks);
+    if (switches.targets) PaintTargets(painter, pane, *frame.result, selected_id, colors, marks);
   }
   painter.restore();
 }

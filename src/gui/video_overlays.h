@@ -33,7 +33,8 @@ void PaintOverlays(QPainter& painter, const OverlayPane& pane, const DisplayFram
                    const OverlaySwitches& switches, int selected_id, const DisplayColors& colors,
                    const TargetAlertMarks& marks = {});
 
-// The label of a target box: number, range, bearing, speed and course.
-QString TargetLabel(const Target& target);
+// The label of a target box: number, range, bearing, speed and course (in parentheses until the
+// vector is valid), and the AIS name of a fused target.
+QString TargetLabel(const Target& target, const QString& ais_name = {});
 
 }  // namespace lookout::gui

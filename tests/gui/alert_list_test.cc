@@ -191,6 +191,7 @@ void AlertListTest::TableMarksSuppressedAndFlashingRows() {
   Target a;
   a.id = 3;
   a.state = TrackState::kTracking;
+  a.vector_valid = true;
   Target b = a;
   b.id = 4;
   table.SetTargets({a, b});

@@ -128,7 +128,14 @@ void MainWindowTest::PlaysTheDemoAndListsTheShipsAtTheirRanges() {
       kLongMs);
   window_->PresentNow();
   const std::vector<Target>& listed = window_->target_table()->target_model()->targets();
-  QCOMPARE(window_->target_table()->model()->rowCount(), static_cast<int>(listed.size()));
+  // Every target a row, and the AIS stations the cameras do not see (the tanker astern, and
+  // a ship not yet fused) one each.
+  int ais_only = 0;
+  for (const TargetRow& row : window_->target_table()->target_model()->rows())
+    ais_only += row.source == TargetSource::kAis;
+  QCOMPARE(window_->target_table()->model()->rowCount(),
+           static_cast<int>(listed.size()) + ais_only);
+  QVERIFY(ais_only >= 1);  // SKAGEN SPIRIT, outside the view
   int ships = 0;
   for (const TruthTarget& ship : truth_[99].targets) {
     if (!Ship(ship)) continue;

@@ -28,6 +28,9 @@ Target MakeTarget(int id, double range_m, double tcpa_s = 300.0) {
   t.cpa_m = 926.0;
   t.tcpa_s = tcpa_s;
   t.confidence = 0.876;
+  t.vector_valid = true;
+  t.course_sd_deg = 2.4;
+  t.speed_sd_kn = 0.31;
   return t;
 }
 
@@ -80,8 +83,8 @@ void TargetTableTest::CellsReadAsTheOfficerExpects() {
   QCOMPARE(Cell(&model, 0, TargetTableModel::kRangeNm), QStringLiteral("1.23 NM"));
   QCOMPARE(Cell(&model, 0, TargetTableModel::kRangeM), QStringLiteral("2285 m"));
   QCOMPARE(Cell(&model, 0, TargetTableModel::kBearing), QStringLiteral("005°"));
-  QCOMPARE(Cell(&model, 0, TargetTableModel::kCourse), QStringLiteral("000°"));
-  QCOMPARE(Cell(&model, 0, TargetTableModel::kSpeed), QStringLiteral("12.3 kn"));
+  QCOMPARE(Cell(&model, 0, TargetTableModel::kCourse), QStringLiteral("000° ±2°"));
+  QCOMPARE(Cell(&model, 0, TargetTableModel::kSpeed), QStringLiteral("12.3 kn ±0.3"));
   QCOMPARE(Cell(&model, 0, TargetTableModel::kCpa), QStringLiteral("0.50 NM"));
   QCOMPARE(Cell(&model, 0, TargetTableModel::kTcpa), QStringLiteral("5:00"));
   QCOMPARE(Cell(&model, 0, TargetTableModel::kConfidence), QStringLiteral("88 %"));
@@ -89,6 +92,30 @@ void TargetTableTest::CellsReadAsTheOfficerExpects() {
   QCOMPARE(Cell(&model, 1, TargetTableModel::kCourse), QStringLiteral("—"));
   QCOMPARE(Cell(&model, 1, TargetTableModel::kSpeed), QStringLiteral("—"));
   QCOMPARE(Cell(&model, 1, TargetTableModel::kTcpa), QStringLiteral("-0:40"));
+  QCOMPARE(Cell(&model, 0, TargetTableModel::kSource), QStringLiteral("camera"));
+  QCOMPARE(Cell(&model, 0, TargetTableModel::kName), QStringLiteral("—"));
+
+  // Tracking before its vector is valid: provisional, in parentheses, without the ±.
+  Target provisional = MakeTarget(14, 900.0);
+  provisional.vector_valid = false;
+  model.SetTargets({provisional});
+  QCOMPARE(Cell(&model, 0, TargetTableModel::kState), QStringLiteral("tracking, vector acquiring"));
+  QCOMPARE(Cell(&model, 0, TargetTableModel::kCourse), QStringLiteral("(000°)"));
+  QCOMPARE(Cell(&model, 0, TargetTableModel::kCpa), QStringLiteral("(0.50 NM)"));
+
+  // A fused target and an AIS-only station (issue 18); a camera target without a partner is
+  // marked once AIS is about.
+  TargetRow fused{MakeTarget(15, 1200.0), TargetSource::kFused, 211876540, "BALTIC STAR", true};
+  TargetRow alone{MakeTarget(16, 600.0), TargetSource::kCamera, 0, {}, true};
+  TargetRow ais{MakeTarget(AisRowId(219004567), 2600.0), TargetSource::kAis, 219004567, {}, true};
+  model.SetRows({fused, alone, ais});
+  QCOMPARE(Cell(&model, 0, TargetTableModel::kSource), QStringLiteral("camera + AIS"));
+  QCOMPARE(Cell(&model, 0, TargetTableModel::kName), QStringLiteral("BALTIC STAR (211876540)"));
+  QCOMPARE(Cell(&model, 1, TargetTableModel::kSource), QStringLiteral("camera, no AIS"));
+  QCOMPARE(Cell(&model, 2, TargetTableModel::kSource), QStringLiteral("AIS"));
+  QCOMPARE(Cell(&model, 2, TargetTableModel::kNumber), QStringLiteral("AIS"));
+  QCOMPARE(Cell(&model, 2, TargetTableModel::kName), QStringLiteral("219004567"));
+  QCOMPARE(model.targets().size(), size_t{2});  // the camera targets only
 }
 
 void TargetTableTest::SortsByValueWithUnknownsLast() {

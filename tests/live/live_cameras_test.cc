@@ -2,8 +2,12 @@
 // RTSP server, two 640x360 streams at 10 fps. What the product reports (pairing, fps, offset,
 // recorded frames) is checked against what the server did: the frame code k in every image and
 // the time the server pushed it (PushTime). Time limits are loose: CI machines are small.
+#include "core/alert/alert.h"
 #include "core/io/recording.h"
 #include "core/live/live_stereo_source.h"
+#include "core/pipeline/frame_analyzer.h"
+#include "core/pipeline/own_ship_setup.h"
+#include "core/pipeline/recording_analyzer.h"
 #include "core/sim/frame_renderer.h"
 #include "core/sim/scenario.h"
 #include "core/util/resources.h"
@@ -11,6 +15,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -486,6 +491,58 @@ TEST(LiveStereoSourceRtsp, WrongPathIsNamedAndRetried) {
               left_alone ? "yes" : "no");
   EXPECT_GE(new_waits, 1);
   EXPECT_TRUE(left_alone.has_value());
+}
+
+// --- alerts (issue 19) ---
+
+OwnShipSetup LevelAttitude() {
+  OwnShipSetup setup;
+  setup.attitude = AttitudeFrom::kLevel;
+  return setup;
+}
+
+// The whole pipeline on the RTSP pair; the right camera is cut off mid-stream: the camera-lost
+// alarm must be raised within 3 s of the right camera's last image, measured on the frames'
+// capture clock (the frame that raised it against the last frame that had a right image).
+TEST(PipelineRtsp, CameraCutOffMidStreamRaisesCameraLostWithin3s) {
+  RtspTestServer server(ServerOptions());
+  Scenario scenario = LoadScenario(ResourcePath("scenarios/demo.yaml"));
+  scenario.rig.camera.width_px = 640;
+  scenario.rig.camera.height_px = 360;
+  std::unique_ptr<FrameAnalyzer> analyzer = MakePipelineAnalyzer(
+      ScenarioRig(scenario), nullptr, LiveOwnShip(LevelAttitude()), "demo rig");
+  LiveStereoSource source(SourceOptions(server));
+  int pairs = 0;
+  bool cut = false;
+  double last_right_s = NAN, alarm_s = NAN;
+  const Clock::time_point give_up = Clock::now() + Duration(60.0);
+  while (Clock::now() < give_up && std::isnan(alarm_s)) {
+    StereoFrame frame;
+    if (!source.NextFor(&frame, milliseconds(100))) continue;
+    const FrameResult result = analyzer->Analyze(frame);
+    if (!frame.right.empty()) {
+      last_right_s = frame.right_time_s;
+      ++pairs;
+    }
+    for (const AlertChange& c : result.alert_changes) {
+      if (c.alert.key.identifier == static_cast<int>(AlertKind::kCameraLost) &&
+          c.cause == "raised") {
+        EXPECT_TRUE(cut) << "camera lost raised before the cut: " << c.alert.text;
+        alarm_s = c.time_s;
+        std::printf("raised: %s\n", c.alert.text.c_str());
+      }
+    }
+    // Two seconds of pairs first (counted in frames, not clock time), then the cut.
+    if (!cut && pairs >= 2 * static_cast<int>(kFps)) {
+      server.StopMount(Side::kRight, RtspTestServer::StopMode::kCutOff);
+      cut = true;
+    }
+  }
+  ASSERT_TRUE(cut) << "fewer than " << 2 * kFps << " pairs arrived";
+  ASSERT_FALSE(std::isnan(alarm_s)) << "no camera-lost alarm after the right camera was cut off";
+  std::printf("camera-lost alarm %.2f s after the right camera's last image\n",
+              alarm_s - last_right_s);
+  EXPECT_LE(alarm_s - last_right_s, 3.0);
 }
 
 // --- lookout record ---

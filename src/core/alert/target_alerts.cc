@@ -106,7 +106,10 @@ std::vector<AlertCondition> TargetAlerts::Evaluate(const std::vector<Target>& ta
     }
     if (suppressed_.count(t.id) > 0 || !(t.range_m <= o.max_range_m)) continue;
 
-    // CPA/TCPA: raised on a trusted vector, held through coasting, cleared with hysteresis.
+    // CPA/TCPA: raised on a trusted CPA, held through coasting, cleared with hysteresis. The
+    // trust is the CPA's own s.d. from the track's covariance, not the course/speed validity
+    // of the display (Target::vector_valid): a boat closing fast on a steady bearing has a
+    // well-known CPA seconds before its speed is known to 1 kn, and its alarm is due then.
     const bool was = cpa_alarmed_.count(life) > 0;
     const bool known = std::isfinite(t.cpa_m) && std::isfinite(t.tcpa_s);
     bool cpa = false;

@@ -1,5 +1,6 @@
 #include "core/bridge/bridge_reporter.h"
 
+#include "core/nav/geodesy.h"
 #include "core/util/check.h"
 
 #include <algorithm>
@@ -36,21 +37,16 @@ void BridgeReportOptions::Check() const {
       << "bridge.alert_list_interval_s: " << alert_list_interval_s << " is outside 1..600 s";
   LOOKOUT_CHECK(heartbeat_interval_s >= 1.0 && heartbeat_interval_s <= 600.0)
       << "bridge.heartbeat_interval_s: " << heartbeat_interval_s << " is outside 1..600 s";
-  LOOKOUT_CHECK(max_course_sd_deg > 0.0 && max_velocity_sd_kn > 0.0)
-      << "bridge.max_course_sd_deg and max_velocity_sd_kn must be positive";
   TargetSentenceOptions{talker}.Check();
 }
 
-bool VectorSettled(const Target& t, double max_velocity_sd_kn, double max_course_sd_deg) {
-  if (t.state == TrackState::kAcquiring) return false;
-  constexpr double kMpsPerKnot = kMetresPerNm / 3600.0;
-  const double velocity_sd_kn =
-      std::sqrt(std::max(0.0, t.covariance(2, 2) + t.covariance(3, 3))) / kMpsPerKnot;
-  if (!(velocity_sd_kn <= max_velocity_sd_kn)) return false;
-  return t.speed_kn < 3.0 || t.course_sd_deg <= max_course_sd_deg;
+std::string BridgeTargetName(int id, const TargetIdentity* identity) {
+  if (identity == nullptr || identity->source != TargetSource::kFused) return TargetName(id);
+  return identity->name.empty() ? std::to_string(identity->mmsi) : identity->name;
 }
 
-TtmData TargetTtm(const Target& t, const OwnShipFix& own, bool vector_valid) {
+TtmData TargetTtm(const Target& t, const OwnShipFix& own, bool vector_valid,
+                  const std::string& name) {
   TtmData m;
   m.number = t.id;
   m.distance_nm = t.range_m / kMetresPerNm;
@@ -65,7 +61,7 @@ TtmData TargetTtm(const Target& t, const OwnShipFix& own, bool vector_valid) {
     if (const auto cpa = Finite(t.cpa_m)) m.cpa_nm = *cpa / kMetresPerNm;
     if (const auto tcpa = Finite(t.tcpa_s)) m.tcpa_min = *tcpa / 60.0;
   }
-  m.name = TargetName(t.id);
+  m.name = name.empty() ? TargetName(t.id) : name;
   m.status = vector_valid ? TargetStatus::kTracking : TargetStatus::kQuery;
   if (own.utc_s) m.utc = UtcTimeFromSecondsOfDay(*own.utc_s);
   m.acquisition = t.origin == TargetOrigin::kManual ? TargetAcquisition::kManual
@@ -80,7 +76,8 @@ BridgeReporter::BridgeReporter(BridgeReportOptions options) : options_(std::move
 std::vector<std::string> BridgeReporter::Update(double time_s, const std::vector<Target>& targets,
                                                 const std::vector<AlertChange>& alert_changes,
                                                 const std::vector<Alert>& alerts,
-                                                const OwnShipFix& own) {
+                                                const OwnShipFix& own,
+                                                const std::vector<TargetIdentity>& identities) {
   std::vector<std::string> out;
   const TargetSentenceOptions sentences{options_.talker};
   std::set<int> alive;
@@ -91,9 +88,27 @@ std::vector<std::string> BridgeReporter::Update(double time_s, const std::vector
     if (last != last_sent_s_.end() && time_s - last->second < options_.target_interval_s - 1e-6)
       continue;
     try {
-      const bool valid = VectorSettled(t, options_.max_velocity_sd_kn, options_.max_course_sd_deg);
-      out.push_back(EncodeTtm(TargetTtm(t, own, valid), sentences));
+      // The tracker's one rule (track/ VectorValid); never while acquiring.
+      const bool valid = t.vector_valid && t.state != TrackState::kAcquiring;
+      const auto identity =
+          std::find_if(identities.begin(), identities.end(),
+                       [&](const TargetIdentity& i) { return i.target_id == t.id; });
+      const std::string name =
+          BridgeTargetName(t.id, identity == identities.end() ? nullptr : &*identity);
+      const TtmData ttm = TargetTtm(t, own, valid, name);
+      out.push_back(EncodeTtm(ttm, sentences));
       last_sent_s_[t.id] = time_s;
+      last_name_[t.id] = name;
+      if (options_.tll && own.position && own.heading_deg) {
+        // World frame to the globe: by range and true bearing from own position (geodesy).
+        TllData tll;
+        tll.number = t.id;
+        tll.position = LatLonFromWorld(*own.position, *own.heading_deg, t.xz_m);
+        tll.name = ttm.name;
+        tll.utc = ttm.utc;
+        tll.status = ttm.status;
+        out.push_back(EncodeTll(tll, sentences));
+      }
     } catch (const Error&) {
       // Beyond what TTM carries (999 NM, 999 kn): not a target a camera measures; skipped.
     }
@@ -105,7 +120,12 @@ std::vector<std::string> BridgeReporter::Update(double time_s, const std::vector
     }
     std::optional<UtcTime> utc;
     if (own.utc_s) utc = UtcTimeFromSecondsOfDay(*own.utc_s);
-    out.push_back(EncodeTtm(DroppedTargetTtm(it->first, TargetName(it->first), utc), sentences));
+    const auto name = last_name_.find(it->first);
+    out.push_back(EncodeTtm(
+        DroppedTargetTtm(it->first, name != last_name_.end() ? name->second : TargetName(it->first),
+                         utc),
+        sentences));
+    if (name != last_name_.end()) last_name_.erase(name);
     it = last_sent_s_.erase(it);
   }
   if (!options_.alerts) return out;
@@ -128,6 +148,7 @@ std::vector<std::string> BridgeReporter::Update(double time_s, const std::vector
 
 void BridgeReporter::Reset() {
   last_sent_s_.clear();
+  last_name_.clear();
   last_alert_list_s_ = last_heartbeat_s_ = -1e9;
 }
 

@@ -1,6 +1,6 @@
 #include "core/eval/mot_metrics.h"
 
-#include "core/eval/assignment.h"
+#include "core/util/assignment.h"
 #include "core/util/check.h"
 
 #include <cmath>

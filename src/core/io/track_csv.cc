@@ -3,6 +3,7 @@
 #include "core/util/check.h"
 #include "core/util/number_text.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -34,17 +35,25 @@ constexpr NumberColumn kNumberColumns[] = {
 };
 constexpr const char* kLeadingColumns[] = {"frame", "time_s", "id", "state"};
 constexpr size_t kLeading = std::size(kLeadingColumns);
-constexpr size_t kColumnCount = kLeading + std::size(kNumberColumns);
+// After the numbers, who the target is (AIS fusion); files written before them lack these.
+constexpr const char* kIdentityColumns[] = {"source", "mmsi", "name"};
+constexpr size_t kNumbersEnd = kLeading + std::size(kNumberColumns);
+constexpr size_t kColumnCount = kNumbersEnd + std::size(kIdentityColumns);
 
-std::string Header() {
+std::string Header(bool identity = true) {
   std::string header;
   for (const char* name : kLeadingColumns) header += std::string(header.empty() ? "" : ",") + name;
   for (const NumberColumn& c : kNumberColumns) header += std::string(",") + c.name;
+  if (identity) {
+    for (const char* name : kIdentityColumns) header += std::string(",") + name;
+  }
   return header;
 }
 
 const char* ColumnName(size_t column) {
-  return column < kLeading ? kLeadingColumns[column] : kNumberColumns[column - kLeading].name;
+  if (column < kLeading) return kLeadingColumns[column];
+  if (column < kNumbersEnd) return kNumberColumns[column - kLeading].name;
+  return kIdentityColumns[column - kNumbersEnd];
 }
 
 bool IsTrackState(std::string_view state) {
@@ -54,7 +63,8 @@ bool IsTrackState(std::string_view state) {
 // Reads one line of a tracks file; every error names the file, line and column.
 class RowParser {
  public:
-  RowParser(const std::string& path, int line) : path_(path), line_(line) {}
+  RowParser(const std::string& path, int line, bool identity)
+      : path_(path), line_(line), identity_(identity) {}
 
   TrackRow Parse(std::string_view text) const {
     std::vector<std::string_view> fields;
@@ -64,9 +74,10 @@ class RowParser {
       if (comma == std::string_view::npos) break;
       start = comma + 1;
     }
-    if (fields.size() != kColumnCount) {
+    const size_t expected = identity_ ? kColumnCount : kNumbersEnd;
+    if (fields.size() != expected) {
       throw Error(Where() + ": " + std::to_string(fields.size()) + " fields, expected " +
-                  std::to_string(kColumnCount) + " (" + Header() + ")");
+                  std::to_string(expected) + " (" + Header(identity_) + ")");
     }
     TrackRow row;
     row.frame = Whole<int64_t>(fields, 0);
@@ -77,6 +88,12 @@ class RowParser {
     for (size_t i = 0; i < std::size(kNumberColumns); ++i) {
       row.*kNumberColumns[i].field = Number(fields, kLeading + i, true);
     }
+    if (!identity_) return row;
+    row.source = fields[kNumbersEnd].empty() ? "camera" : std::string(fields[kNumbersEnd]);
+    if (row.source != "camera" && row.source != "fused")
+      Fail(kNumbersEnd, fields[kNumbersEnd], "is not camera or fused");
+    if (!fields[kNumbersEnd + 1].empty()) row.mmsi = Whole<uint32_t>(fields, kNumbersEnd + 1);
+    row.name = std::string(fields[kNumbersEnd + 2]);
     return row;
   }
 
@@ -104,6 +121,7 @@ class RowParser {
 
   const std::string& path_;
   int line_;
+  bool identity_;
 };
 
 }  // namespace
@@ -123,14 +141,20 @@ void WriteTrackCsvRow(std::ostream& out, const TrackRow& row) {
     std::snprintf(buffer, sizeof(buffer), "%.*f", c.decimals, value);
     out << buffer;
   }
-  out << '\n';
+  std::string name = row.name;
+  std::replace(name.begin(), name.end(), ',', ' ');  // 6-bit ASCII has commas; CSV does not
+  out << ',' << (row.source.empty() ? "camera" : row.source) << ',';
+  if (row.mmsi != 0) out << row.mmsi;
+  out << ',' << name << '\n';
 }
 
 std::vector<TrackRow> ReadTrackCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw Error(path + ": tracks file not found or not readable");
   std::string line;
-  if (!std::getline(in, line) || StripCarriageReturn(line) != Header()) {
+  bool identity = true;
+  if (std::getline(in, line) && StripCarriageReturn(line) == Header(false)) identity = false;
+  if (identity && StripCarriageReturn(line) != Header()) {
     throw Error(path + ": line 1: expected the tracks header '" + Header() +
                 "' (a file written by lookout process)");
   }
@@ -138,7 +162,7 @@ std::vector<TrackRow> ReadTrackCsv(const std::string& path) {
   for (int number = 2; std::getline(in, line); ++number) {
     const std::string_view text = StripCarriageReturn(line);
     if (text.empty()) continue;
-    rows.push_back(RowParser(path, number).Parse(text));
+    rows.push_back(RowParser(path, number, identity).Parse(text));
   }
   return rows;
 }

@@ -25,14 +25,19 @@ struct TrackRow {
   double tcpa_s = 0.0;
   double length_m = 0.0;
   double confidence = 0.0;
+  // Who it is (AIS fusion, issue 18): "camera" or "fused"; a fused target's MMSI and AIS name.
+  std::string source = "camera";
+  uint32_t mmsi = 0;  // 0: none (an empty field)
+  std::string name;   // commas become spaces
 };
 
 // The header line: frame,time_s,id,state,range_m,bearing_deg,x_m,z_m,course_deg,speed_kn,
-// cpa_m,tcpa_s,length_m,confidence
+// cpa_m,tcpa_s,length_m,confidence,source,mmsi,name
 void WriteTrackCsvHeader(std::ostream& out);
 void WriteTrackCsvRow(std::ostream& out, const TrackRow& row);
 
-// Reads a tracks file. Throws lookout::Error naming the file, line and column of a bad field.
+// Reads a tracks file, also one written before the identity columns (source "camera").
+// Throws lookout::Error naming the file, line and column of a bad field.
 std::vector<TrackRow> ReadTrackCsv(const std::string& path);
 
 }  // namespace lookout

@@ -118,19 +118,51 @@ bool LiveRecorder::Submit(const StereoFrame& frame) {
   return true;
 }
 
+bool LiveRecorder::SubmitNav(double receive_time_s, const std::string& sentence) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!status_.recording || stop_) return false;
+  if (nav_queue_.size() >= kMaxNavBacklog) {
+    ++status_.nav_dropped;
+    return false;
+  }
+  nav_queue_.emplace_back(receive_time_s, sentence);
+  changed_.notify_all();
+  return true;
+}
+
 void LiveRecorder::WriterMain() {
   const uint64_t min_free = static_cast<uint64_t>(options_.min_free_mb * 1024.0 * 1024.0);
   double next_space_check_s = 0.0;
   std::string failure;
   while (true) {
     StereoFrame frame;
+    bool have_frame = false;
+    std::deque<std::pair<double, std::string>> nav;
+    double zero_s = 0.0;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      changed_.wait(lock, [this] { return stop_ || !queue_.empty(); });
-      if (queue_.empty()) break;  // stop_ and everything written
-      frame = std::move(queue_.front());
-      queue_.pop_front();
+      // Navigation lines wait for the first pair: their times count from it.
+      const auto nav_ready = [this] { return !nav_queue_.empty() && first_time_s_ >= 0.0; };
+      changed_.wait(lock, [&] { return stop_ || !queue_.empty() || nav_ready(); });
+      if (nav_ready()) {
+        nav.swap(nav_queue_);
+        zero_s = first_time_s_;
+      }
+      if (!queue_.empty()) {
+        frame = std::move(queue_.front());
+        queue_.pop_front();
+        have_frame = true;
+      } else if (nav.empty()) {
+        break;  // stop_ and everything written
+      }
     }
+    try {
+      for (const auto& [time_s, sentence] : nav) writer_->AppendNav(time_s - zero_s, sentence);
+    } catch (const std::exception& e) {
+      failure = e.what();
+      break;
+    }
+    if (!have_frame) continue;
     // The space is checked once a second of recorded time, and before the first frame.
     if (frame.left_time_s >= next_space_check_s) {
       const uint64_t free = FreeBytes();
@@ -173,6 +205,7 @@ void LiveRecorder::WriterMain() {
     status_.stopped_because = close_failure;
   }
   queue_.clear();
+  nav_queue_.clear();
 }
 
 void LiveRecorder::Stop() {

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 
 namespace lookout {
 
@@ -31,6 +32,7 @@ struct RecorderStatus {
   int64_t frames_written = 0;
   int64_t frames_dropped = 0;   // the writer was more than max_backlog_s behind
   int64_t single_frames = 0;    // left out: one camera was lost (a recording holds pairs only)
+  int64_t nav_dropped = 0;      // navigation lines left out: the writer was far behind
   int backlog = 0;              // pairs waiting to be written
   double elapsed_s = 0.0;       // recorded time, from the first pair
   uint64_t free_bytes = 0;      // on the recording's disk, at the last check
@@ -56,6 +58,10 @@ class LiveRecorder {
   // Never blocks: queues a pair for the writer. False when it was not taken (stopped, backlog
   // full, or a single image while one camera is lost).
   bool Submit(const StereoFrame& frame);
+  // Never blocks: queues a received navigation sentence for nav.nmea, its receive time on the
+  // cameras' clock (steady seconds); it is written with its time from the first pair. False when
+  // it was not taken (stopped, or kMaxNavBacklog lines waiting).
+  bool SubmitNav(double receive_time_s, const std::string& sentence);
   // Writes what is queued, closes the files and joins the writer. Idempotent.
   void Stop();
   RecorderStatus status() const;
@@ -73,6 +79,8 @@ class LiveRecorder {
   double first_time_s_ = -1.0;
   double last_time_s_ = 0.0;
   std::deque<StereoFrame> queue_;
+  static constexpr size_t kMaxNavBacklog = 100000;  // minutes of a busy AIS channel
+  std::deque<std::pair<double, std::string>> nav_queue_;
   RecorderStatus status_;
   std::thread thread_;
 };

@@ -2,6 +2,8 @@
 
 #include "core/alert/alert_manager.h"
 #include "core/detect/salient_points.h"
+#include "core/fusion/ais_contact.h"
+#include "core/fusion/target_identity.h"
 #include "core/geometry/rotation.h"
 #include "core/horizon/ship_motion.h"
 #include "core/pipeline/own_ship_input.h"
@@ -47,6 +49,13 @@ struct FrameResult {
   std::vector<AlertChange> alert_changes;  // since the last frame: for the log and ALF
   std::optional<AlertPriority> sounding;   // what the display sounds now
   std::vector<int> alerts_suppressed;      // targets the officer silenced for good
+  // AIS fusion (issue 18 item 8, fusion/): every AIS contact at this frame (fused_target the
+  // camera target it is associated with, 0 for AIS only), who each camera target is (one per
+  // target, in the targets' order: source camera or fused, MMSI, name), and the camera-minus-
+  // AIS residuals of the fused targets since the start, the live calibration check.
+  std::vector<AisContact> ais;
+  std::vector<TargetIdentity> identities;
+  AisResiduals ais_residuals;
   StageTimes times;
 };
 

@@ -10,7 +10,7 @@ MeasurementOptions ParseMeasurementOptions(const std::string& yaml_text, const s
   // The measurement's keys sit at the top level, beside the tracking: and motion: sections.
   MeasurementOptions o =
       ParseParameters(MeasurementParameters(), yaml_text, label, MeasurementOptions{}, "",
-                      {"tracking", "motion", "alerts"});
+                      {"tracking", "motion", "alerts", "fusion"});
   // What one field alone cannot tell (odd windows, band order) lives in the stages' Check().
   try {
     o.Check();
@@ -30,6 +30,7 @@ PipelineOptions ParsePipelineOptions(const std::string& yaml_text, const std::st
   o.tracking = ParseParameters(TrackerParameters(), yaml_text, label, TrackerOptions{}, "tracking");
   o.motion = ParseParameters(MotionParameters(), yaml_text, label, MotionOptions{}, "motion");
   o.alerts = ParseParameters(AlertParameters(), yaml_text, label, AlertOptions{}, "alerts");
+  o.fusion = ParseParameters(FusionParameters(), yaml_text, label, FusionOptions{}, "fusion");
   try {
     o.alerts.Check();  // the guard zone's band order
   } catch (const Error& e) {

@@ -1,10 +1,12 @@
 #pragma once
 
 #include "core/geometry/rotation.h"
+#include "core/nav/ais_targets.h"
 #include "core/nav/nmea_data.h"
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -30,6 +32,10 @@ struct OwnShipInput {
   std::optional<double> rot_deg_per_min;
   std::optional<LatLon> position;
   std::string heading_source;  // the sentence it came from ("HEHDT"), or "truth", "given"
+  // The AIS stations received up to the frame on the same navigation input, dead-reckoned to
+  // its capture time (nav's AisTargetTable); the pipeline's fusion stage places and pairs them
+  // (FrameResult::ais), and FrameResult::own_ship has this emptied.
+  std::vector<AisTarget> ais_targets;
 };
 
 }  // namespace lookout

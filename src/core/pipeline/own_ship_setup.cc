@@ -2,7 +2,9 @@
 
 #include "core/io/recording.h"
 #include "core/io/truth_file.h"
+#include "core/nav/ais_targets.h"
 #include "core/nav/nav_decoder.h"
+#include "core/pipeline/nav_feed.h"
 #include "core/util/check.h"
 #include "core/util/units.h"
 
@@ -110,6 +112,9 @@ NavContents Survey(const NavLog& log) {
   return c;
 }
 
+// How far back a rewind replays the log for the AIS picture.
+constexpr double kAisReplayS = 200.0;
+
 std::string Joined(const std::set<std::string>& names) {
   if (names.empty()) return "none";
   std::string text;
@@ -129,6 +134,9 @@ class NavLogOwnShip : public OwnShipSource {
     // A rewind replays this much before the frame: every quantity is stale beyond it.
     replay_s_ = 1.0 + std::max({options.heading_stale_s, options.position_stale_s,
                                 options.velocity_stale_s, options.rot_stale_s});
+    // ... and AIS stations report every 2 s to 3 min: after a seek the picture is whole again
+    // once every moving station's report is replayed (class B moving: lost after 180 s).
+    replay_s_ = std::max(replay_s_, kAisReplayS);
     const NavContents c = Survey(log);
     std::ostringstream d;
     // The attitude part of the attitude source's line ("attitude from truth.jsonl").
@@ -154,6 +162,7 @@ class NavLogOwnShip : public OwnShipSource {
       // Back in time (a seek, a loop): start over a little before the frame.
       state_.Reset();
       decoder_.Reset();
+      ais_.Reset();
       next_ = static_cast<size_t>(
           std::lower_bound(sentences_.begin(), sentences_.end(), t - replay_s_,
                            [](const TimedSentence& s, double time) { return s.time_s < time; }) -
@@ -161,31 +170,13 @@ class NavLogOwnShip : public OwnShipSource {
     }
     for (; next_ < sentences_.size() && sentences_[next_].time_s <= t; ++next_) {
       const TimedSentence& s = sentences_[next_];
-      state_.Add(decoder_.Decode(s.sentence, s.time_s).sentence, s.time_s);
+      const NavLine line = decoder_.Decode(s.sentence, s.time_s);
+      state_.Add(line.sentence, s.time_s);
+      if (line.ais) ais_.Add(*line.ais, s.time_s);  // one replay feeds own ship and AIS
     }
     fed_until_s_ = t;
-    const OwnShipSnapshot snapshot = state_.At(t);
-    if (snapshot.heading_deg.valid()) {
-      out.heading_deg = *snapshot.heading_deg.value;
-      out.heading_source = snapshot.heading_deg.source;
-    }
-    if (snapshot.rot_deg_per_min.valid()) out.rot_deg_per_min = *snapshot.rot_deg_per_min.value;
-    if (snapshot.cog_deg.valid()) out.cog_deg = *snapshot.cog_deg.value;
-    if (snapshot.sog_kn.valid()) out.sog_kn = *snapshot.sog_kn.value;
-    if (snapshot.position.valid()) out.position = *snapshot.position.value;
-    if (out.sog_kn) {
-      // Along the course over ground relative to the heading; without both, along the heading.
-      // COG comes once a second and is held in between, while the heading turns on with the
-      // rate of turn: the angle between them (drift, leeway, yaw) is taken at COG's own time,
-      // or on a turn at 3 deg/s the velocity would point up to 3 deg off.
-      double relative_deg = 0.0;
-      if (out.cog_deg && out.heading_deg) {
-        const NavValue<double> then = state_.At(t - snapshot.cog_deg.age_s).heading_deg;
-        relative_deg = *out.cog_deg - (then.valid() ? *then.value : *out.heading_deg);
-      }
-      const double a = DegToRad(relative_deg);
-      out.velocity_mps = *out.sog_kn * kKnotMps * Eigen::Vector2d(std::sin(a), std::cos(a));
-    }
+    AddNavigation(state_, t, &out);
+    out.ais_targets = ais_.At(t);
     return out;
   }
   std::string Describe() const override { return description_; }
@@ -199,8 +190,32 @@ class NavLogOwnShip : public OwnShipSource {
   mutable std::mutex mutex_;
   mutable OwnShipState state_;
   mutable NavDecoder decoder_;
+  mutable AisTargetTable ais_;
   mutable size_t next_ = 0;
   mutable double fed_until_s_ = -INFINITY;
+};
+
+// Own ship from live navigation inputs, through the feed their threads fill.
+class FeedOwnShip : public OwnShipSource {
+ public:
+  FeedOwnShip(std::shared_ptr<const NavFeed> feed, std::unique_ptr<OwnShipSource> attitude)
+      : feed_(std::move(feed)), attitude_(std::move(attitude)) {}
+
+  OwnShipInput At(const StereoFrame& frame) const override {
+    OwnShipInput out;
+    out.attitude = attitude_->At(frame).attitude;
+    feed_->AddNavigation(CaptureTime(frame), &out);
+    return out;
+  }
+  std::string Describe() const override {
+    const std::string attitude_text = attitude_->Describe();
+    return attitude_text.substr(0, attitude_text.find(", own motion")) +
+           ", own motion from the navigation inputs (heading, COG/SOG, position as they arrive)";
+  }
+
+ private:
+  std::shared_ptr<const NavFeed> feed_;
+  std::unique_ptr<OwnShipSource> attitude_;
 };
 
 }  // namespace
@@ -259,10 +274,13 @@ std::unique_ptr<OwnShipSource> RecordingOwnShip(const RecordingReader& recording
                     setup.nav);
 }
 
-std::unique_ptr<OwnShipSource> LiveOwnShip(const OwnShipSetup& setup) {
+std::unique_ptr<OwnShipSource> LiveOwnShip(const OwnShipSetup& setup,
+                                           std::shared_ptr<const NavFeed> feed) {
   OwnShipSetup live = setup;
   if (live.attitude == AttitudeFrom::kTruth) live.attitude = AttitudeFrom::kImages;
-  return TruthOwnShip({}, {}, live);
+  std::unique_ptr<OwnShipSource> attitude = TruthOwnShip({}, {}, live);
+  if (!feed || setup.speed_kn) return attitude;
+  return std::make_unique<FeedOwnShip>(std::move(feed), std::move(attitude));
 }
 
 }  // namespace lookout

@@ -12,6 +12,7 @@
 
 namespace lookout {
 
+class NavFeed;
 class RecordingReader;
 struct TruthFrame;
 
@@ -60,7 +61,9 @@ std::unique_ptr<OwnShipSource> TruthOwnShip(const std::vector<TruthFrame>& truth
 std::unique_ptr<OwnShipSource> NavOwnShip(const NavLog& log, const std::string& log_name,
                                           std::unique_ptr<OwnShipSource> attitude,
                                           const OwnShipOptions& options = {});
-// Own ship for live cameras: no truth (kTruth means kImages); unknown unless a speed is given.
-std::unique_ptr<OwnShipSource> LiveOwnShip(const OwnShipSetup& setup);
+// Own ship for live cameras: no truth (kTruth means kImages); unknown unless a speed is given,
+// or, with a `feed`, from the navigation inputs feeding it (a given speed still overrides them).
+std::unique_ptr<OwnShipSource> LiveOwnShip(const OwnShipSetup& setup,
+                                           std::shared_ptr<const NavFeed> feed = nullptr);
 
 }  // namespace lookout

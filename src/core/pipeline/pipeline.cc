@@ -1,5 +1,6 @@
 #include "core/pipeline/pipeline.h"
 
+#include "core/fusion/ais_association.h"
 #include "core/track/template_follower.h"
 
 #include <chrono>
@@ -13,6 +14,7 @@ void PipelineOptions::Check() const {
   measurement.Check();
   tracking.Check();
   alerts.Check();
+  fusion.Check();
 }
 
 struct Pipeline::State {
@@ -26,6 +28,7 @@ struct Pipeline::State {
   StereoMeasurement measurement;
   Tracker tracker;
   BridgeAlerts alerts;
+  AisAssociator fusion;
   std::map<int, TemplateFollower> manual;  // by target number
   Eigen::Vector3d right_phi_deg;           // the calibration's
   MeasurementOptions last_options;
@@ -91,6 +94,7 @@ FrameResult Pipeline::ProcessFrame(const StereoFrame& frame, const OwnShipInput&
   result.motion = std::move(motion);
   const auto start = std::chrono::steady_clock::now();
   Track(s.FollowManual(options.measurement), own_ship, options, &result);
+  Fuse(own_ship, options, &result);
   RaiseAlerts(frame, options, &result);
   result.times.track_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -115,9 +119,24 @@ FrameResult Pipeline::CoastFrame(const StereoFrame& frame, const OwnShipInput& o
     manual_unseen.push_back(m);
   }
   Track(manual_unseen, own_ship, options, &result);
+  Fuse(own_ship, options, &result);
   RaiseAlerts(frame, options, &result);
   s.last_time_s = result.time_s;
   return result;
+}
+
+// The fusion stage (issue 18 item 8): the AIS stations placed around own ship and paired with
+// the camera targets.
+void Pipeline::Fuse(const OwnShipInput& own_ship, const PipelineOptions& options,
+                    FrameResult* result) {
+  AisOwnShip own{own_ship.position, own_ship.heading_deg, own_ship.velocity_mps};
+  FusionResult fused = state_->fusion.Update(
+      result->time_s, result->targets, PlaceAisContacts(own_ship.ais_targets, own), options.fusion);
+  result->ais = std::move(fused.contacts);
+  result->identities = std::move(fused.identities);
+  result->ais_residuals = state_->fusion.residuals();
+  // The stations went into `ais`; the copy in own_ship would only double every frame's size.
+  result->own_ship.ais_targets.clear();
 }
 
 // The alert stage: conditions of the targets and sensors through the MSC.302(87) states.
@@ -216,6 +235,7 @@ AlertSnapshot Pipeline::CurrentAlerts() const { return state_->alerts.Snapshot()
 
 void Pipeline::Reset() {
   state_->alerts.Reset();
+  state_->fusion.Reset();
   state_->motion.Reset();
   state_->tracker.Reset();
   state_->manual.clear();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/alert/bridge_alerts.h"
+#include "core/fusion/fusion_options.h"
 #include "core/horizon/ship_motion.h"
 #include "core/pipeline/measurement.h"
 #include "core/pipeline/own_ship_input.h"
@@ -20,6 +21,7 @@ struct PipelineOptions {
   MeasurementOptions measurement;
   TrackerOptions tracking;
   AlertOptions alerts;
+  FusionOptions fusion;
   void Check() const;
 };
 
@@ -59,6 +61,7 @@ class Pipeline {
                          const PipelineOptions& options);
   void Track(const std::vector<ManualMeasurement>& manual, const OwnShipInput& own_ship,
              const PipelineOptions& options, FrameResult* result);
+  void Fuse(const OwnShipInput& own_ship, const PipelineOptions& options, FrameResult* result);
   void RaiseAlerts(const StereoFrame& frame, const PipelineOptions& options, FrameResult* result);
   struct State;
   std::unique_ptr<State> state_;

@@ -92,10 +92,11 @@ std::unique_ptr<FrameAnalyzer> MakeRecordingAnalyzer(const RecordingReader& reco
 }
 
 std::unique_ptr<FrameAnalyzer> MakeLiveAnalyzer(const std::string& rig_path,
-                                                const OwnShipSetup& setup) {
+                                                const OwnShipSetup& setup,
+                                                std::shared_ptr<const NavFeed> nav) {
   const StereoRig rig = LoadRig(rig_path);
-  return MakePipelineAnalyzer(rig, MakeHullPointTracker(rig, rig_path), LiveOwnShip(setup),
-                              rig_path);
+  return MakePipelineAnalyzer(rig, MakeHullPointTracker(rig, rig_path),
+                              LiveOwnShip(setup, std::move(nav)), rig_path);
 }
 
 std::unique_ptr<HullPointTracker> MakeHullPointTracker(const StereoRig& rig,

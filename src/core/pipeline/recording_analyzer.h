@@ -27,10 +27,11 @@ std::unique_ptr<FrameAnalyzer> MakeRecordingAnalyzer(const RecordingReader& reco
                                                      const std::string& rig_path = {});
 
 // The Pipeline for live cameras (issue 8): the rig from `rig_path` with its hull points, own
-// ship by LiveOwnShip(setup). Throws lookout::Error naming the file when the rig or a template
+// ship by LiveOwnShip(setup, nav). Throws lookout::Error naming the file when the rig or a template
 // does not load.
 std::unique_ptr<FrameAnalyzer> MakeLiveAnalyzer(const std::string& rig_path,
-                                                const OwnShipSetup& setup = {});
+                                                const OwnShipSetup& setup = {},
+                                                std::shared_ptr<const NavFeed> nav = nullptr);
 
 // The tracker of a rig's hull points, templates read beside the rig file; null when the rig
 // has none.

@@ -5,7 +5,8 @@
 
 namespace lookout {
 
-// A target of a processed frame as one row of a tracks file (`lookout process`).
+// A target of a processed frame as one row of a tracks file (`lookout process`), with its
+// identity from the frame's AIS fusion (FrameResult::identities).
 TrackRow ToTrackRow(const FrameResult& frame, const Target& target);
 
 }  // namespace lookout

@@ -56,13 +56,21 @@ struct Target {
   bool true_motion_valid = false;  // own ship's velocity over ground was known
   double course_sd_deg = 0.0;
   double speed_sd_kn = 0.0;
+  // Course, speed, CPA and TCPA are known well enough to be shown, sent and alarmed on
+  // (VectorValid, tracker.h); before, the target is acquiring its vector: none, or one marked
+  // provisional.
+  bool vector_valid = false;
   double rel_course_deg = 0.0;  // relative motion, as ARPA's relative vector
   double rel_speed_kn = 0.0;
-  double cpa_m = 0.0;       // closest point of approach, from the relative motion
-  double tcpa_s = 0.0;      // time to it; negative once passed
-  double bcr_m = 0.0;       // bow crossing range: where it crosses our heading line ahead
-  double bct_s = 0.0;       // time to that; NaN when it never crosses ahead
-  double length_m = 0.0;    // estimated from the bow and stern edges (ch. 6.4)
+  double cpa_m = 0.0;     // closest point of approach, from the relative motion
+  double tcpa_s = 0.0;    // time to it; negative once passed
+  double bcr_m = 0.0;     // bow crossing range: where it crosses our heading line ahead
+  double bct_s = 0.0;     // time to that; NaN when it never crosses ahead
+  double length_m = 0.0;  // estimated from the bow and stern edges (ch. 6.4)
+  // Aspect: own ship's bearing seen from the target relative to its heading (taken as its
+  // course over ground), -180..180: 0 bow on, +-90 broadside, 180 stern on; positive, we see
+  // its starboard side. NaN while its vector is not valid.
+  double aspect_deg = 0.0;
   double confidence = 0.0;  // 0..1
   // Box in the original left image (for overlays): columns and rows spanned by its clusters.
   double u_min_px = 0.0, u_max_px = 0.0, v_min_px = 0.0, v_max_px = 0.0;

@@ -2,8 +2,10 @@
 
 #include "core/geometry/rotation.h"
 #include "core/track/encounter.h"
+#include "core/track/tracker.h"
 #include "core/util/units.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -61,6 +63,14 @@ void DescribeMotion(const ConstantVelocityKalman& filter,
   target->tcpa_s = e.tcpa_s;
   target->bcr_m = e.bcr_m;
   target->bct_s = e.bct_s;
+}
+
+bool VectorValid(const Target& t, const TrackerOptions& o) {
+  if (t.state == TrackState::kAcquiring || !std::isfinite(t.speed_kn)) return false;
+  const double velocity_sd_kn =
+      std::sqrt(std::max(0.0, t.covariance(2, 2) + t.covariance(3, 3))) / kKnotMps;
+  if (!(velocity_sd_kn <= o.vector_max_velocity_sd_kn)) return false;
+  return t.speed_kn < o.vector_course_speed_kn || t.course_sd_deg <= o.vector_max_course_sd_deg;
 }
 
 }  // namespace lookout

@@ -7,10 +7,12 @@
 #include "core/track/ship_grouping.h"
 #include "core/track/target_motion.h"
 #include "core/track/target_numbers.h"
+#include "core/track/target_pairs.h"
 
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <map>
 #include <set>
 #include <tuple>
@@ -38,6 +40,11 @@ struct TargetTrack {
   // Levelled columns the target's clusters spanned in recent frames, relative to its centre's
   // column: a group seen anywhere on that span belongs to it even if those clusters are gone.
   std::deque<std::tuple<double, double, double>> spans;  // time, from, to
+  // This frame's measurement, for the separations of target pairs (TargetPairs).
+  double measured_s = -1.0;  // time of the last measurement
+  Eigen::Vector2d measured_xz = Eigen::Vector2d::Zero();
+  std::pair<double, double> measured_span{0.0, 0.0};  // levelled columns
+  std::vector<int> groups;                            // image groups it was measured in
 };
 
 constexpr double kSpanMemoryS = 5.0;
@@ -46,6 +53,7 @@ constexpr double kSpanMemoryS = 5.0;
 struct ShipMeasurement {
   std::vector<int> members;  // indices into the cluster tracks
   int target = -1;           // index into targets, once assigned
+  int group = -1;            // the image group (GroupIntoShips) it came from
 };
 
 }  // namespace
@@ -68,6 +76,7 @@ struct Tracker::State {
   ClusterTracks clusters;
   std::vector<TargetTrack> targets;
   TargetNumbers numbers;
+  TargetPairs pairs;
   std::vector<Target> published;
   double time_s = 0.0;
   bool started = false;
@@ -215,6 +224,7 @@ struct Tracker::State {
   void AssignShips(std::vector<ShipMeasurement>* ships, const TrackerOptions& o);
   void UpdateTargets(std::vector<ShipMeasurement>& ships, const TrackerOptions& o);
   void DescribeExtent(TargetTrack& target, const std::vector<int>& members);
+  void RecordPairs(const TrackerOptions& o);
   void ForgetGoneClusters();
   void MergeMovingAsOne(const TrackerOptions& o);
   void ApplyManual(const std::vector<ManualMeasurement>& manual, const TrackerOptions& o);
@@ -253,37 +263,65 @@ void Tracker::State::FollowOwnShip(const TrackerInput& input, double dt, const T
   if (input.own_heading_deg) own_heading_deg = input.own_heading_deg;
 }
 
-// Each ship measurement goes to the target most of its clusters belonged to; groups that
-// join two targets merge them into the older; groups no target knows are gated against the
-// targets' predictions, and start new targets when none is near.
+// A group's clusters that a target knows stay with it, even where the image links two
+// targets (they merge only once their separation says they are one hull, MergeMovingAsOne:
+// one frame's link is as often two ships on one bearing). Clusters no target knows join the
+// part of their group nearest in range, when within the within-frame stereo error of it plus
+// a hull's beam; the rest (a ship beyond or before the others on that bearing) are gated
+// against the targets: those measured this frame by their measured range, the others by their
+// prediction; they start new targets when none is near.
 void Tracker::State::AssignShips(std::vector<ShipMeasurement>* ships, const TrackerOptions& o) {
   auto& tracks = clusters.tracks();
   std::map<int, int> index_of_id;
   for (int i = 0; i < static_cast<int>(targets.size()); ++i) index_of_id[targets[i].out.id] = i;
-  std::vector<int> absorbed;  // target indices merged into others this frame
-  for (ShipMeasurement& ship : *ships) {
-    std::map<int, int> votes;  // target index -> hits of its members here
+  const auto within_frame_sd = [&](double range_m) {
+    return StereoRangeSd(range_m, focal_px, baseline_m, o.group_disparity_sd_px);
+  };
+  const auto median_range = [&](const std::vector<int>& members) {
+    std::vector<double> r;
+    for (int m : members) r.push_back(tracks[m].xz_m.norm());
+    std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+    return r[r.size() / 2];
+  };
+  std::vector<ShipMeasurement> parts;
+  std::map<int, double> measured_range;  // target index -> its part's range this frame
+  for (const ShipMeasurement& ship : *ships) {
+    std::map<int, std::vector<int>> owned;  // target index -> its members here
+    std::vector<int> unowned, leftover;
     for (int m : ship.members) {
       const auto it = index_of_id.find(tracks[m].target_id);
-      if (it != index_of_id.end()) votes[it->second] += tracks[m].hits;
-    }
-    if (votes.empty()) continue;
-    // The oldest of the targets voted for keeps the ship; a tie-free order by first sighting.
-    int winner = votes.begin()->first;
-    for (const auto& [index, weight] : votes) {
-      const Target& a = targets[index].out;
-      const Target& b = targets[winner].out;
-      if (a.first_seen_s < b.first_seen_s ||
-          (a.first_seen_s == b.first_seen_s && weight > votes[winner])) {
-        winner = index;
+      if (it != index_of_id.end()) {
+        owned[it->second].push_back(m);
+      } else {
+        unowned.push_back(m);
       }
     }
-    ship.target = winner;
-    for (const auto& [index, weight] : votes) {
-      if (index != winner) absorbed.push_back(index);
+    std::map<int, double> range_of;
+    for (const auto& [index, members] : owned) range_of[index] = median_range(members);
+    for (int m : unowned) {
+      const double r = tracks[m].xz_m.norm();
+      double best = o.group_range_sigmas * within_frame_sd(r) + o.merge_along_m;
+      int best_index = -1;
+      for (const auto& [index, range] : range_of) {
+        if (std::abs(r - range) <= best) {
+          best = std::abs(r - range);
+          best_index = index;
+        }
+      }
+      if (best_index >= 0) {
+        owned[best_index].push_back(m);
+      } else {
+        leftover.push_back(m);
+      }
     }
+    for (auto& [index, members] : owned) {
+      std::sort(members.begin(), members.end());
+      parts.push_back({members, index, ship.group});
+      measured_range[index] = median_range(members);
+    }
+    if (!leftover.empty()) parts.push_back({leftover, -1, ship.group});
   }
-  // Groups without votes: the nearest target prediction within the gate, else a new target.
+  *ships = std::move(parts);
   for (ShipMeasurement& ship : *ships) {
     if (ship.target >= 0) continue;
     const Eigen::Vector2d centre = FreshCentre(ship.members);
@@ -293,7 +331,6 @@ void Tracker::State::AssignShips(std::vector<ShipMeasurement>* ships, const Trac
     const Eigen::Vector2d across(along.y(), -along.x());
     double best = kGate1D2;
     for (int i = 0; i < static_cast<int>(targets.size()); ++i) {
-      if (std::find(absorbed.begin(), absorbed.end(), i) != absorbed.end()) continue;
       const TargetTrack& t = targets[i];
       const Eigen::Vector2d residual = centre - t.filter.position();
       const Eigen::Matrix2d s = t.filter.covariance().topLeftCorner<2, 2>() + r;
@@ -305,7 +342,15 @@ void Tracker::State::AssignShips(std::vector<ShipMeasurement>* ships, const Trac
       const double reach = 0.5 * std::max({t.width_m, recent_width_m, extent_m}) + o.group_gap_m +
                            2.0 * std::sqrt(across.dot(s * across));
       if (std::abs(across.dot(residual)) > reach) continue;
-      const double d2 = std::pow(along.dot(residual), 2) / along.dot(s * along);
+      double d2 = std::pow(along.dot(residual), 2) / along.dot(s * along);
+      const auto measured = measured_range.find(i);
+      if (measured != measured_range.end()) {
+        // Measured in this frame: its range now, with the within-frame error only.
+        const double limit =
+            o.group_range_sigmas * within_frame_sd(centre.norm()) * std::sqrt(2.0) +
+            o.merge_along_m;
+        d2 = kGate1D2 * std::pow((centre.norm() - measured->second) / limit, 2);
+      }
       if (d2 < best) {
         best = d2;
         ship.target = i;
@@ -313,25 +358,18 @@ void Tracker::State::AssignShips(std::vector<ShipMeasurement>* ships, const Trac
     }
     if (ship.target < 0) ship.target = NewTarget(time_s, centre, TargetOrigin::kAutomatic, o);
   }
-  // Merged targets: their members now belong to the winner; the target itself goes.
-  std::sort(absorbed.begin(), absorbed.end());
-  absorbed.erase(std::unique(absorbed.begin(), absorbed.end()), absorbed.end());
-  for (int a : absorbed) {
-    bool still_measured = false;
-    for (const ShipMeasurement& ship : *ships) still_measured |= ship.target == a;
-    if (!still_measured && targets[a].out.origin == TargetOrigin::kAutomatic)
-      targets[a].out.id = -targets[a].out.id;
-  }
 }
 
 void Tracker::State::UpdateTargets(std::vector<ShipMeasurement>& ships, const TrackerOptions& o) {
   auto& tracks = clusters.tracks();
   // Ships assigned to the same target are measured together.
   std::map<int, std::vector<int>> members_of;
+  for (TargetTrack& t : targets) t.groups.clear();
   for (const ShipMeasurement& ship : ships) {
     if (ship.target < 0) continue;
     auto& m = members_of[ship.target];
     m.insert(m.end(), ship.members.begin(), ship.members.end());
+    targets[ship.target].groups.push_back(ship.group);
   }
   for (auto& [index, members] : members_of) {
     TargetTrack& target = targets[index];
@@ -339,6 +377,9 @@ void Tracker::State::UpdateTargets(std::vector<ShipMeasurement>& ships, const Tr
     bool known = false;
     std::vector<char> inlier;
     const Eigen::Vector2d centre = Centre(target, members, o, &known, &inlier);
+    target.measured_s = time_s;
+    target.measured_xz = centre;
+    target.measured_span = LevelledSpan(members);
     if (fresh) {
       target.updated = true;
       target.updates = 1;
@@ -362,6 +403,41 @@ void Tracker::State::UpdateTargets(std::vector<ShipMeasurement>& ships, const Tr
     DescribeExtent(target, members);
   }
   ForgetGoneClusters();
+  RecordPairs(o);
+}
+
+// The separation of every two targets measured in this frame that might be one hull, for
+// MergeMovingAsOne.
+void Tracker::State::RecordPairs(const TrackerOptions& o) {
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const TargetTrack& a = targets[i];
+    if (a.measured_s != time_s || a.out.id <= 0) continue;
+    for (size_t j = i + 1; j < targets.size(); ++j) {
+      const TargetTrack& b = targets[j];
+      if (b.measured_s != time_s || b.out.id <= 0) continue;
+      const Eigen::Vector2d d = b.measured_xz - a.measured_xz;
+      const Eigen::Vector2d along = (a.measured_xz + b.measured_xz).normalized();
+      const Eigen::Vector2d across(along.y(), -along.x());
+      const double range = 0.5 * (a.measured_xz.norm() + b.measured_xz.norm());
+      const double gap_px = std::max(b.measured_span.first - a.measured_span.second,
+                                     a.measured_span.first - b.measured_span.second);
+      const double extent_px = std::max(a.measured_span.second, b.measured_span.second) -
+                               std::min(a.measured_span.first, b.measured_span.first);
+      PairSample sample;
+      sample.time_s = time_s;
+      sample.along_m = along.dot(d);
+      sample.across_m = across.dot(d);
+      sample.gap_m = gap_px / focal_px * range;
+      sample.extent_m = extent_px / focal_px * range;
+      if (sample.gap_m > 2.0 * o.merge_gap_m || sample.extent_m > 2.0 * o.max_ship_length_m)
+        continue;
+      for (int g : a.groups) {
+        sample.connected |= std::find(b.groups.begin(), b.groups.end(), g) != b.groups.end();
+      }
+      pairs.Add(a.out.id, b.out.id, sample);
+    }
+  }
+  pairs.Forget(time_s);
 }
 
 void Tracker::State::DescribeExtent(TargetTrack& target, const std::vector<int>& members) {
@@ -412,8 +488,12 @@ void Tracker::State::ForgetGoneClusters() {
 }
 
 // Bow and stern of a long hull with nothing between them start as two targets; once their
-// velocities agree they are one: the younger's clusters go to the older, whose centre moves to
-// the middle of both.
+// separation over merge_window_s says they are one hull (JudgePair), the younger's clusters go
+// to the older, whose centre moves to the middle of both. Their separation is judged, not
+// their velocities: at 2 km each filter needs tens of seconds to know its own velocity to
+// 1 m/s, while the frame-by-frame separation of two clusters of one frame at one range is
+// free of the vibration and most of the range error they share. Once both velocities are
+// known, a difference between them vetoes.
 void Tracker::State::MergeMovingAsOne(const TrackerOptions& o) {
   for (TargetTrack& older : targets) {
     for (TargetTrack& younger : targets) {
@@ -422,34 +502,46 @@ void Tracker::State::MergeMovingAsOne(const TrackerOptions& o) {
           (younger.out.first_seen_s == older.out.first_seen_s && younger.out.id < older.out.id)) {
         continue;
       }
-      if (!older.updated || !younger.updated || younger.out.origin == TargetOrigin::kManual ||
+      if (older.measured_s != time_s || younger.measured_s != time_s ||
+          younger.out.origin == TargetOrigin::kManual ||
           time_s - younger.out.first_seen_s < o.merge_after_s) {
         continue;
       }
-      const Eigen::Vector2d a = older.filter.position(), b = younger.filter.position();
+      const auto* history = pairs.Find(std::min(older.out.id, younger.out.id),
+                                       std::max(older.out.id, younger.out.id));
+      if (history == nullptr) continue;
+      const Eigen::Vector2d a = older.measured_xz, b = younger.measured_xz;
       const double range = 0.5 * (a.norm() + b.norm());
-      const Eigen::Vector2d along = (a + b).normalized();
-      const double range_gap = std::abs(along.dot(a - b));
-      const auto [o_min, o_max] = RecentSpan(older);
-      const auto [y_min, y_max] = RecentSpan(younger);
-      const double gap_px = std::max(y_min - o_max, o_min - y_max);
-      const double range_tolerance =
-          o.group_range_sigmas * std::sqrt(2.0) *
-              StereoRangeSd(range, focal_px, baseline_m, o.disparity_sd_px) +
-          o.group_gap_m;
-      if (gap_px / focal_px * range > o.merge_gap_m || range_gap > range_tolerance) continue;
-      // Both velocities must be known well enough to say they agree.
+      const double pair_sd =
+          std::sqrt(2.0) * StereoRangeSd(range, focal_px, baseline_m, o.group_disparity_sd_px);
+      // A hull at an aspect off the beam puts part of its length along the line of sight, the
+      // more the nearer end-on: taken at the most end-on aspect within the course's s.d., once
+      // that is within merge_aspect_course_sd_deg (off by default: in dense traffic ships on
+      // parallel courses one behind the other on a bearing merged).
+      HullAspect hull;
+      const Target& known = older.out;
+      if (known.state != TrackState::kAcquiring && std::isfinite(known.course_sd_deg) &&
+          known.course_sd_deg <= o.merge_aspect_course_sd_deg &&
+          known.speed_kn >= o.vector_course_speed_kn) {
+        const double aspect = std::remainder(known.bearing_deg + 180.0 - known.course_deg, 360.0);
+        const double off_end_on =
+            DegToRad(std::max(5.0, 90.0 - std::abs(std::abs(aspect) - 90.0) - known.course_sd_deg));
+        hull.along_per_across = std::cos(off_end_on) / std::sin(off_end_on);
+        hull.along_max_m = o.max_ship_length_m * std::cos(off_end_on);
+      }
+      const PairJudgement judged = JudgePair(*history, time_s, pair_sd, hull, o);
+      if (!judged.one_ship) continue;
       const auto velocity_sd = [](const TargetTrack& t) {
         return std::sqrt(t.filter.covariance().bottomRightCorner<2, 2>().trace());
       };
-      if (velocity_sd(older) > o.merge_speed_mps || velocity_sd(younger) > o.merge_speed_mps)
-        continue;
-      if ((older.filter.velocity() - younger.filter.velocity()).norm() > o.merge_speed_mps)
+      if (velocity_sd(older) <= o.merge_speed_mps && velocity_sd(younger) <= o.merge_speed_mps &&
+          (older.filter.velocity() - younger.filter.velocity()).norm() > 2.0 * o.merge_speed_mps)
         continue;
       // Weighted by how many clusters each holds: the middle of the ship seen so far.
+      const Eigen::Vector2d pa = older.filter.position(), pb = younger.filter.position();
       const double wa = std::max<size_t>(1, older.offsets.size()),
                    wb = std::max<size_t>(1, younger.offsets.size());
-      older.filter.ShiftPosition((wa * a + wb * b) / (wa + wb) - a);
+      older.filter.ShiftPosition((wa * pa + wb * pb) / (wa + wb) - pa);
       for (ClusterTrack& c : clusters.tracks()) {
         if (c.target_id == younger.out.id) c.target_id = older.out.id;
       }
@@ -458,6 +550,9 @@ void Tracker::State::MergeMovingAsOne(const TrackerOptions& o) {
       older.out.u_max_px = std::max(older.out.u_max_px, younger.out.u_max_px);
       older.out.v_min_px = std::min(older.out.v_min_px, younger.out.v_min_px);
       older.out.v_max_px = std::max(older.out.v_max_px, younger.out.v_max_px);
+      // Both references moved: their separations from others start afresh.
+      pairs.Remove(younger.out.id);
+      pairs.Remove(older.out.id);
       younger.out.id = -younger.out.id;
     }
   }
@@ -498,7 +593,9 @@ void Tracker::State::Publish(const TrackerInput& input, const TrackerOptions& o)
     }
   }
   for (const TargetTrack& t : targets) {
-    if (t.out.id < 0) numbers.Release(-t.out.id);
+    if (t.out.id >= 0) continue;
+    numbers.Release(-t.out.id);
+    pairs.Remove(-t.out.id);
   }
   for (ClusterTrack& c : clusters.tracks()) {
     const bool gone = std::none_of(targets.begin(), targets.end(),
@@ -513,6 +610,10 @@ void Tracker::State::Publish(const TrackerInput& input, const TrackerOptions& o)
   for (TargetTrack& t : targets) {
     t.out.time_s = time_s;
     DescribeMotion(t.filter, input.own_velocity_mps, t.out.state != TrackState::kAcquiring, &t.out);
+    t.out.vector_valid = VectorValid(t.out, o);
+    t.out.aspect_deg = t.out.vector_valid
+                           ? std::remainder(t.out.bearing_deg + 180.0 - t.out.course_deg, 360.0)
+                           : std::numeric_limits<double>::quiet_NaN();
     const int recent_hits = __builtin_popcount(t.recent & ((1u << kConfidenceFrames) - 1u));
     const double frames = std::min<double>(kConfidenceFrames, std::max(1, t.updates));
     t.out.confidence = std::min(1.0, recent_hits / frames) *
@@ -566,7 +667,7 @@ TrackerOutput Tracker::Update(const TrackerInput& input, const TrackerOptions& o
   }
   std::vector<ShipMeasurement> ships;
   for (auto& group : GroupIntoShips(tracks, candidates, s.focal_px, s.baseline_m, options)) {
-    ships.push_back({std::move(group), -1});
+    ships.push_back({std::move(group), -1, static_cast<int>(ships.size())});
   }
   s.AssignShips(&ships, options);
   s.UpdateTargets(ships, options);
@@ -605,6 +706,7 @@ void Tracker::Cancel(int id) {
   for (TargetTrack& t : s.targets) {
     if (t.out.id != id) continue;
     s.numbers.Release(id);
+    s.pairs.Remove(id);
     // Its clusters must not start a new target at once: the officer cancelled it.
     for (ClusterTrack& c : s.clusters.tracks()) {
       if (c.target_id == id) c.target_id = kSuppressed;

@@ -60,11 +60,27 @@ struct TrackerOptions {
   // and go: it dominates across the line of sight, where the bearing itself is precise.
   double centre_sd_m = 20.0;           // 0..1000
   double acceleration_sd_mps2 = 0.05;  // 0.0001..10
-  // Two targets that move as one with at most merge_gap_m between their ends are one ship
-  // whose middle showed no edges: the younger merges into the older once both are this old.
-  double merge_after_s = 2.0;      // 0..600
-  double merge_gap_m = 250.0;      // 0..1000: a VLCC's flat deck between bow and bridge
-  double merge_speed_mps = 1.0;    // largest difference of their velocities, 0..20
+  // Two targets whose measured separation stays that of one hull are one ship whose middle
+  // showed no edges (bow and stern): the younger merges into the older once it is this old
+  // and the pair has been measured together over merge_window_s (target_pairs.h, JudgePair).
+  double merge_after_s = 1.0;        // 0..600
+  double merge_window_s = 1.5;       // 0.1..60: judged on the separations of this long
+  double merge_gap_m = 350.0;        // 0..1000: a VLCC's flat deck between bow and bridge
+  double max_ship_length_m = 400.0;  // 10..1000: the extent both together may span across
+  // Range difference two parts of one hull broadside may show beyond the stereo error (beam,
+  // superstructure set back), 0..1000.
+  double merge_along_m = 60.0;
+  // Once the older's course s.d. is this or less, its aspect lets the two differ in range by
+  // what an end-on hull would (0: never, taken as broadside), 0..90.
+  double merge_aspect_course_sd_deg = 0.0;
+  double merge_speed_mps = 1.0;  // largest drift of their separation, or difference of
+                                 // their filters' velocities once both are known, 0..20
+  // A target's vector (course, speed, CPA, TCPA) is valid, and shown, once the filter knows
+  // its velocity to this s.d. and, for one making way (vector_course_speed_kn or more), its
+  // course; before, the target is "acquiring" its vector (Target::vector_valid).
+  double vector_max_velocity_sd_kn = 1.0;  // 0.01..100
+  double vector_max_course_sd_deg = 10.0;  // 0.01..180
+  double vector_course_speed_kn = 3.0;     // 0..100
   double confirm_s = 2.0;          // acquiring -> tracking after this long with hits, 0..600
   double lost_after_s = 3.0;       // tracking -> lost without measurements, 0.1..600
   double drop_after_s = 30.0;      // lost -> dropped, number freed, 0.1..3600
@@ -75,6 +91,10 @@ struct TrackerOptions {
 
 // Keys, descriptions, units and ranges of TrackerOptions, "cluster." ones included.
 const ParameterTable<TrackerOptions>& TrackerParameters();
+
+// Whether a target's vector is known well enough to be shown, sent or alarmed on (see
+// TrackerOptions::vector_max_velocity_sd_kn): the one definition of Target::vector_valid.
+bool VectorValid(const Target& target, const TrackerOptions& options);
 
 // A manual target's measurement in one frame (ch. 3.4): its template found and triangulated.
 struct ManualMeasurement {

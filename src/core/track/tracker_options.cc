@@ -68,12 +68,31 @@ const ParameterTable<TrackerOptions>& TrackerParameters() {
                   1000, [](O& o) -> double& { return o.centre_sd_m; })
           .Double("acceleration_sd_mps2", "Targets' manoeuvring (Kalman process noise)", "m/s2",
                   0.0001, 10, [](O& o) -> double& { return o.acceleration_sd_mps2; })
-          .Double("merge_after_s", "Targets moving as one merge once both are this old", "s", 0,
-                  600, [](O& o) -> double& { return o.merge_after_s; })
+          .Double("merge_after_s",
+                  "A target that is part of an older one merges into it once this old", "s", 0, 600,
+                  [](O& o) -> double& { return o.merge_after_s; })
+          .Double("merge_window_s", "Two targets are judged one ship on separations this long", "s",
+                  0.1, 60, [](O& o) -> double& { return o.merge_window_s; })
           .Double("merge_gap_m", "Largest gap between the ends of two targets that may be one ship",
                   "m", 0, 1000, [](O& o) -> double& { return o.merge_gap_m; })
-          .Double("merge_speed_mps", "Largest velocity difference of two targets that are one ship",
+          .Double("max_ship_length_m", "Largest extent of one ship across the line of sight", "m",
+                  10, 1000, [](O& o) -> double& { return o.max_ship_length_m; })
+          .Double("merge_along_m",
+                  "Range difference of two parts of one hull broadside, beyond the stereo error",
+                  "m", 0, 1000, [](O& o) -> double& { return o.merge_along_m; })
+          .Double("merge_aspect_course_sd_deg",
+                  "Course s.d. from which the aspect widens one hull's range difference; 0: never",
+                  "deg", 0, 90, [](O& o) -> double& { return o.merge_aspect_course_sd_deg; })
+          .Double("merge_speed_mps",
+                  "Largest drift of the separation, or velocity difference, of one ship's parts",
                   "m/s", 0, 20, [](O& o) -> double& { return o.merge_speed_mps; })
+          .Double("vector_max_velocity_sd_kn", "A vector is valid once its velocity s.d. is this",
+                  "kn", 0.01, 100, [](O& o) -> double& { return o.vector_max_velocity_sd_kn; })
+          .Double("vector_max_course_sd_deg",
+                  "And, for a target making way, once its course s.d. is this", "deg", 0.01, 180,
+                  [](O& o) -> double& { return o.vector_max_course_sd_deg; })
+          .Double("vector_course_speed_kn", "Targets this fast or faster need a known course", "kn",
+                  0, 100, [](O& o) -> double& { return o.vector_course_speed_kn; })
           .Double("confirm_s", "Acquiring until seen this long", "s", 0, 600,
                   [](O& o) -> double& { return o.confirm_s; })
           .Double("lost_after_s", "Lost after this long without measurements", "s", 0.1, 600,

@@ -28,6 +28,7 @@ Target Moving(int id, Eigen::Vector2d p, Eigen::Vector2d v, double pos_sd_m = 5.
   t.cpa_m = (p + std::max(tc, 0.0) * v).norm();
   t.covariance.diagonal() << pos_sd_m * pos_sd_m, pos_sd_m * pos_sd_m, vel_sd_mps * vel_sd_mps,
       vel_sd_mps * vel_sd_mps;
+  t.vector_valid = true;
   return t;
 }
 
@@ -77,6 +78,12 @@ TEST(TargetAlerts, NoCpaAlarmOutsideTheLimitsOrOnceItPassed) {
   Target acquiring = Moving(3, {100.0, 1000.0}, {0.0, -5.0});
   acquiring.state = TrackState::kAcquiring;
   EXPECT_EQ(Count(alerts.Evaluate({acquiring}, o), AlertKind::kCpaTcpa), 0);
+  // Tracking with course and speed still provisional (Target::vector_valid false) but its CPA
+  // well known: the alarm is due, as the CPA's own s.d. decides (UntrustedVectorRaisesNoAlarm
+  // checks the bound itself).
+  Target provisional = Moving(5, {100.0, 1000.0}, {0.0, -5.0});
+  provisional.vector_valid = false;
+  EXPECT_EQ(Count(alerts.Evaluate({provisional}, o), AlertKind::kCpaTcpa), 1);
 }
 
 TEST(TargetAlerts, UntrustedVectorRaisesNoAlarm) {

@@ -2,6 +2,7 @@
 // one TTM a second, status L with distance 0 once a target is dropped, ALF/ALC/HBT.
 #include "core/bridge/bridge_reporter.h"
 
+#include "core/nav/geodesy.h"
 #include "core/nav/nmea_sentence.h"
 
 #include <cmath>
@@ -23,6 +24,7 @@ Target Tracked(int id) {
   t.tcpa_s = 4.5 * 60.0;
   t.course_sd_deg = 2.0;  // a settled vector: velocity s.d. 0.1 m/s per axis
   t.covariance(2, 2) = t.covariance(3, 3) = 0.01;
+  t.vector_valid = true;
   return t;
 }
 
@@ -72,25 +74,18 @@ TEST(BridgeReporter, AcquiringTargetIsQueryWithoutVector) {
 }
 
 TEST(BridgeReporter, UnsettledVectorIsNotSent) {
+  // The rule itself is the tracker's (VectorValid, tests/core/track); here its flag.
   Target t = Tracked(5);
-  t.course_sd_deg = 25.0;  // a track's first seconds: the course is still noise
+  t.vector_valid = false;  // a track's first seconds: the course is still noise
   BridgeReporter reporter;
   NmeaSentence s = Parse(reporter.Update(0.0, {t}, {}, {}, {})[0]);
   EXPECT_EQ(s.field(12), "Q");
   EXPECT_EQ(s.field(6), "");
-  t.course_sd_deg = 4.0;
-  t.covariance(2, 2) = t.covariance(3, 3) = 0.5;  // 1 m/s per axis: 2.7 kn s.d., too much
+  EXPECT_EQ(s.field(8), "");  // nor CPA
+  t.vector_valid = true;
   s = Parse(reporter.Update(1.0, {t}, {}, {}, {})[0]);
-  EXPECT_EQ(s.field(12), "Q");
-  t.covariance(2, 2) = t.covariance(3, 3) = 0.01;
-  s = Parse(reporter.Update(2.0, {t}, {}, {}, {})[0]);
   EXPECT_EQ(s.field(12), "T");
   EXPECT_EQ(s.field(6), "270.0");
-  // A buoy: no course to speak of, its (zero) speed known well: a vector.
-  Target buoy = Tracked(6);
-  buoy.speed_kn = 0.2;
-  buoy.course_sd_deg = 90.0;
-  EXPECT_TRUE(VectorSettled(buoy, 1.0, 10.0));
 }
 
 TEST(BridgeReporter, OncePerIntervalThenOneLostOnDrop) {
@@ -107,6 +102,53 @@ TEST(BridgeReporter, OncePerIntervalThenOneLostOnDrop) {
   EXPECT_EQ(s.field(12), "L");
   EXPECT_EQ(std::stod(std::string(s.field(2))), 0.0);
   EXPECT_TRUE(reporter.Update(3.1, {}, {}, {}, {}).empty());  // L once only
+}
+
+// A target fused with AIS goes out under the AIS name (its MMSI while the name has not come),
+// also in its last L; TLL only when asked and own position is valid.
+TEST(BridgeReporter, FusedTargetNamedAndTllWhenAsked) {
+  Target t = Tracked(3);
+  t.xz_m = t.range_m * Eigen::Vector2d(std::sqrt(0.5), std::sqrt(0.5));  // 45 deg relative
+  TargetIdentity fused;
+  fused.target_id = 3;
+  fused.source = TargetSource::kFused;
+  fused.mmsi = 211876540;
+  fused.name = "BALTIC STAR";
+  OwnShipFix own;
+  own.heading_deg = 40.0;
+  own.position = LatLon{54.52, 10.42};
+  BridgeReporter plain;  // TLL off by default
+  std::vector<std::string> out = plain.Update(0.0, {t}, {}, {}, own, {fused});
+  ASSERT_EQ(out.size(), 3u);  // TTM, ALC, HBT
+  EXPECT_EQ(Parse(out[0]).field(11), "BALTIC STAR");
+  fused.name.clear();
+  EXPECT_EQ(Parse(plain.Update(1.0, {t}, {}, {}, own, {fused})[0]).field(11), "211876540");
+
+  BridgeReportOptions options;
+  options.tll = true;
+  BridgeReporter reporter(options);
+  out = reporter.Update(0.0, {t}, {}, {}, own, {fused});
+  ASSERT_GE(out.size(), 2u);
+  const NmeaSentence tll = Parse(out[1]);
+  ASSERT_EQ(tll.formatter, "TLL");
+  EXPECT_EQ(tll.field(1), "03");
+  const LatLon expected = PositionAt(*own.position, t.range_m, 85.0);
+  const auto degrees = [](std::string_view field, int deg_digits) {
+    const std::string ddmm(field);
+    return std::stod(ddmm.substr(0, deg_digits)) + std::stod(ddmm.substr(deg_digits)) / 60.0;
+  };
+  EXPECT_NEAR(degrees(tll.field(2), 2), expected.lat_deg, 1e-5);  // 1 m
+  EXPECT_NEAR(degrees(tll.field(4), 3), expected.lon_deg, 1e-5);
+  EXPECT_EQ(tll.field(6), "211876540");
+  // Without own position: no TLL. Dropped: its L under the name it went out with.
+  own.position.reset();
+  for (const std::string& s : reporter.Update(1.0, {t}, {}, {}, own, {fused}))
+    EXPECT_EQ(s.find("TLL"), std::string::npos) << s;
+  out = reporter.Update(2.0, {}, {}, {}, own, {});
+  ASSERT_GE(out.size(), 1u);
+  const NmeaSentence lost = Parse(out[0]);
+  EXPECT_EQ(lost.field(12), "L");
+  EXPECT_EQ(lost.field(11), "211876540");
 }
 
 TEST(BridgeReporter, AlertChangesAsAlfAndCyclicAlcAndHbt) {

@@ -85,14 +85,34 @@ void ExpectEveryShipTrackedWithin3sNoSwitches(const TrackEvaluation& e) {
   EXPECT_EQ(e.id_switches, 0);
 }
 
+// Issue 20's duplicate goal: at most 1 % of frames with two tracks on one ship, none for
+// longer than 2 s.
+void ExpectOneTargetPerShip(const TrackEvaluation& e) {
+  EXPECT_LE(e.duplicates.frame_share, 0.01);
+  EXPECT_LE(e.duplicates.longest_s, 2.0) << e.duplicates.longest_target;
+}
+
 TEST(SuiteGoals, FiveShipsAllTrackedWithin3sWithoutSwitches) {
   const TrackEvaluation e = RunScenario("five_ships", 20.0, 10.0);
   ExpectEveryShipTrackedWithin3sNoSwitches(e);
+  // The ferry and the crossing cargo ship were split into bow and stern for up to 37 s.
+  ExpectOneTargetPerShip(e);
   EXPECT_EQ(e.missed_targets, 0);
   for (const TargetEvaluation& t : e.targets) {
     // Range within the stereo error of this rig at its range (at most 5 % to 3 km).
     EXPECT_LT(t.all.range_error_rms_percent, 5.0) << t.name;
   }
+}
+
+// Issue 20 on resources/scenarios/ships, cut to 15 s at 5 fps: a 400 m VLCC, a 250 m container
+// ship and a 150 m cargo ship crossing at 1.7-2.9 km, each one target, and no track on a ship
+// that is another's (IDP; IDF1 needs the full run, as the first seconds are acquiring).
+TEST(ShipGoals, LongShipsCrossingAreOneTargetEach) {
+  const TrackEvaluation e = RunScenario("long_crossing", 15.0, 5.0, {"ships", true});
+  ExpectEveryShipTrackedWithin3sNoSwitches(e);
+  ExpectOneTargetPerShip(e);
+  EXPECT_GE(e.identity.idp, 0.95);
+  for (const TargetEvaluation& t : e.targets) EXPECT_EQ(t.tracks_on.size(), 1u) << t.name;
 }
 
 TEST(SuiteGoals, HeavyGlitterGivesNoFalseTrack) {

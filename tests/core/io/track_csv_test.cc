@@ -18,9 +18,13 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
+// Files written before AIS fusion have no identity columns; they still read.
 constexpr const char* kHeader =
     "frame,time_s,id,state,range_m,bearing_deg,x_m,z_m,course_deg,speed_kn,cpa_m,tcpa_s,"
     "length_m,confidence";
+constexpr const char* kHeaderWithIdentity =
+    "frame,time_s,id,state,range_m,bearing_deg,x_m,z_m,course_deg,speed_kn,cpa_m,tcpa_s,"
+    "length_m,confidence,source,mmsi,name";
 
 fs::path TempFile(const std::string& name) {
   return fs::temp_directory_path() / ("lookout_track_csv_" + std::to_string(getpid()) + "_" + name);
@@ -61,7 +65,34 @@ TrackRow ExampleRow() {
 TEST(TrackCsv, HeaderIsTheDocumentedOne) {
   std::ostringstream out;
   WriteTrackCsvHeader(out);
-  EXPECT_EQ(out.str(), std::string(kHeader) + "\n");
+  EXPECT_EQ(out.str(), std::string(kHeaderWithIdentity) + "\n");
+}
+
+TEST(TrackCsv, IdentityRoundTrips) {
+  TrackRow fused = ExampleRow();
+  fused.source = "fused";
+  fused.mmsi = 211876540;
+  fused.name = "BALTIC STAR, KIEL";
+  const TrackRow camera = ExampleRow();
+  const fs::path path = TempFile("identity.csv");
+  {
+    std::ofstream out(path);
+    WriteTrackCsvHeader(out);
+    WriteTrackCsvRow(out, fused);
+    WriteTrackCsvRow(out, camera);
+  }
+  const std::vector<TrackRow> rows = ReadTrackCsv(path.string());
+  fs::remove(path);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].source, "fused");
+  EXPECT_EQ(rows[0].mmsi, 211876540u);
+  EXPECT_EQ(rows[0].name, "BALTIC STAR  KIEL");  // the comma would split the row
+  EXPECT_EQ(rows[1].source, "camera");
+  EXPECT_EQ(rows[1].mmsi, 0u);
+  EXPECT_EQ(rows[1].name, "");
+  EXPECT_THAT(
+      ErrorOf(std::string(kHeaderWithIdentity) + "\n0,0.0,1,lost,1,2,3,4,5,6,7,8,9,1,radar,,\n"),
+      HasSubstr("column 15 (source): 'radar' is not camera or fused"));
 }
 
 TEST(TrackCsv, RoundTripKeepsValuesAndNan) {

@@ -1,6 +1,7 @@
 // The whole chain on simulator frames: manual acquisition (ch. 3.4) follows a ship.
 #include "core/pipeline/pipeline.h"
 
+#include "core/alert/alert.h"
 #include "core/sim/frame_renderer.h"
 #include "core/sim/scenario.h"
 #include "core/util/units.h"
@@ -119,6 +120,41 @@ TEST(Pipeline, TargetsCoastWhileOneCameraIsLost) {
   for (const Target& t : result.targets)
     near_truth |= std::abs(t.range_m - truth_range) < 0.05 * truth_range;
   EXPECT_TRUE(near_truth) << "truth " << truth_range << " m";
+}
+
+// Issue 19: a tracked ship that steams out of the cameras' view raises one lost-target warning,
+// after it left the view (the truth's view state) and not before; none while it is in view.
+TEST(Pipeline, ShipLeavingTheViewRaisesOneLostTargetWarning) {
+  const Scenario scenario = ParseScenario(
+      "duration_s: 20\nfps: 10\nseed: 19\n"
+      "rig: {camera: {width_px: 720, height_px: 480, hfov_deg: 43}}\n"
+      "targets: [{name: fast ferry, type: ferry, length_m: 60, start: {x_m: 80, z_m: 700},"
+      " course_deg: 90, speed_kn: 30}]\n",
+      "leaving.yaml");
+  const StereoSimulator sim(scenario);
+  Pipeline pipeline(sim.scene().rig());
+  const PipelineOptions options;
+  double out_of_view_s = NAN;
+  std::vector<AlertChange> lost;
+  for (int f = 0; f < sim.FrameCount(); ++f) {
+    const SimulatedFrame frame = sim.Render(f);
+    OwnShipInput in;
+    in.attitude = sim.scene().AttitudeAt(frame.frame.left_time_s);
+    in.velocity_mps = Eigen::Vector2d::Zero();
+    const FrameResult r = pipeline.ProcessFrame(frame.frame, in, options);
+    const std::string state =
+        nlohmann::json::parse(frame.truth_json)["targets"][0]["views"]["left"]["state"];
+    if (std::isnan(out_of_view_s) && state == "out_of_view") out_of_view_s = r.time_s;
+    for (const AlertChange& c : r.alert_changes) {
+      if (c.cause == "raised" && c.alert.key.identifier == static_cast<int>(AlertKind::kLostTarget))
+        lost.push_back(c);
+    }
+  }
+  ASSERT_FALSE(std::isnan(out_of_view_s)) << "the ferry never left the view";
+  ASSERT_EQ(lost.size(), 1u);
+  EXPECT_GT(lost[0].time_s, out_of_view_s);
+  // Lost after lost_after_s without measurements, and a few frames of fading before.
+  EXPECT_LT(lost[0].time_s, out_of_view_s + options.tracking.lost_after_s + 2.0);
 }
 
 }  // namespace

@@ -233,6 +233,53 @@ TEST(Tracker, ShipsAtDifferentRangesOnOneBearingStayApart) {
   EXPECT_NEAR(std::max(r0, r1), 1700.0, 8.0);
 }
 
+// Issue 20: a 360 m hull at 2 km whose middle shows no edges (a tanker's flat deck): only its
+// bow and its stern are seen, 300 m apart. It is one target from the moment it is confirmed,
+// centred between them; never two.
+TEST(Tracker, LongHullSeenOnlyAtItsEndsIsOneTarget) {
+  Tracker tracker(kFocalPx, kBaselineM);
+  TrackerOutput out;
+  int id = 0;
+  for (int frame = 0; frame <= 100; ++frame) {
+    const double t = 0.1 * frame, x = -100.0 + 5.0 * t;
+    std::vector<MeasuredPoint> points = ShipPoints(x - 150.0, 2000.0, 60.0);
+    const auto stern = ShipPoints(x + 150.0, 2000.0, 60.0);
+    points.insert(points.end(), stern.begin(), stern.end());
+    out = Step(tracker, points, t);
+    int tracking = 0;
+    for (const Target& target : out.targets) {
+      if (target.state == TrackState::kAcquiring) continue;
+      ++tracking;
+      if (id == 0) id = target.id;
+      EXPECT_EQ(target.id, id) << "frame " << frame;
+      EXPECT_NEAR(target.xz_m.x(), x, 40.0) << "frame " << frame;
+    }
+    EXPECT_LE(tracking, 1) << "frame " << frame;
+  }
+  EXPECT_NE(id, 0);
+}
+
+// Issue 20: two ships at 2 km 185 m apart in range, side by side in the image (a gap of 60 m
+// between them, together 340 m wide: one hull's size), on one course at one speed, so their
+// separation is as steady as one hull's: two targets, as no hull broadside puts its ends that
+// far apart in range. (Wholly overlapping in bearing their points form the same clusters,
+// 0.35 px apart in disparity: ClusterOptions, not the grouping, decides that case.)
+TEST(Tracker, ShipsSideBySideInTheImageButApartInRangeStayTwo) {
+  Tracker tracker(kFocalPx, kBaselineM);
+  TrackerOutput out;
+  for (int frame = 0; frame <= 60; ++frame) {
+    const double t = 0.1 * frame, x = -50.0 + 4.0 * t;
+    std::vector<MeasuredPoint> points = ShipPoints(x, 1900.0, 140.0);
+    const auto far = ShipPoints((x + 200.0) * 2085.0 / 1900.0, 2085.0, 140.0);
+    points.insert(points.end(), far.begin(), far.end());
+    out = Step(tracker, points, t);
+  }
+  ASSERT_EQ(out.targets.size(), 2u);
+  const double r0 = out.targets[0].range_m, r1 = out.targets[1].range_m;
+  EXPECT_NEAR(std::min(r0, r1), 1900.0, 30.0);
+  EXPECT_NEAR(std::max(r0, r1), 2085.0, 30.0);
+}
+
 TEST(Tracker, AcquiringUntilConfirmedWithNoMotionFigures) {
   TrackerOptions options;
   options.confirm_s = 2.0;

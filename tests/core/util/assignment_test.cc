@@ -1,5 +1,5 @@
 // The Hungarian method against hand-solved matrices and against brute force.
-#include "core/eval/assignment.h"
+#include "core/util/assignment.h"
 
 #include "core/util/check.h"
 

@@ -1,4 +1,4 @@
-#include "core/eval/assignment.h"
+#include "core/util/assignment.h"
 
 #include "core/util/check.h"
 

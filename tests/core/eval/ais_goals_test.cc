@@ -1,0 +1,165 @@
+// Issue 18's AIS association figure: right in at least 99 % of frames 10 s after acquisition,
+// no wrong association, including two AIS ships 200 m apart on near bearings. The scenarios
+// are rendered, their nav.nmea simulated, processed with own ship and AIS from the navigation
+// stream only, and each camera target's identity scored against the truth's MMSI.
+#include "core/io/nav_log.h"
+#include "core/io/truth_file.h"
+#include "core/pipeline/own_ship_setup.h"
+#include "core/pipeline/recording_analyzer.h"
+#include "core/sim/frame_renderer.h"
+#include "core/sim/nav_stream.h"
+#include "core/sim/scenario.h"
+#include "core/util/yaml_fields.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+namespace lookout {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct AssociationScore {
+  long scored = 0, right = 0, wrong = 0, unfused = 0;  // target-frames from 10 s on
+  long wrong_ever = 0;                                 // over all frames
+  long camera_only_right = 0, camera_only_frames = 0;  // targets on ships without AIS
+  double share() const { return scored > 0 ? static_cast<double>(right) / scored : 0.0; }
+};
+
+struct TruthShip {
+  Eigen::Vector2d xz_m;
+  double length_m = 0.0;
+  uint32_t mmsi = 0;
+};
+
+AssociationScore ScoreScenario(const std::string& name) {
+  const std::string path = std::string(LOOKOUT_SOURCE_DIR) + "/resources/scenarios/" + name;
+  const Scenario scenario = ParseScenario(ReadTextFile(path, "scenario"), path);
+  const StereoSimulator simulator(scenario);
+  const fs::path dir =
+      fs::temp_directory_path() / ("lookout_ais_goals_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string truth_path = (dir / "truth.jsonl").string();
+  const std::string nav_path = (dir / "nav.nmea").string();
+  std::vector<StereoFrame> frames;
+  std::vector<std::vector<TruthShip>> ships;  // per frame
+  {
+    std::ofstream truth(truth_path);
+    for (int f = 0; f < simulator.FrameCount(); ++f) {
+      SimulatedFrame s = simulator.Render(f);
+      truth << s.truth_json << "\n";
+      std::vector<TruthShip> in_frame;
+      const nlohmann::json json = nlohmann::json::parse(s.truth_json);  // outlives the loop
+      for (const auto& t : json["targets"]) {
+        TruthShip ship;
+        ship.xz_m =
+            Eigen::Vector2d(t["position_m"][0].get<double>(), t["position_m"][2].get<double>());
+        ship.length_m = t["length_m"].get<double>();
+        if (t.contains("mmsi")) ship.mmsi = t["mmsi"].get<uint32_t>();
+        in_frame.push_back(ship);
+      }
+      ships.push_back(std::move(in_frame));
+      frames.push_back(std::move(s.frame));
+    }
+    std::ofstream nav(nav_path);
+    for (const TimedSentence& s : SimulateNavSentences(simulator.scene(), 0.0, scenario.duration_s))
+      nav << FormatNavLogLine(s.time_s, s.sentence) << "\n";
+  }
+  const std::vector<Attitude> attitudes = ReadTruthAttitudes(truth_path);
+  const NavLog log = ReadNavLog(nav_path);
+  fs::remove_all(dir);
+  EXPECT_EQ(log.bad_lines, 0);
+
+  OwnShipSetup setup;
+  setup.attitude = AttitudeFrom::kTruth;
+  const std::unique_ptr<FrameAnalyzer> analyzer =
+      MakePipelineAnalyzer(ScenarioRig(scenario), nullptr,
+                           NavOwnShip(log, "nav.nmea", TruthOwnShip({}, attitudes, setup)), path);
+  AssociationScore score;
+  std::map<int, double> tracked_since;   // by target number (one life: first_seen_s)
+  std::map<uint32_t, double> ais_since;  // first frame each station was in the picture
+  for (size_t f = 0; f < frames.size(); ++f) {
+    const FrameResult r = analyzer->Analyze(frames[f]);
+    for (const AisContact& c : r.ais) ais_since.try_emplace(c.mmsi, r.time_s);
+    for (size_t i = 0; i < r.targets.size(); ++i) {
+      const Target& t = r.targets[i];
+      const TargetIdentity& id = r.identities.at(i);
+      EXPECT_EQ(id.target_id, t.id);
+      if (t.state != TrackState::kTracking) continue;
+      tracked_since.try_emplace(t.id, t.first_seen_s);
+      // The ship it lies on: nearest within the evaluation's gate (max(60 m, 8 % of range)
+      // plus half a length, eval/track_association).
+      const TruthShip* on = nullptr;
+      double best = INFINITY;
+      for (const TruthShip& s : ships[f]) {
+        const double d = (s.xz_m - t.xz_m).norm();
+        if (d < std::max(60.0, 0.08 * s.xz_m.norm()) + 0.5 * s.length_m && d < best) {
+          best = d;
+          on = &s;
+        }
+      }
+      if (on == nullptr) continue;
+      const bool fused = id.source == TargetSource::kFused;
+      if (fused && id.mmsi != on->mmsi) ++score.wrong_ever;
+      if (on->mmsi == 0) {
+        ++score.camera_only_frames;
+        if (!fused) ++score.camera_only_right;
+        continue;
+      }
+      // Acquisition: the camera target tracked and the station heard, whichever came last.
+      const auto heard = ais_since.find(on->mmsi);
+      if (heard == ais_since.end()) continue;
+      if (r.time_s < std::max(t.first_seen_s, heard->second) + 10.0) continue;
+      ++score.scored;
+      if (!fused) {
+        ++score.unfused;
+      } else if (id.mmsi == on->mmsi) {
+        ++score.right;
+      } else {
+        ++score.wrong;
+      }
+    }
+    if (f + 1 == frames.size()) {
+      const AisResiduals& res = r.ais_residuals;
+      std::printf(
+          "%s: %zu frames; AIS-ship target-frames from 10 s after acquisition %ld: right %ld "
+          "(%.2f %%), unfused %ld, wrong %ld; wrong over all frames %ld; no-AIS ship frames "
+          "%ld, left camera-only %ld; residuals range %+.2f %% s.d. %.2f %%, bearing %+.3f deg "
+          "s.d. %.3f deg (%ld)\n",
+          name.c_str(), frames.size(), score.scored, score.right, 100.0 * score.share(),
+          score.unfused, score.wrong, score.wrong_ever, score.camera_only_frames,
+          score.camera_only_right, res.range_pct.mean, res.range_pct.sd(), res.bearing_deg.mean,
+          res.bearing_deg.sd(), res.range_pct.count);
+    }
+  }
+  return score;
+}
+
+TEST(AisGoals, TwoAisShips200mApartOnNearBearings) {
+  const AssociationScore s = ScoreScenario("nav/ais_pair.yaml");
+  EXPECT_GE(s.scored, 250);  // both ships, from about 13 s to 30 s
+  EXPECT_GE(s.share(), 0.99);
+  EXPECT_EQ(s.wrong_ever, 0);
+  EXPECT_GT(s.camera_only_frames, 100);  // the fishing boat
+  EXPECT_EQ(s.camera_only_right, s.camera_only_frames);
+}
+
+TEST(AisGoals, Demo) {
+  const AssociationScore s = ScoreScenario("demo.yaml");
+  EXPECT_GE(s.scored, 100);
+  EXPECT_GE(s.share(), 0.99);
+  EXPECT_EQ(s.wrong_ever, 0);
+  EXPECT_EQ(s.camera_only_right, s.camera_only_frames);  // the fishing boat and the buoy
+}
+
+}  // namespace
+}  // namespace lookout
