@@ -283,6 +283,7 @@ void MainWindow::MakeCurrent(AnalysisSession* session) {
   video_->ResetZoom();
   plan_->SetTargets({});
   plan_->SetAisContacts({});
+  plan_->SetOwnShip({}, {});
   ClearAlerts();
   plan_->Render();
   table_->SetTargets({});
@@ -338,6 +339,7 @@ void MainWindow::Present() {
   video_->SetFrame(shown_);
   plan_->SetTargets(targets);
   if (shown_->result) {
+    plan_->SetOwnShip(shown_->result->own_ship.heading_deg, shown_->result->own_ship.cog_deg);
     plan_->SetAisContacts(shown_->result->ais);
     table_->SetRows(MakeTargetRows(*shown_->result));
   } else {

@@ -233,6 +233,7 @@ class MainWindow : public QMainWindow {
   QActionGroup* layout_group_ = nullptr;
   QActionGroup* range_group_ = nullptr;
   QActionGroup* vector_group_ = nullptr;
+  QActionGroup* orientation_group_ = nullptr;
   QActionGroup* palette_group_ = nullptr;
   std::vector<std::pair<const char*, QAction*>> overlay_actions_;  // settings key, action
   QAction* levelled_action_ = nullptr;

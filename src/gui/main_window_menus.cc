@@ -164,6 +164,19 @@ void MainWindow::CreateMenus() {
     plan_->Render();
     QSettings().setValue(settings::kPlanVectorMinutes, action->data().toInt());
   });
+  orientation_group_ = AddChoices<QString>(view->addMenu(tr("Plan &orientation")), this,
+                                           {{tr("&Head up"), QStringLiteral("head")},
+                                            {tr("&North up"), QStringLiteral("north")},
+                                            {tr("&Course up"), QStringLiteral("course")}},
+                                           QStringLiteral("head"));
+  connect(orientation_group_, &QActionGroup::triggered, this, [this](QAction* action) {
+    const QString value = action->data().toString();
+    plan_->SetOrientation(value == QLatin1String("north")    ? PlanOrientation::kNorthUp
+                          : value == QLatin1String("course") ? PlanOrientation::kCourseUp
+                                                             : PlanOrientation::kHeadUp);
+    plan_->Render();
+    QSettings().setValue(settings::kPlanOrientation, value);
+  });
   true_vectors_action_ = view->addAction(tr("&True vectors (off: relative)"));
   true_vectors_action_->setCheckable(true);
   true_vectors_action_->setChecked(plan_->true_vectors());
@@ -260,6 +273,8 @@ void MainWindow::RestoreLayout() {
       s.value(settings::kPlanVectorMinutes, settings::kPlanVectorMinutesDefault).toDouble());
   true_vectors_action_->setChecked(
       s.value(settings::kPlanTrueVectors, settings::kPlanTrueVectorsDefault).toBool());
+  ChooseText(orientation_group_,
+             s.value(settings::kPlanOrientation, settings::kPlanOrientationDefault).toString());
   bar_->SetRate(s.value(settings::kPlaybackRate, settings::kPlaybackRateDefault).toDouble());
   bar_->SetLoop(s.value(settings::kPlaybackLoop, settings::kPlaybackLoopDefault).toBool());
 }

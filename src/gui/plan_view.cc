@@ -32,6 +32,8 @@ constexpr int kRingTextPx = 12;
 constexpr int kBearingTextPx = 12;
 constexpr double kNumberHeightPx = 11.0;
 constexpr int kCaptionTextPx = 13;
+// Course-up takes the course anew when it has turned this far from the one drawn up.
+constexpr double kCourseUpResetDeg = 10.0;
 
 Eigen::Vector2d AtBearing(double bearing_deg, double radius_m) {
   const double a = bearing_deg * kPi / 180.0;
@@ -47,6 +49,21 @@ void PlaceWorld(vtkTextActor* actor, const Eigen::Vector2d& at) {
 }
 
 QString NmText(double nm) { return QString::number(nm, 'g', 3); }
+
+double AngleDiffDeg(double a, double b) { return std::remainder(a - b, 360.0); }
+
+// Polylines drawn in screen axes about `anchor` (x right, y up) turned onto the plan, where
+// screen right and up are `right` and `up`.
+std::vector<Polyline> Turned(std::vector<Polyline> lines, const Eigen::Vector2d& anchor,
+                             const Eigen::Vector2d& right, const Eigen::Vector2d& up) {
+  for (Polyline& line : lines) {
+    for (Eigen::Vector2d& p : line) {
+      const Eigen::Vector2d d = p - anchor;
+      p = anchor + d.x() * right + d.y() * up;
+    }
+  }
+  return lines;
+}
 
 }  // namespace
 
@@ -208,6 +225,51 @@ void PlanView::SetTrueVectors(bool true_vectors) {
   frame_dirty_ = targets_dirty_ = true;
 }
 
+void PlanView::SetOrientation(PlanOrientation orientation) {
+  if (orientation == orientation_) return;
+  orientation_ = orientation;
+  course_up_deg_.reset();  // taken anew from the course now
+  SetOwnShip(heading_deg_, cog_deg_);
+  frame_dirty_ = targets_dirty_ = true;
+}
+
+void PlanView::SetOwnShip(std::optional<double> heading_deg, std::optional<double> cog_deg) {
+  heading_deg_ = heading_deg;
+  cog_deg_ = cog_deg;
+  if (orientation_ == PlanOrientation::kCourseUp && cog_deg_ &&
+      (!course_up_deg_ || std::fabs(AngleDiffDeg(*cog_deg_, *course_up_deg_)) > kCourseUpResetDeg))
+    course_up_deg_ = *cog_deg_;
+  // The scene turns with the heading: the bearing ring and the upright numbers follow it.
+  if (std::fabs(AngleDiffDeg(up_bearing_deg(), drawn_up_deg_)) > 0.01 ||
+      shown_orientation() != drawn_orientation_)
+    frame_dirty_ = targets_dirty_ = true;
+}
+
+PlanOrientation PlanView::shown_orientation() const {
+  if (!heading_deg_) return PlanOrientation::kHeadUp;
+  if (orientation_ == PlanOrientation::kCourseUp && !course_up_deg_)
+    return PlanOrientation::kHeadUp;
+  return orientation_;
+}
+
+double PlanView::up_bearing_deg() const {
+  switch (shown_orientation()) {
+    case PlanOrientation::kHeadUp:
+      return 0.0;
+    case PlanOrientation::kNorthUp:
+      return -*heading_deg_;
+    case PlanOrientation::kCourseUp:
+      return *course_up_deg_ - *heading_deg_;
+  }
+  return 0.0;
+}
+
+Eigen::Vector2d PlanView::ScreenOffset(double right_m, double up_m) const {
+  const Eigen::Vector2d up = AtBearing(up_bearing_deg(), 1.0);
+  const Eigen::Vector2d right(up.y(), -up.x());
+  return right_m * right + up_m * up;
+}
+
 double PlanView::MetresPerPixel() const {
   const double half_min_px = std::max(60.0, std::min(width(), height()) / 2.0);
   return range_nm_ * kMetresPerNauticalMile / (half_min_px - kBearingMarginPx);
@@ -221,7 +283,9 @@ QSize PlanView::DeviceSize() const {
 
 QPointF PlanView::PlanToWidget(const Eigen::Vector2d& plan_m) const {
   const double m_per_px = MetresPerPixel();
-  return {width() / 2.0 + plan_m.x() / m_per_px, height() / 2.0 - plan_m.y() / m_per_px};
+  const Eigen::Vector2d up = AtBearing(up_bearing_deg(), 1.0);
+  const Eigen::Vector2d right(up.y(), -up.x());
+  return {width() / 2.0 + plan_m.dot(right) / m_per_px, height() / 2.0 - plan_m.dot(up) / m_per_px};
 }
 
 int PlanView::TargetAt(const QPointF& pos) const {
@@ -240,7 +304,10 @@ int PlanView::TargetAt(const QPointF& pos) const {
 }
 
 void PlanView::UpdateCamera() {
-  renderer_->GetActiveCamera()->SetParallelScale(std::max(1, height()) / 2.0 * MetresPerPixel());
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  camera->SetParallelScale(std::max(1, height()) / 2.0 * MetresPerPixel());
+  const Eigen::Vector2d up = AtBearing(up_bearing_deg(), 1.0);
+  camera->SetViewUp(up.x(), up.y(), 0.0);
 }
 
 void PlanView::RebuildFrame() {
@@ -263,26 +330,32 @@ void PlanView::RebuildFrame() {
   };
 
   frame_lines_->Clear();
-  // Range rings, numbered just right of the heading line.
+  drawn_up_deg_ = up_bearing_deg();
+  drawn_orientation_ = shown_orientation();
+  // Range rings, numbered just right of the line straight up.
   const int rings = static_cast<int>(std::lround(range_m / ring_m));
   for (int i = 1; i <= rings; ++i) {
     const double r = ring_m * i;
     frame_lines_->Add(Circle({0.0, 0.0}, r, 96), colors_.range_ring);
     add_label(NmText(RingIntervalNm(range_nm_) * i),
-              AtBearing(4.0, r) + Eigen::Vector2d(3 * m_per_px, 3 * m_per_px), kRingTextPx,
-              colors_.plan_text, false);
+              AtBearing(drawn_up_deg_ + 4.0, r) + ScreenOffset(3 * m_per_px, 3 * m_per_px),
+              kRingTextPx, colors_.plan_text, false);
   }
-  // Bearing ring: ticks every 5 degrees, longer every 10, numbers every 30 (relative bearings:
-  // the display is head-up).
+  // Bearing ring: ticks every 5 degrees, longer every 10, numbers every 30; relative bearings
+  // head-up, true bearings north- and course-up (true bearing b lies at relative b - heading).
+  const double true_offset_deg =
+      shown_orientation() == PlanOrientation::kHeadUp ? 0.0 : -*heading_deg_;
   const double bearing_r = range_m + 4.0 * m_per_px;
   frame_lines_->Add(Circle({0.0, 0.0}, bearing_r, 144), colors_.bearing_ring);
   for (int deg = 0; deg < 360; deg += 5) {
+    const double at_deg = deg + true_offset_deg;
     const double tick_px = deg % 10 == 0 ? 8.0 : 4.0;
-    frame_lines_->Add({AtBearing(deg, bearing_r), AtBearing(deg, bearing_r + tick_px * m_per_px)},
-                      colors_.bearing_ring);
+    frame_lines_->Add(
+        {AtBearing(at_deg, bearing_r), AtBearing(at_deg, bearing_r + tick_px * m_per_px)},
+        colors_.bearing_ring);
     if (deg % 30 == 0) {
       add_label(QStringLiteral("%1").arg(deg, 3, 10, QLatin1Char('0')),
-                AtBearing(deg, bearing_r + 20.0 * m_per_px), kBearingTextPx, colors_.plan_text,
+                AtBearing(at_deg, bearing_r + 20.0 * m_per_px), kBearingTextPx, colors_.plan_text,
                 true);
     }
   }
@@ -305,18 +378,36 @@ void PlanView::RebuildFrame() {
   }
   zone_->Commit();
 
-  caption_->SetInput(tr("HEAD UP   %1 NM   rings %2 NM\nvectors %3 min %4")
-                         .arg(NmText(range_nm_), NmText(RingIntervalNm(range_nm_)))
-                         .arg(vector_min_)
-                         .arg(!true_vectors_      ? tr("relative")
-                              : own_motion_known_ ? tr("true")
-                                                  : tr("relative (own motion unknown)"))
-                         .toUtf8()
-                         .constData());
+  caption_->SetInput(
+      tr("%1   %2 NM   rings %3 NM\nvectors %4 min %5")
+          .arg(OrientationCaption(), NmText(range_nm_), NmText(RingIntervalNm(range_nm_)))
+          .arg(vector_min_)
+          .arg(!true_vectors_      ? tr("relative")
+               : own_motion_known_ ? tr("true")
+                                   : tr("relative (own motion unknown)"))
+          .toUtf8()
+          .constData());
   SetColor(caption_, colors_.plan_text);
   renderer_->SetBackground(colors_.plan_background.redF(), colors_.plan_background.greenF(),
                            colors_.plan_background.blueF());
   frame_dirty_ = false;
+}
+
+QString PlanView::OrientationCaption() const {
+  const PlanOrientation shown = shown_orientation();
+  if (shown != orientation_) {
+    return orientation_ == PlanOrientation::kNorthUp ? tr("HEAD UP (north-up: no heading)")
+                                                     : tr("HEAD UP (course-up: no heading)");
+  }
+  switch (shown) {
+    case PlanOrientation::kHeadUp:
+      return tr("HEAD UP");
+    case PlanOrientation::kNorthUp:
+      return tr("NORTH UP");
+    case PlanOrientation::kCourseUp:
+      return tr("COURSE UP %1").arg(std::lround(*course_up_deg_) % 360, 3, 10, QLatin1Char('0'));
+  }
+  return {};
 }
 
 void PlanView::RebuildTargets() {
@@ -375,8 +466,10 @@ void PlanView::RebuildTargets() {
       }
     }
     const double outer_m = alert ? radius_m * 1.35 : radius_m;  // clear of the doubled ring
-    symbols_->Add(StrokeNumber(id, at + Eigen::Vector2d(outer_m + 3 * m_per_px, radius_m * 0.4),
-                               kNumberHeightPx * m_per_px),
+    // The number beside the symbol, upright on the screen however the plan is turned.
+    const Eigen::Vector2d number_at = at + ScreenOffset(outer_m + 3 * m_per_px, radius_m * 0.4);
+    symbols_->Add(Turned(StrokeNumber(id, number_at, kNumberHeightPx * m_per_px), number_at,
+                         ScreenOffset(1.0, 0.0), ScreenOffset(0.0, 1.0)),
                   id == selected_id_ ? colors_.selected : color);
 
     const bool selected = id == selected_id_;

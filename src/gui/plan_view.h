@@ -37,11 +37,19 @@ struct PlanGuardZone {
   }
 };
 
+// Which way the plan is drawn (IEC 62388 §5.23): head-up (own heading up, relative
+// bearings), north-up (true north up, own ship turning on it) or course-up (own course over
+// ground up, re-referenced when the course has changed by 10 deg, as a radar's course-up
+// reset). North- and course-up need a valid heading: without one the plan is drawn head-up and
+// says so.
+enum class PlanOrientation { kHeadUp, kNorthUp, kCourseUp };
+
 // Range scales offered (NM, the radius of the outermost ring) and their ring spacing.
 const std::vector<double>& PlanRangesNm();
 double RingIntervalNm(double range_nm);
 
-// The plan (radar-like) view in VTK: own ship at the centre, head-up; range rings, a bearing
+// The plan (radar-like) view in VTK: own ship at the centre, head-, north- or course-up (the
+// whole scene turned by the VTK camera, labels kept upright); range rings, a bearing
 // ring, ARPA symbols for the targets (IEC 62288 / 62388: circle while tracked, broken circle
 // while acquiring, crossed when lost, square corners when selected), past-position dots,
 // course/speed vectors (true or relative), CPA point and line of the selected target. Alerts
@@ -88,6 +96,14 @@ class PlanView : public QWidget {
   int vector_minutes() const { return vector_min_; }
   void SetTrueVectors(bool true_vectors);
   bool true_vectors() const { return true_vectors_; }
+  void SetOrientation(PlanOrientation orientation);
+  PlanOrientation orientation() const { return orientation_; }
+  // Own ship's true heading and course over ground, each empty while unknown or stale.
+  void SetOwnShip(std::optional<double> heading_deg, std::optional<double> cog_deg);
+  // What is drawn: the orientation chosen, or head-up while its reference is unknown.
+  PlanOrientation shown_orientation() const;
+  // The relative bearing (clockwise from ahead) drawn straight up.
+  double up_bearing_deg() const;
 
   // Rebuilds what changed, renders at once and schedules a repaint; call it before grabbing
   // the widget. Does nothing while hidden: the scene is drawn when the widget shows again.
@@ -112,6 +128,8 @@ class PlanView : public QWidget {
 
  private:
   double MetresPerPixel() const;
+  // A screen-aligned offset (right, up; metres) as a plan vector: labels and numbers upright.
+  Eigen::Vector2d ScreenOffset(double right_m, double up_m) const;
   QSize DeviceSize() const;  // the widget in device pixels
   bool NeedsRender() const;  // the picture is stale: scene, colours or size changed
   void RenderImage();        // Render() without the repaint
@@ -119,6 +137,7 @@ class PlanView : public QWidget {
   void UpdateCamera();
   void RebuildFrame();  // rings, bearing ring, own ship, captions, guard zone
   std::vector<PlanBatch*> Batches() const;
+  QString OrientationCaption() const;
   void RebuildTargets();  // symbols, vectors, trails, labels, CPA
   void AddAisSymbols(double radius_m, double range_m);
   vtkTextActor* AddText(int size_px, bool world);
@@ -144,6 +163,12 @@ class PlanView : public QWidget {
   double range_nm_ = 2.0;  // the rig sees ships to about 2 NM
   int vector_min_ = 6;
   bool true_vectors_ = true;
+  PlanOrientation orientation_ = PlanOrientation::kHeadUp;
+  std::optional<double> heading_deg_;
+  std::optional<double> cog_deg_;
+  std::optional<double> course_up_deg_;  // the true course drawn up in course-up
+  double drawn_up_deg_ = 0.0;            // up_bearing_deg() of the last frame rebuild
+  PlanOrientation drawn_orientation_ = PlanOrientation::kHeadUp;  // and its shown_orientation()
   DisplayColors colors_;
   bool frame_dirty_ = true;
   bool targets_dirty_ = true;

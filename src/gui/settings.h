@@ -47,12 +47,14 @@ inline constexpr const char* kOverlayTargets = "video/overlay_targets";
 // (defaults: gui/video_overlays.h OverlaySwitches)
 
 // Plan view: range scale in NM (one of 0.25, 0.5, 1, 2, 3), vector time in minutes (1-12),
-// true (over ground) or relative vectors.
+// true (over ground) or relative vectors, orientation (gui/plan_view.h PlanOrientation).
 inline constexpr const char* kPlanRangeNm = "plan/range_nm";
 inline constexpr double kPlanRangeNmDefault = 2.0;
 inline constexpr const char* kPlanVectorMinutes = "plan/vector_minutes";
 inline constexpr int kPlanVectorMinutesDefault = 6;
 inline constexpr const char* kPlanTrueVectors = "plan/true_vectors";
 inline constexpr bool kPlanTrueVectorsDefault = true;
+inline constexpr const char* kPlanOrientation = "plan/orientation";  // head, north or course
+inline constexpr const char* kPlanOrientationDefault = "head";
 
 }  // namespace lookout::gui::settings

@@ -61,6 +61,7 @@ class PlanViewTest : public QObject {
   void WheelStepsThroughTheRangeScales();
   void AddsUpdatesAndRemovesById();
   void TargetsBeyondTheOuterRingAreNotShown();
+  void NorthAndCourseUpTurnThePlanByTheHeading();
   void SymbolGeometry();
   void ScreenshotsWithFortyTargets();
 
@@ -170,6 +171,45 @@ void PlanViewTest::TargetsBeyondTheOuterRingAreNotShown() {
   QCOMPARE(view_->TargetAt(view_->PlanToWidget({0.0, 1500.0})), 0);
   view_->SetRangeNm(1.0);
   QCOMPARE(view_->TargetAt(view_->PlanToWidget({0.0, 1500.0})), 8);
+}
+
+void PlanViewTest::NorthAndCourseUpTurnThePlanByTheHeading() {
+  const QPointF centre(view_->width() / 2.0, view_->height() / 2.0);
+  const double px_per_km =
+      view_->PlanToWidget({0.0, 0.0}).y() - view_->PlanToWidget({0.0, 1000.0}).y();
+  const QColor target = ColorsFor(Palette::kDay).target;
+  view_->SetTargets({MakeTarget(1, 0.0, 1000.0)});  // dead ahead, 1 km
+  // North-up without a heading: drawn head-up, and the caption says why.
+  view_->SetOrientation(PlanOrientation::kNorthUp);
+  QCOMPARE(view_->shown_orientation(), PlanOrientation::kHeadUp);
+  QVERIFY(std::fabs(view_->PlanToWidget({0.0, 1000.0}).y() - (centre.y() - px_per_km)) < 1e-6);
+  // Heading 090: what lies ahead lies east, to the right of own ship.
+  view_->SetOwnShip(90.0, 95.0);
+  QCOMPARE(view_->shown_orientation(), PlanOrientation::kNorthUp);
+  const QPointF east = view_->PlanToWidget({0.0, 1000.0});
+  QVERIFY(std::fabs(east.x() - (centre.x() + px_per_km)) < 1e-6);
+  QVERIFY(std::fabs(east.y() - centre.y()) < 1e-6);
+  QImage image = Rendered();
+  image.save(QDir(testing::OutputDir()).filePath(QStringLiteral("plan_view_north_up.png")));
+  QVERIFY(PixelsNear(image, east, 9, target) > 10);
+  QCOMPARE(PixelsNear(image, centre - QPointF(0.0, px_per_km), 5, target), 0);
+  QCOMPARE(view_->TargetAt(east), 1);
+  // Course-up on COG 120 (heading 090): relative bearing 030 is up. A 5 deg change of course
+  // keeps the picture still; 15 deg takes the new course.
+  view_->SetOrientation(PlanOrientation::kCourseUp);
+  view_->SetOwnShip(90.0, 120.0);
+  QCOMPARE(view_->shown_orientation(), PlanOrientation::kCourseUp);
+  QVERIFY(std::fabs(view_->up_bearing_deg() - 30.0) < 1e-9);
+  view_->SetOwnShip(90.0, 125.0);
+  QVERIFY(std::fabs(view_->up_bearing_deg() - 30.0) < 1e-9);
+  view_->SetOwnShip(90.0, 135.0);
+  QVERIFY(std::fabs(view_->up_bearing_deg() - 45.0) < 1e-9);
+  // Heading lost: back to head-up until it returns.
+  view_->SetOwnShip(std::nullopt, 135.0);
+  QCOMPARE(view_->shown_orientation(), PlanOrientation::kHeadUp);
+  QCOMPARE(view_->up_bearing_deg(), 0.0);
+  image = Rendered();
+  QVERIFY(PixelsNear(image, centre - QPointF(0.0, px_per_km), 9, target) > 10);
 }
 
 void PlanViewTest::SymbolGeometry() {

@@ -25,6 +25,7 @@ void BridgeOutput::Send(const FrameResult& r) {
   OwnShipFix fix;
   fix.heading_deg = r.own_ship.heading_deg;
   fix.position = r.own_ship.position;
+  fix.utc_s = r.own_ship.utc_s;
   for (const std::string& s :
        reporter_.Update(r.time_s, r.targets, r.alert_changes, r.alerts, fix, r.identities)) {
     if (output_) output_->Send(s);

@@ -18,6 +18,7 @@ void AddNavigation(const OwnShipState& state, double t, OwnShipInput* input) {
   if (snapshot.cog_deg.valid()) out.cog_deg = *snapshot.cog_deg.value;
   if (snapshot.sog_kn.valid()) out.sog_kn = *snapshot.sog_kn.value;
   if (snapshot.position.valid()) out.position = *snapshot.position.value;
+  if (snapshot.utc_s.valid()) out.utc_s = *snapshot.utc_s.value;
   if (out.sog_kn) {
     // Along the course over ground relative to the heading; without both, along the heading.
     // COG comes once a second and is held in between, while the heading turns on with the

@@ -31,6 +31,9 @@ struct OwnShipInput {
   // capture times is taken out of the right camera's rotation (Pipeline::ProcessFrame).
   std::optional<double> rot_deg_per_min;
   std::optional<LatLon> position;
+  // Seconds of the UTC day at the capture time: the GNSS's time carried on by the steady clock
+  // (the TTM's time of measurement).
+  std::optional<double> utc_s;
   std::string heading_source;  // the sentence it came from ("HEHDT"), or "truth", "given"
   // The AIS stations received up to the frame on the same navigation input, dead-reckoned to
   // its capture time (nav's AisTargetTable); the pipeline's fusion stage places and pairs them
