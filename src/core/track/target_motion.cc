@@ -20,9 +20,9 @@ double CourseDeg(const Eigen::Vector2d& v) {
 
 void DescribeMotion(const ConstantVelocityKalman& filter,
                     const std::optional<Eigen::Vector2d>& own_velocity_mps, bool motion_known,
-                    Target* target) {
+                    const Eigen::Vector2d& centre_offset_m, Target* target) {
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-  const Eigen::Vector2d p = filter.position();
+  const Eigen::Vector2d p = filter.position() + centre_offset_m;
   const Eigen::Matrix4d& cov = filter.covariance();
   target->xz_m = p;
   target->covariance = cov;

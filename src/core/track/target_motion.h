@@ -13,8 +13,10 @@ namespace lookout {
 // over ground and relative velocity = it - own velocity; without, the filter's velocity is the
 // relative one, the "true" figures repeat it and true_motion_valid is false.
 // `motion_known` false (still acquiring): position only, the motion figures are NaN.
+// `centre_offset_m` goes from the filter's reference point to the hull's centre (HullCentre):
+// position, range, bearing, CPA and BCR are the centre's; the covariance is the filter's.
 void DescribeMotion(const ConstantVelocityKalman& filter,
                     const std::optional<Eigen::Vector2d>& own_velocity_mps, bool motion_known,
-                    Target* target);
+                    const Eigen::Vector2d& centre_offset_m, Target* target);
 
 }  // namespace lookout

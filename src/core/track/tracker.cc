@@ -3,11 +3,13 @@
 #include "core/geometry/rotation.h"
 #include "core/track/cluster_tracks.h"
 #include "core/track/clustering.h"
+#include "core/track/hull_centre.h"
 #include "core/track/kalman.h"
 #include "core/track/ship_grouping.h"
 #include "core/track/target_motion.h"
 #include "core/track/target_numbers.h"
 #include "core/track/target_pairs.h"
+#include "core/util/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,6 +39,7 @@ struct TargetTrack {
   double next_trail_s = 0.0;
   bool updated = false;  // in the current frame
   double width_m = 0.0;  // apparent width across the line of sight, smoothed
+  HullCentre hull;       // where its centre lies from the filter's reference point
   // Levelled columns the target's clusters spanned in recent frames, relative to its centre's
   // column: a group seen anywhere on that span belongs to it even if those clusters are gone.
   std::deque<std::tuple<double, double, double>> spans;  // time, from, to
@@ -453,6 +456,8 @@ void Tracker::State::DescribeExtent(TargetTrack& target, const std::vector<int>&
   const auto [lev_min, lev_max] = LevelledSpan(members);
   const double centre_u = CentreColumn(target);
   target.spans.emplace_back(time_s, lev_min - centre_u, lev_max - centre_u);
+  target.hull.MeasureAcross((0.5 * (lev_min + lev_max) - centre_u) / focal_px *
+                            target.filter.position().norm());
   while (!target.spans.empty() && std::get<0>(target.spans.front()) < time_s - kSpanMemoryS) {
     target.spans.pop_front();
   }
@@ -609,7 +614,17 @@ void Tracker::State::Publish(const TrackerInput& input, const TrackerOptions& o)
   published.clear();
   for (TargetTrack& t : targets) {
     t.out.time_s = time_s;
-    DescribeMotion(t.filter, input.own_velocity_mps, t.out.state != TrackState::kAcquiring, &t.out);
+    // The hull's direction is its course over ground once the vector is valid (last frame's
+    // verdict) and it moves; without own ship's velocity the filter's is relative: none.
+    std::optional<Eigen::Vector2d> hull_direction;
+    const Eigen::Vector2d v = t.filter.velocity();
+    if (input.own_velocity_mps && t.out.vector_valid && v.norm() > kKnotMps) {
+      hull_direction = v.normalized();
+      t.hull.LearnAlongHull(t.filter.position(), *hull_direction);
+    }
+    const Eigen::Vector2d centre_offset = t.hull.Offset(t.filter.position(), hull_direction);
+    DescribeMotion(t.filter, input.own_velocity_mps, t.out.state != TrackState::kAcquiring,
+                   centre_offset, &t.out);
     t.out.vector_valid = VectorValid(t.out, o);
     t.out.aspect_deg = t.out.vector_valid
                            ? std::remainder(t.out.bearing_deg + 180.0 - t.out.course_deg, 360.0)
@@ -619,7 +634,7 @@ void Tracker::State::Publish(const TrackerInput& input, const TrackerOptions& o)
     t.out.confidence = std::min(1.0, recent_hits / frames) *
                        std::min(1.0, t.updates / static_cast<double>(kConfidenceFrames));
     if (t.updated && time_s >= t.next_trail_s && o.trail_points > 0) {
-      t.out.trail.push_back({time_s, t.filter.position()});
+      t.out.trail.push_back({time_s, t.out.xz_m});
       if (static_cast<int>(t.out.trail.size()) > o.trail_points)
         t.out.trail.erase(t.out.trail.begin());
       t.next_trail_s = time_s + o.trail_interval_s;
