@@ -220,14 +220,28 @@ bool VectorAgrees(const TrackRow& row, const TruthTarget& target,
   return std::abs(CourseErrorDeg(row.course_deg, target.course_deg)) <= options.valid_course_deg;
 }
 
-// The index into track.rows from which the track's vector is valid on target `t`: its row
-// lies on t and agrees with the truth, and so do all its rows for valid_hold_s after (half a
-// frame's slack); -1: never.
+// Whether every row carries the tracker's own verdict on its vector (the vector column).
+bool RowsFlagValidity(const std::vector<TrackRow>& rows) {
+  return !rows.empty() && std::all_of(rows.begin(), rows.end(),
+                                      [](const TrackRow& r) { return r.vector_valid.has_value(); });
+}
+
+// The index into track.rows from which the track's vector is valid on target `t`; -1: never.
+// With the tracker's verdict (`flagged`): its first row on t that it calls valid. Without
+// (older files): its first row on t that agrees with the truth, and so do all its rows for
+// valid_hold_s after (half a frame's slack).
 int ValidFrom(const Track& track, size_t t, const std::vector<TruthFrame>& truth,
               const std::vector<TrackRow>& rows, const std::vector<size_t>& row_frame,
-              const std::vector<int>& on, const TrackEvaluationOptions& options,
-              double interval_s) {
+              const std::vector<int>& on, const TrackEvaluationOptions& options, double interval_s,
+              bool flagged) {
   const int n = static_cast<int>(track.rows.size());
+  if (flagged) {
+    for (int i = 0; i < n; ++i) {
+      const size_t r = track.rows[i];
+      if (on[r] == static_cast<int>(t) && *rows[r].vector_valid) return i;
+    }
+    return -1;
+  }
   // The time up to which the rows agree without a break, from each row on.
   std::vector<double> agrees_until_s(n, kNan);
   for (int i = n - 1; i >= 0; --i) {
@@ -270,6 +284,7 @@ void ScoreVectors(const std::vector<TruthFrame>& truth, const std::vector<TrackR
   const size_t n_targets = out->targets.size();
   std::vector<VectorErrorSamples> samples(n_targets);
   VectorErrorSamples pooled;
+  const bool flagged = RowsFlagValidity(rows);
   for (TargetEvaluation& t : out->targets) t.first_valid_vector_s = kNan;
   for (const Track& track : assoc.tracks) {
     std::map<int, int> scored_rows_on;  // target -> rows of this track on it, scored frames
@@ -282,7 +297,8 @@ void ScoreVectors(const std::vector<TruthFrame>& truth, const std::vector<TrackR
       if (count < options.false_track_min_frames) continue;
       TargetEvaluation& target = out->targets[t];
       target.tracks_on.push_back(track.id);
-      const int from = ValidFrom(track, t, truth, rows, assoc.row_frame, on, options, interval_s);
+      const int from =
+          ValidFrom(track, t, truth, rows, assoc.row_frame, on, options, interval_s, flagged);
       if (from < 0) continue;
       const double valid_s = truth[assoc.row_frame[track.rows[from]]].time_s;
       if (std::isnan(target.first_valid_vector_s) || valid_s < target.first_valid_vector_s) {
@@ -291,7 +307,9 @@ void ScoreVectors(const std::vector<TruthFrame>& truth, const std::vector<TrackR
       for (size_t i = from; i < track.rows.size(); ++i) {
         const size_t r = track.rows[i];
         const TruthTarget& truth_target = truth[assoc.row_frame[r]].targets[t];
+        // With the verdict, the errors of the vectors the officer is shown as valid.
         if (on[r] != t || !IsScored(truth_target, options)) continue;
+        if (flagged && !*rows[r].vector_valid) continue;
         if (truth_target.speed_kn >= options.min_course_speed_kn) {
           const double e = CourseErrorDeg(rows[r].course_deg, truth_target.course_deg);
           samples[t].course_deg.push_back(e);
@@ -367,7 +385,11 @@ std::vector<MotFrame> MotFrames(const std::vector<TruthFrame>& truth,
   return frames;
 }
 
-std::string ValidVectorRule(const TrackEvaluationOptions& options) {
+std::string ValidVectorRule(const TrackEvaluationOptions& options, bool flagged) {
+  if (flagged) {
+    return "by the tracker's own verdict (the tracks file's vector column), errors over the "
+           "vectors it shows as valid";
+  }
   char text[256];
   std::snprintf(text, sizeof(text),
                 "against the truth (the tracks file has no validity flag): course within %g deg "
@@ -483,7 +505,7 @@ TrackEvaluation EvaluateTracks(const std::vector<TruthFrame>& truth,
                         : kNan;
 
   ScoreVectors(truth, rows, assoc, on, options, interval_s, &out);
-  out.valid_vector_rule = ValidVectorRule(options);
+  out.valid_vector_rule = ValidVectorRule(options, RowsFlagValidity(rows));
   const std::vector<MotFrame> mot = MotFrames(truth, rows, assoc, on, rows_of_frame, options);
   out.clear_mot = ComputeClearMot(mot);
   for (const MotSwitch& s : out.clear_mot.switch_events) {

@@ -30,9 +30,10 @@ struct TrackEvaluationOptions {
   int false_track_min_frames = 3;  // 1..100000
   // Course of slower targets is not scored: a drifting buoy has none.
   double min_course_speed_kn = 1.0;  // 0..100
-  // The tracks file has no validity flag nor course and speed s.d. yet, so a track's vector
-  // is judged valid against the truth: from the first row from which its course stays within
-  // valid_course_deg and its speed within valid_speed_kn of the truth for valid_hold_s.
+  // A track's vector is valid from its first row the tracker calls valid (the tracks file's
+  // vector column). Files written before that column are judged against the truth: from the
+  // first row from which its course stays within valid_course_deg and its speed within
+  // valid_speed_kn of the truth for valid_hold_s.
   double valid_course_deg = 3.0;  // 0..180
   double valid_speed_kn = 0.5;    // 0..100
   double valid_hold_s = 10.0;     // 0..3600

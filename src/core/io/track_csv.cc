@@ -38,22 +38,36 @@ constexpr size_t kLeading = std::size(kLeadingColumns);
 // After the numbers, who the target is (AIS fusion); files written before them lack these.
 constexpr const char* kIdentityColumns[] = {"source", "mmsi", "name"};
 constexpr size_t kNumbersEnd = kLeading + std::size(kNumberColumns);
-constexpr size_t kColumnCount = kNumbersEnd + std::size(kIdentityColumns);
+constexpr size_t kIdentityEnd = kNumbersEnd + std::size(kIdentityColumns);
+// Last, the tracker's verdict on the vector; files written before it lack the column.
+constexpr const char* kVectorColumn = "vector";
+constexpr size_t kColumnCount = kIdentityEnd + 1;
 
-std::string Header(bool identity = true) {
+// The columns of the three generations of the file: numbers only, with identity, with vector.
+enum class Layout { kNumbers, kIdentity, kFull };
+
+size_t ColumnsOf(Layout layout) {
+  return layout == Layout::kNumbers    ? kNumbersEnd
+         : layout == Layout::kIdentity ? kIdentityEnd
+                                       : kColumnCount;
+}
+
+std::string Header(Layout layout = Layout::kFull) {
   std::string header;
   for (const char* name : kLeadingColumns) header += std::string(header.empty() ? "" : ",") + name;
   for (const NumberColumn& c : kNumberColumns) header += std::string(",") + c.name;
-  if (identity) {
+  if (layout != Layout::kNumbers) {
     for (const char* name : kIdentityColumns) header += std::string(",") + name;
   }
+  if (layout == Layout::kFull) header += std::string(",") + kVectorColumn;
   return header;
 }
 
 const char* ColumnName(size_t column) {
   if (column < kLeading) return kLeadingColumns[column];
   if (column < kNumbersEnd) return kNumberColumns[column - kLeading].name;
-  return kIdentityColumns[column - kNumbersEnd];
+  if (column < kIdentityEnd) return kIdentityColumns[column - kNumbersEnd];
+  return kVectorColumn;
 }
 
 bool IsTrackState(std::string_view state) {
@@ -63,8 +77,8 @@ bool IsTrackState(std::string_view state) {
 // Reads one line of a tracks file; every error names the file, line and column.
 class RowParser {
  public:
-  RowParser(const std::string& path, int line, bool identity)
-      : path_(path), line_(line), identity_(identity) {}
+  RowParser(const std::string& path, int line, Layout layout)
+      : path_(path), line_(line), layout_(layout) {}
 
   TrackRow Parse(std::string_view text) const {
     std::vector<std::string_view> fields;
@@ -74,10 +88,10 @@ class RowParser {
       if (comma == std::string_view::npos) break;
       start = comma + 1;
     }
-    const size_t expected = identity_ ? kColumnCount : kNumbersEnd;
+    const size_t expected = ColumnsOf(layout_);
     if (fields.size() != expected) {
       throw Error(Where() + ": " + std::to_string(fields.size()) + " fields, expected " +
-                  std::to_string(expected) + " (" + Header(identity_) + ")");
+                  std::to_string(expected) + " (" + Header(layout_) + ")");
     }
     TrackRow row;
     row.frame = Whole<int64_t>(fields, 0);
@@ -88,12 +102,17 @@ class RowParser {
     for (size_t i = 0; i < std::size(kNumberColumns); ++i) {
       row.*kNumberColumns[i].field = Number(fields, kLeading + i, true);
     }
-    if (!identity_) return row;
+    if (layout_ == Layout::kNumbers) return row;
     row.source = fields[kNumbersEnd].empty() ? "camera" : std::string(fields[kNumbersEnd]);
     if (row.source != "camera" && row.source != "fused")
       Fail(kNumbersEnd, fields[kNumbersEnd], "is not camera or fused");
     if (!fields[kNumbersEnd + 1].empty()) row.mmsi = Whole<uint32_t>(fields, kNumbersEnd + 1);
     row.name = std::string(fields[kNumbersEnd + 2]);
+    if (layout_ == Layout::kIdentity) return row;
+    const std::string_view vector = fields[kIdentityEnd];
+    if (vector != "valid" && vector != "provisional")
+      Fail(kIdentityEnd, vector, "is not valid or provisional");
+    row.vector_valid = vector == "valid";
     return row;
   }
 
@@ -121,7 +140,7 @@ class RowParser {
 
   const std::string& path_;
   int line_;
-  bool identity_;
+  Layout layout_;
 };
 
 }  // namespace
@@ -145,16 +164,20 @@ void WriteTrackCsvRow(std::ostream& out, const TrackRow& row) {
   std::replace(name.begin(), name.end(), ',', ' ');  // 6-bit ASCII has commas; CSV does not
   out << ',' << (row.source.empty() ? "camera" : row.source) << ',';
   if (row.mmsi != 0) out << row.mmsi;
-  out << ',' << name << '\n';
+  out << ',' << name << ',' << (row.vector_valid.value_or(false) ? "valid" : "provisional") << '\n';
 }
 
 std::vector<TrackRow> ReadTrackCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw Error(path + ": tracks file not found or not readable");
   std::string line;
-  bool identity = true;
-  if (std::getline(in, line) && StripCarriageReturn(line) == Header(false)) identity = false;
-  if (identity && StripCarriageReturn(line) != Header()) {
+  std::optional<Layout> layout;
+  if (std::getline(in, line)) {
+    for (const Layout l : {Layout::kFull, Layout::kIdentity, Layout::kNumbers}) {
+      if (StripCarriageReturn(line) == Header(l)) layout = l;
+    }
+  }
+  if (!layout) {
     throw Error(path + ": line 1: expected the tracks header '" + Header() +
                 "' (a file written by lookout process)");
   }
@@ -162,7 +185,7 @@ std::vector<TrackRow> ReadTrackCsv(const std::string& path) {
   for (int number = 2; std::getline(in, line); ++number) {
     const std::string_view text = StripCarriageReturn(line);
     if (text.empty()) continue;
-    rows.push_back(RowParser(path, number, identity).Parse(text));
+    rows.push_back(RowParser(path, number, *layout).Parse(text));
   }
   return rows;
 }

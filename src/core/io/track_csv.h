@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,14 +30,18 @@ struct TrackRow {
   std::string source = "camera";
   uint32_t mmsi = 0;  // 0: none (an empty field)
   std::string name;   // commas become spaces
+  // The tracker's verdict (Target::vector_valid): course, speed, CPA and TCPA shown as valid;
+  // empty in files written before the column.
+  std::optional<bool> vector_valid;
 };
 
 // The header line: frame,time_s,id,state,range_m,bearing_deg,x_m,z_m,course_deg,speed_kn,
-// cpa_m,tcpa_s,length_m,confidence,source,mmsi,name
+// cpa_m,tcpa_s,length_m,confidence,source,mmsi,name,vector (valid or provisional)
 void WriteTrackCsvHeader(std::ostream& out);
 void WriteTrackCsvRow(std::ostream& out, const TrackRow& row);
 
-// Reads a tracks file, also one written before the identity columns (source "camera").
+// Reads a tracks file, also one written before the identity columns (source "camera") or the
+// vector column (vector_valid empty).
 // Throws lookout::Error naming the file, line and column of a bad field.
 std::vector<TrackRow> ReadTrackCsv(const std::string& path);
 

@@ -18,6 +18,7 @@ TrackRow ToTrackRow(const FrameResult& frame, const Target& target) {
   row.tcpa_s = target.tcpa_s;
   row.length_m = target.length_m;
   row.confidence = target.confidence;
+  row.vector_valid = target.vector_valid;
   for (const TargetIdentity& identity : frame.identities) {
     if (identity.target_id != target.id || identity.source != TargetSource::kFused) continue;
     row.source = TargetSourceName(identity.source);

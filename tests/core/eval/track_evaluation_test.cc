@@ -412,6 +412,32 @@ TEST(EvaluateTracks, TimeToValidVectorAndErrorsOnceValid) {
   EXPECT_NEAR(EvaluateTracks(truth, rows, shorter).targets[0].first_valid_vector_s, 5.0, 1e-9);
 }
 
+// With the tracker's own verdict in the file, a vector is valid when the tracker says so, and
+// the errors are those of the vectors it shows as valid: here from 20 s, with a second at 30 s
+// it took back (9 deg off) left out.
+TEST(EvaluateTracks, TheTrackersVerdictDecidesWhenItHasOne) {
+  const auto truth = Truth({{"crosser", -1200, 2000, 100, 15}}, 40, 12);
+  std::vector<TrackRow> rows;
+  AddTrack(truth, 0, 2, 20, 400, &rows, [](TrackRow* r) {
+    const double t = r->time_s;
+    const bool taken_back = t >= 30.0 && t < 31.0;
+    r->vector_valid = t >= 20.0 && !taken_back;
+    r->course_deg += t < 20.0 ? 5.0 : taken_back ? 9.0 : 1.0;
+  });
+  const TrackEvaluation e = EvaluateTracks(truth, rows, {});
+  const TargetEvaluation& t = e.targets[0];
+  EXPECT_NEAR(t.first_valid_vector_s, 20.0, 1e-9);
+  EXPECT_NEAR(t.vector_errors.course_deg.median, 1.0, 1e-9);
+  EXPECT_NEAR(t.vector_errors.course_deg.p95, 1.0, 1e-9);
+  EXPECT_THAT(e.valid_vector_rule, HasSubstr("own verdict"));
+  // Never called valid: none, though the vector agrees with the truth all along.
+  for (TrackRow& r : rows) {
+    r.vector_valid = false;
+    r.course_deg = truth[static_cast<size_t>(r.frame)].targets[0].course_deg;
+  }
+  EXPECT_TRUE(std::isnan(EvaluateTracks(truth, rows, {}).targets[0].first_valid_vector_s));
+}
+
 TEST(EvaluateTracks, SlowTargetsVectorIsItsSpeedOnly) {
   // A buoy (0.5 kn drift, below min_course_speed_kn): any course, speed within 0.5 kn.
   const auto truth = Truth({{"buoy", 200, 800, 45, 0.5}}, 15, 10);

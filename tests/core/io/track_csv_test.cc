@@ -25,6 +25,9 @@ constexpr const char* kHeader =
 constexpr const char* kHeaderWithIdentity =
     "frame,time_s,id,state,range_m,bearing_deg,x_m,z_m,course_deg,speed_kn,cpa_m,tcpa_s,"
     "length_m,confidence,source,mmsi,name";
+constexpr const char* kHeaderWithVector =
+    "frame,time_s,id,state,range_m,bearing_deg,x_m,z_m,course_deg,speed_kn,cpa_m,tcpa_s,"
+    "length_m,confidence,source,mmsi,name,vector";
 
 fs::path TempFile(const std::string& name) {
   return fs::temp_directory_path() / ("lookout_track_csv_" + std::to_string(getpid()) + "_" + name);
@@ -65,7 +68,36 @@ TrackRow ExampleRow() {
 TEST(TrackCsv, HeaderIsTheDocumentedOne) {
   std::ostringstream out;
   WriteTrackCsvHeader(out);
-  EXPECT_EQ(out.str(), std::string(kHeaderWithIdentity) + "\n");
+  EXPECT_EQ(out.str(), std::string(kHeaderWithVector) + "\n");
+}
+
+TEST(TrackCsv, VectorVerdictRoundTripsAndOlderFilesHaveNone) {
+  TrackRow valid = ExampleRow();
+  valid.vector_valid = true;
+  TrackRow provisional = ExampleRow();
+  provisional.vector_valid = false;
+  const fs::path path = TempFile("vector.csv");
+  {
+    std::ofstream out(path);
+    WriteTrackCsvHeader(out);
+    WriteTrackCsvRow(out, valid);
+    WriteTrackCsvRow(out, provisional);
+  }
+  const std::vector<TrackRow> rows = ReadTrackCsv(path.string());
+  fs::remove(path);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].vector_valid, std::optional<bool>(true));
+  EXPECT_EQ(rows[1].vector_valid, std::optional<bool>(false));
+  // A file of the identity generation reads without a verdict.
+  const fs::path older = TempFile("older.csv");
+  std::ofstream(older) << kHeaderWithIdentity << "\n0,0.0,3,lost,1,2,3,4,,6,7,8,9,1,camera,,\n";
+  const std::vector<TrackRow> old_rows = ReadTrackCsv(older.string());
+  fs::remove(older);
+  ASSERT_EQ(old_rows.size(), 1u);
+  EXPECT_FALSE(old_rows[0].vector_valid.has_value());
+  EXPECT_THAT(ErrorOf(std::string(kHeaderWithVector) +
+                      "\n0,0.0,1,lost,1,2,3,4,5,6,7,8,9,1,camera,,,maybe\n"),
+              HasSubstr("column 18 (vector): 'maybe' is not valid or provisional"));
 }
 
 TEST(TrackCsv, IdentityRoundTrips) {
@@ -90,9 +122,9 @@ TEST(TrackCsv, IdentityRoundTrips) {
   EXPECT_EQ(rows[1].source, "camera");
   EXPECT_EQ(rows[1].mmsi, 0u);
   EXPECT_EQ(rows[1].name, "");
-  EXPECT_THAT(
-      ErrorOf(std::string(kHeaderWithIdentity) + "\n0,0.0,1,lost,1,2,3,4,5,6,7,8,9,1,radar,,\n"),
-      HasSubstr("column 15 (source): 'radar' is not camera or fused"));
+  EXPECT_THAT(ErrorOf(std::string(kHeaderWithVector) +
+                      "\n0,0.0,1,lost,1,2,3,4,5,6,7,8,9,1,radar,,,valid\n"),
+              HasSubstr("column 15 (source): 'radar' is not camera or fused"));
 }
 
 TEST(TrackCsv, RoundTripKeepsValuesAndNan) {
