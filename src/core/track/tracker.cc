@@ -24,16 +24,28 @@ namespace {
 
 constexpr double kInitialVelocitySdMps = 8.0;  // ~16 kn: anything from a buoy to a ferry
 constexpr double kOffsetGain = 0.05;           // how fast a member's place on the hull adapts
+// A new member is placed from the mean of its first frames before it moves the centre: placed
+// from one frame, each newcomer would shift the reference point by its range noise over the
+// member count, and with members coming and going the point would wander (110 m in 80 s on a
+// ship at 2-2.7 km, a speed 2.5 kn low).
+constexpr int kPlaceSettleFrames = 20;
 constexpr double kGate1D2 = 10.8;              // chi-square, 1 dof, 99.9 %
 constexpr int kConfidenceFrames = 16;
 constexpr double kLengthGain = 0.1;
 constexpr int kSuppressed = -1;  // cluster track of a cancelled target
 
+// A member cluster's place on the hull, from the reference point.
+struct HullPlace {
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();
+  int samples = 0;  // frames it was learnt over
+  bool settled() const { return samples >= kPlaceSettleFrames; }
+};
+
 struct TargetTrack {
   Target out;
   ConstantVelocityKalman filter;
   double last_update_s = 0.0;
-  std::map<int, Eigen::Vector2d> offsets;  // member cluster track -> its place from the centre
+  std::map<int, HullPlace> offsets;  // member cluster track -> its place on the hull
   unsigned recent = 0;                     // one bit per frame, set when measured
   int updates = 0;
   double next_trail_s = 0.0;
@@ -141,20 +153,30 @@ struct Tracker::State {
 
   // The centre as the members that the target already knows place it, each at its learnt
   // place on the ship: their plain mean, so that learning the places against it (below)
-  // leaves their common part unchanged. Members that disagree with the others' median by
-  // more than group_range_sigmas of the stereo error (a mismatch that joined the group) are
-  // left out and marked in `inlier`. Fresh, and flagged so, when the target knows none.
+  // leaves their common part unchanged; only the settled places count once there are any
+  // (kPlaceSettleFrames). Members that disagree with the others' median by more than
+  // group_range_sigmas of the stereo error (a mismatch that joined the group) are left out
+  // and not marked in `inlier`; unsettled places are marked, to go on learning. Fresh, and
+  // flagged so, when the target knows none.
   Eigen::Vector2d Centre(const TargetTrack& target, const std::vector<int>& members,
                          const TrackerOptions& o, bool* known, std::vector<char>* inlier) const {
     const auto& tracks = clusters.tracks();
     inlier->assign(members.size(), 0);
-    std::vector<Eigen::Vector2d> estimates(members.size());
-    std::vector<double> xs, zs;
+    std::vector<const HullPlace*> places(members.size(), nullptr);
+    bool any_settled = false;
     for (size_t i = 0; i < members.size(); ++i) {
       const auto it = target.offsets.find(tracks[members[i]].id);
       if (it == target.offsets.end()) continue;
-      estimates[i] = tracks[members[i]].xz_m - it->second;
+      places[i] = &it->second;
+      any_settled = any_settled || it->second.settled();
+    }
+    std::vector<Eigen::Vector2d> estimates(members.size());
+    std::vector<double> xs, zs;
+    for (size_t i = 0; i < members.size(); ++i) {
+      if (!places[i]) continue;
       (*inlier)[i] = 1;
+      if (any_settled && !places[i]->settled()) continue;  // learns, but does not move it yet
+      estimates[i] = tracks[members[i]].xz_m - places[i]->offset;
       xs.push_back(estimates[i].x());
       zs.push_back(estimates[i].y());
     }
@@ -168,7 +190,7 @@ struct Tracker::State {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     int count = 0;
     for (size_t i = 0; i < members.size(); ++i) {
-      if (!(*inlier)[i]) continue;
+      if (!(*inlier)[i] || (any_settled && !places[i]->settled())) continue;
       if ((estimates[i] - median).norm() > limit) {
         (*inlier)[i] = 0;
         continue;
@@ -258,7 +280,7 @@ void Tracker::State::FollowOwnShip(const TrackerInput& input, double dt, const T
     t.updated = false;
     if (turn_deg == 0.0) continue;
     t.filter.Turn(-turn_deg);
-    for (auto& [id, offset] : t.offsets) offset = TurnBearing(offset, -turn_deg);
+    for (auto& [id, place] : t.offsets) place.offset = TurnBearing(place.offset, -turn_deg);
     for (TrailPoint& p : t.out.trail) p.xz_m = TurnBearing(p.xz_m, -turn_deg);
   }
   clusters.Turn(-turn_deg, focal_px);
@@ -394,14 +416,22 @@ void Tracker::State::UpdateTargets(std::vector<ShipMeasurement>& ships, const Tr
     }
     // Each member's place on the ship, learnt against this frame's measured centre (never
     // against the filter's estimate: that feedback would let the estimate confirm itself).
-    // Inliers move by equal shares of their disagreement with the plain mean, which sums to
-    // zero: the reference point stays where it is. New members are placed as they are seen.
+    // Settled inliers move by equal shares of their disagreement with the plain mean, which
+    // sums to zero: the reference point stays where it is. New members are placed at the mean
+    // of what their first frames say, and settle.
     for (size_t i = 0; i < members.size(); ++i) {
       ClusterTrack& t = tracks[members[i]];
       t.target_id = target.out.id;
       const Eigen::Vector2d offset = t.xz_m - centre;
-      auto [it, inserted] = target.offsets.emplace(t.id, offset);
-      if (!inserted && inlier[i]) it->second += kOffsetGain * (offset - it->second);
+      auto [it, inserted] = target.offsets.emplace(t.id, HullPlace{offset, 1});
+      HullPlace& place = it->second;
+      if (inserted) continue;
+      if (!place.settled()) {
+        place.offset += (offset - place.offset) / (place.samples + 1.0);
+        ++place.samples;
+      } else if (inlier[i]) {
+        place.offset += kOffsetGain * (offset - place.offset);
+      }
     }
     DescribeExtent(target, members);
   }
