@@ -41,12 +41,13 @@ Eigen::Vector2d HullCentre::Offset(const Eigen::Vector2d& reference_xz,
                                    const std::optional<Eigen::Vector2d>& heading_unit) const {
   if (reference_xz.norm() < 1.0) return Eigen::Vector2d::Zero();
   const Eigen::Vector2d across = AcrossUnit(reference_xz);
-  if (along_hull_m_ && heading_unit && heading_unit->allFinite()) {
-    const Eigen::Vector2d offset = *along_hull_m_ * *heading_unit;
-    const Eigen::Vector2d across_part = offset.dot(across) * across;
-    return across_part + along_weight_ * (offset - across_part);
-  }
-  return across_m_ ? Eigen::Vector2d(*across_m_ * across) : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d across_part =
+      across_m_ ? Eigen::Vector2d(*across_m_ * across) : Eigen::Vector2d::Zero();
+  if (!along_hull_m_ || !heading_unit || !heading_unit->allFinite()) return across_part;
+  // Across the line of sight as the extent shows it; along it from the place on the hull. The
+  // bearing then does not follow the noise of the course, which turns the hull's direction.
+  const Eigen::Vector2d along = reference_xz.normalized();
+  return across_part + along_weight_ * *along_hull_m_ * heading_unit->dot(along) * along;
 }
 
 }  // namespace lookout

@@ -23,8 +23,8 @@ class HullCentre {
   // learnt within 30 deg of end-on, where the across extent says little.
   void LearnAlongHull(const Eigen::Vector2d& reference_xz, const Eigen::Vector2d& heading_unit);
   // The offset from the reference point at `reference_xz` to the centre in the world frame:
-  // along the hull once its place is learnt and the direction known, else across the line of
-  // sight only; zero before any extent.
+  // across the line of sight from the extent, and along it from the place on the hull once
+  // that is learnt and the direction known; zero before any extent.
   Eigen::Vector2d Offset(const Eigen::Vector2d& reference_xz,
                          const std::optional<Eigen::Vector2d>& heading_unit) const;
   std::optional<double> along_hull_m() const { return along_hull_m_; }

@@ -29,7 +29,7 @@ constexpr double kOffsetGain = 0.05;           // how fast a member's place on t
 // member count, and with members coming and going the point would wander (110 m in 80 s on a
 // ship at 2-2.7 km, a speed 2.5 kn low).
 constexpr int kPlaceSettleFrames = 20;
-constexpr double kGate1D2 = 10.8;              // chi-square, 1 dof, 99.9 %
+constexpr double kGate1D2 = 10.8;  // chi-square, 1 dof, 99.9 %
 constexpr int kConfidenceFrames = 16;
 constexpr double kLengthGain = 0.1;
 constexpr int kSuppressed = -1;  // cluster track of a cancelled target
@@ -46,7 +46,7 @@ struct TargetTrack {
   ConstantVelocityKalman filter;
   double last_update_s = 0.0;
   std::map<int, HullPlace> offsets;  // member cluster track -> its place on the hull
-  unsigned recent = 0;                     // one bit per frame, set when measured
+  unsigned recent = 0;               // one bit per frame, set when measured
   int updates = 0;
   double next_trail_s = 0.0;
   bool updated = false;  // in the current frame
