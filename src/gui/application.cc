@@ -33,6 +33,7 @@ struct CommandLine {
   int after_frames = 1;
   std::optional<Palette> palette;
   bool levelled = false;
+  QString plan_orientation;  // --plan: head, north or course; empty: as last used
   bool options_panel = false;
 };
 
@@ -93,6 +94,13 @@ std::optional<CommandLine> ParseCommandLine(const QApplication& app) {
   parser.addOption(screenshot_option);
   parser.addOption(after_frames_option);
   parser.addOption(palette_option);
+  const QCommandLineOption plan_option(
+      QStringLiteral("plan"),
+      QCoreApplication::translate("main",
+                                  "Plan view orientation: head (head-up), north (north-up) or "
+                                  "course (course-up); north and course need own heading."),
+      QStringLiteral("orientation"));
+  parser.addOption(plan_option);
   parser.process(app);  // --help, --version and unknown options exit here
 
   CommandLine line;
@@ -146,6 +154,15 @@ std::optional<CommandLine> ParseCommandLine(const QApplication& app) {
     PrintError(QStringLiteral("--after-frames only makes sense with --screenshot"));
     return std::nullopt;
   }
+  if (parser.isSet(plan_option)) {
+    line.plan_orientation = parser.value(plan_option);
+    if (!QStringList{QStringLiteral("head"), QStringLiteral("north"), QStringLiteral("course")}
+             .contains(line.plan_orientation)) {
+      PrintError(QStringLiteral("--plan wants head, north or course, got '%1'")
+                     .arg(line.plan_orientation));
+      return std::nullopt;
+    }
+  }
   if (parser.isSet(palette_option)) {
     line.palette = ParsePalette(parser.value(palette_option));
     if (!line.palette) {
@@ -191,6 +208,7 @@ int RunApplication(int argc, char** argv) {
                      [&window] { window.SaveLayout(); });
   }
   if (line->levelled) window.SetLevelledVideo(true);
+  if (!line->plan_orientation.isEmpty()) window.SetPlanOrientation(line->plan_orientation);
   if (line->options_panel) window.ShowOptionsPanel(true);
   window.show();
 

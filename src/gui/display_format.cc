@@ -43,6 +43,11 @@ QString FormatAngle(double angle_deg) {
   return QStringLiteral("%1°").arg(degrees, 3, 10, QLatin1Char('0'));
 }
 
+QString FormatDirection(double angle_deg, const std::optional<double>& heading_deg) {
+  if (!heading_deg || !std::isfinite(angle_deg)) return FormatAngle(angle_deg);
+  return FormatAngle(angle_deg + *heading_deg) + QLatin1Char('T');
+}
+
 QString FormatSpeed(double speed_kn) {
   if (!std::isfinite(speed_kn)) return kUnknown;
   return QStringLiteral("%1 kn").arg(speed_kn, 0, 'f', 1);

@@ -81,6 +81,8 @@ class MainWindow : public QMainWindow {
   // Window geometry, docks and view settings from QSettings / into it.
   // View ▸ Levelled video (Fig. 7-1b).
   void SetLevelledVideo(bool levelled);
+  // "head", "north" or "course", as View > Plan orientation.
+  void SetPlanOrientation(const QString& orientation);
   void RestoreLayout();
   void SaveLayout() const;
   // Shows the newest frame now and renders the plan view: call before grabbing the window.

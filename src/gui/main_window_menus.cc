@@ -256,6 +256,10 @@ QWidget* MainWindow::OpenHullPointsWizard() {
 
 void MainWindow::SetLevelledVideo(bool levelled) { levelled_action_->setChecked(levelled); }
 
+void MainWindow::SetPlanOrientation(const QString& orientation) {
+  ChooseText(orientation_group_, orientation);
+}
+
 void MainWindow::RestoreLayout() {
   QSettings s;
   restoreGeometry(s.value(settings::kWindowGeometry).toByteArray());

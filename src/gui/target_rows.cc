@@ -29,7 +29,7 @@ Target AisTarget(const AisContact& c, double time_s) {
 std::vector<TargetRow> CameraRows(const std::vector<Target>& targets) {
   std::vector<TargetRow> rows;
   rows.reserve(targets.size());
-  for (const Target& t : targets) rows.push_back({t, TargetSource::kCamera, 0, {}, false});
+  for (const Target& t : targets) rows.push_back({t, TargetSource::kCamera, 0, {}, false, {}});
   return rows;
 }
 
@@ -48,9 +48,14 @@ std::vector<TargetRow> MakeTargetRows(const FrameResult& r) {
   }
   for (const AisContact& c : r.ais) {
     if (c.fused_target != 0 || !c.placed) continue;
-    rows.push_back(
-        {AisTarget(c, r.time_s), TargetSource::kAis, c.mmsi, QString::fromStdString(c.name), true});
+    rows.push_back({AisTarget(c, r.time_s),
+                    TargetSource::kAis,
+                    c.mmsi,
+                    QString::fromStdString(c.name),
+                    true,
+                    {}});
   }
+  for (TargetRow& row : rows) row.heading_deg = r.own_ship.heading_deg;
   return rows;
 }
 

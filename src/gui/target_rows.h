@@ -5,6 +5,7 @@
 #include "core/track/target.h"
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <QString>
@@ -21,6 +22,9 @@ struct TargetRow {
   // The frame had AIS at all: a camera target without a partner is then marked "no AIS",
   // the small craft that AIS (and often radar) miss.
   bool ais_present = false;
+  // Own ship's true heading at the frame: bearing and course are shown true ("T"); empty:
+  // shown from own heading (the target's own figures are always relative to it).
+  std::optional<double> heading_deg;
 };
 
 // AIS-only rows are numbered by their MMSI, negative so no target number can clash.

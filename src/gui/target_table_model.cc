@@ -118,11 +118,11 @@ QString CellText(const TargetRow& row, int column) {
     case TargetTableModel::kRangeM:
       return FormatRangeMetres(t.range_m);
     case TargetTableModel::kBearing:
-      return FormatAngle(t.bearing_deg);
+      return FormatDirection(t.bearing_deg, row.heading_deg);
     case TargetTableModel::kCourse:
       // A target all but stopped (a buoy, a drifting boat) has no course to speak of.
       if (t.vector_valid && t.speed_kn < kMinCourseSpeedKn) return QObject::tr("drifting");
-      return FormatAngle(t.course_deg) +
+      return FormatDirection(t.course_deg, row.heading_deg) +
              (with_sd ? Plusminus(t.course_sd_deg, 0, QStringLiteral("°")) : QString());
     case TargetTableModel::kSpeed:
       return FormatSpeed(t.speed_kn) +
@@ -259,9 +259,11 @@ QVariant TargetTableModel::headerData(int section, Qt::Orientation orientation, 
   if (role == Qt::ToolTipRole) {
     switch (section) {
       case kCourse:
-        return tr("Course over ground, clockwise from own heading");
+        return tr(
+            "Course over ground: true (T) while own heading is known, else clockwise from "
+            "own heading");
       case kBearing:
-        return tr("Bearing clockwise from own heading");
+        return tr("Bearing: true (T) while own heading is known, else clockwise from own heading");
       case kCpa:
         return tr("Closest point of approach");
       case kTcpa:

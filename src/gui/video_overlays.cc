@@ -163,8 +163,9 @@ void PaintTargets(QPainter& painter, const OverlayPane& pane, const FrameResult&
     const QColor* frame = alert ? &*alert : target.id == selected_id ? &colors.selected : nullptr;
     const auto name = names.find(target.id);
     PaintLabel(painter, box_of(target),
-               TargetLabel(target, name == names.end() ? QString() : name->second), pane.clip,
-               colors, frame, &taken);
+               TargetLabel(target, name == names.end() ? QString() : name->second,
+                           result.own_ship.heading_deg),
+               pane.clip, colors, frame, &taken);
   };
   if (selected) label(static_cast<size_t>(selected - targets.data()));
   for (size_t i = 0; i < targets.size(); ++i) {
@@ -177,14 +178,16 @@ void PaintTargets(QPainter& painter, const OverlayPane& pane, const FrameResult&
 
 }  // namespace
 
-QString TargetLabel(const Target& target, const QString& ais_name) {
+QString TargetLabel(const Target& target, const QString& ais_name,
+                    const std::optional<double>& heading_deg) {
   // The vector in parentheses until it is valid: provisional.
-  QString vector =
-      QStringLiteral("%1  %2").arg(FormatSpeed(target.speed_kn), FormatAngle(target.course_deg));
+  QString vector = QStringLiteral("%1  %2").arg(FormatSpeed(target.speed_kn),
+                                                FormatDirection(target.course_deg, heading_deg));
   if (!target.vector_valid) vector = QStringLiteral("(%1)").arg(vector);
   QString text = QStringLiteral("%1  %2  %3\n%4")
                      .arg(target.id)
-                     .arg(FormatRangeNm(target.range_m), FormatAngle(target.bearing_deg), vector);
+                     .arg(FormatRangeNm(target.range_m),
+                          FormatDirection(target.bearing_deg, heading_deg), vector);
   if (!ais_name.isEmpty()) text += QLatin1Char('\n') + ais_name;
   return text;
 }

@@ -4,6 +4,8 @@
 #include "gui/display_colors.h"
 #include "gui/display_frame.h"
 
+#include <optional>
+
 #include <QPainter>
 #include <QRectF>
 #include <QTransform>
@@ -35,6 +37,8 @@ void PaintOverlays(QPainter& painter, const OverlayPane& pane, const DisplayFram
 
 // The label of a target box: number, range, bearing, speed and course (in parentheses until the
 // vector is valid), and the AIS name of a fused target.
-QString TargetLabel(const Target& target, const QString& ais_name = {});
+// `heading_deg`: own true heading, to show bearing and course true ("T"; FormatDirection).
+QString TargetLabel(const Target& target, const QString& ais_name = {},
+                    const std::optional<double>& heading_deg = std::nullopt);
 
 }  // namespace lookout::gui

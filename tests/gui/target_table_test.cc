@@ -105,10 +105,15 @@ void TargetTableTest::CellsReadAsTheOfficerExpects() {
 
   // A fused target and an AIS-only station (issue 18); a camera target without a partner is
   // marked once AIS is about.
-  TargetRow fused{MakeTarget(15, 1200.0), TargetSource::kFused, 211876540, "BALTIC STAR", true};
-  TargetRow alone{MakeTarget(16, 600.0), TargetSource::kCamera, 0, {}, true};
-  TargetRow ais{MakeTarget(AisRowId(219004567), 2600.0), TargetSource::kAis, 219004567, {}, true};
+  TargetRow fused{MakeTarget(15, 1200.0), TargetSource::kFused, 211876540, "BALTIC STAR", true, {}};
+  TargetRow alone{MakeTarget(16, 600.0), TargetSource::kCamera, 0, {}, true, {}};
+  TargetRow ais{
+      MakeTarget(AisRowId(219004567), 2600.0), TargetSource::kAis, 219004567, {}, true, {}};
+  fused.heading_deg = 40.0;  // own heading known: bearing and course true, as radar shows them
   model.SetRows({fused, alone, ais});
+  QCOMPARE(Cell(&model, 0, TargetTableModel::kBearing), QStringLiteral("045°T"));
+  QVERIFY(Cell(&model, 0, TargetTableModel::kCourse).startsWith(QStringLiteral("040°T")));
+  QCOMPARE(Cell(&model, 1, TargetTableModel::kBearing), QStringLiteral("005°"));
   QCOMPARE(Cell(&model, 0, TargetTableModel::kSource), QStringLiteral("camera + AIS"));
   QCOMPARE(Cell(&model, 0, TargetTableModel::kName), QStringLiteral("BALTIC STAR (211876540)"));
   QCOMPARE(Cell(&model, 1, TargetTableModel::kSource), QStringLiteral("camera, no AIS"));
