@@ -1,5 +1,6 @@
 #include "gui/plan_view.h"
 
+#include "core/nav/angles.h"
 #include "gui/display_format.h"
 #include "gui/mouse_position.h"
 #include "gui/plan_batch.h"
@@ -49,8 +50,6 @@ void PlaceWorld(vtkTextActor* actor, const Eigen::Vector2d& at) {
 }
 
 QString NmText(double nm) { return QString::number(nm, 'g', 3); }
-
-double AngleDiffDeg(double a, double b) { return std::remainder(a - b, 360.0); }
 
 // Polylines drawn in screen axes about `anchor` (x right, y up) turned onto the plan, where
 // screen right and up are `right` and `up`.
@@ -237,10 +236,10 @@ void PlanView::SetOwnShip(std::optional<double> heading_deg, std::optional<doubl
   heading_deg_ = heading_deg;
   cog_deg_ = cog_deg;
   if (orientation_ == PlanOrientation::kCourseUp && cog_deg_ &&
-      (!course_up_deg_ || std::fabs(AngleDiffDeg(*cog_deg_, *course_up_deg_)) > kCourseUpResetDeg))
+      (!course_up_deg_ || std::fabs(WrapDeg180(*cog_deg_ - *course_up_deg_)) > kCourseUpResetDeg))
     course_up_deg_ = *cog_deg_;
   // The scene turns with the heading: the bearing ring and the upright numbers follow it.
-  if (std::fabs(AngleDiffDeg(up_bearing_deg(), drawn_up_deg_)) > 0.01 ||
+  if (std::fabs(WrapDeg180(up_bearing_deg() - drawn_up_deg_)) > 0.01 ||
       shown_orientation() != drawn_orientation_)
     frame_dirty_ = targets_dirty_ = true;
 }
@@ -283,8 +282,7 @@ QSize PlanView::DeviceSize() const {
 
 QPointF PlanView::PlanToWidget(const Eigen::Vector2d& plan_m) const {
   const double m_per_px = MetresPerPixel();
-  const Eigen::Vector2d up = AtBearing(up_bearing_deg(), 1.0);
-  const Eigen::Vector2d right(up.y(), -up.x());
+  const Eigen::Vector2d right = ScreenOffset(1.0, 0.0), up = ScreenOffset(0.0, 1.0);
   return {width() / 2.0 + plan_m.dot(right) / m_per_px, height() / 2.0 - plan_m.dot(up) / m_per_px};
 }
 
@@ -306,7 +304,7 @@ int PlanView::TargetAt(const QPointF& pos) const {
 void PlanView::UpdateCamera() {
   vtkCamera* camera = renderer_->GetActiveCamera();
   camera->SetParallelScale(std::max(1, height()) / 2.0 * MetresPerPixel());
-  const Eigen::Vector2d up = AtBearing(up_bearing_deg(), 1.0);
+  const Eigen::Vector2d up = ScreenOffset(0.0, 1.0);
   camera->SetViewUp(up.x(), up.y(), 0.0);
 }
 

@@ -277,14 +277,15 @@ struct VectorErrorSamples {
   }
 };
 
-// Fragmentation, valid vectors and their errors for every target.
+// Fragmentation, valid vectors and their errors for every target; `flagged`: the rows carry
+// the tracker's verdict (RowsFlagValidity).
 void ScoreVectors(const std::vector<TruthFrame>& truth, const std::vector<TrackRow>& rows,
                   const TrackAssociation& assoc, const std::vector<int>& on,
-                  const TrackEvaluationOptions& options, double interval_s, TrackEvaluation* out) {
+                  const TrackEvaluationOptions& options, double interval_s, bool flagged,
+                  TrackEvaluation* out) {
   const size_t n_targets = out->targets.size();
   std::vector<VectorErrorSamples> samples(n_targets);
   VectorErrorSamples pooled;
-  const bool flagged = RowsFlagValidity(rows);
   for (TargetEvaluation& t : out->targets) t.first_valid_vector_s = kNan;
   for (const Track& track : assoc.tracks) {
     std::map<int, int> scored_rows_on;  // target -> rows of this track on it, scored frames
@@ -504,8 +505,9 @@ TrackEvaluation EvaluateTracks(const std::vector<TruthFrame>& truth,
                         ? static_cast<double>(dup.frames_with_duplicates) / dup.frames_with_targets
                         : kNan;
 
-  ScoreVectors(truth, rows, assoc, on, options, interval_s, &out);
-  out.valid_vector_rule = ValidVectorRule(options, RowsFlagValidity(rows));
+  const bool flagged = RowsFlagValidity(rows);
+  ScoreVectors(truth, rows, assoc, on, options, interval_s, flagged, &out);
+  out.valid_vector_rule = ValidVectorRule(options, flagged);
   const std::vector<MotFrame> mot = MotFrames(truth, rows, assoc, on, rows_of_frame, options);
   out.clear_mot = ComputeClearMot(mot);
   for (const MotSwitch& s : out.clear_mot.switch_events) {

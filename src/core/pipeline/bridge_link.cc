@@ -20,14 +20,18 @@ BridgeOutput::BridgeOutput(const std::string& destination, BridgeReportOptions o
   LOOKOUT_CHECK(file_) << path << ": cannot write the NMEA output";
 }
 
+OwnShipFix BridgeFix(const OwnShipInput& own) {
+  OwnShipFix fix;
+  fix.heading_deg = own.heading_deg;
+  fix.position = own.position;
+  fix.utc_s = own.utc_s;
+  return fix;
+}
+
 void BridgeOutput::Send(const FrameResult& r) {
   if (!enabled()) return;
-  OwnShipFix fix;
-  fix.heading_deg = r.own_ship.heading_deg;
-  fix.position = r.own_ship.position;
-  fix.utc_s = r.own_ship.utc_s;
-  for (const std::string& s :
-       reporter_.Update(r.time_s, r.targets, r.alert_changes, r.alerts, fix, r.identities)) {
+  for (const std::string& s : reporter_.Update(r.time_s, r.targets, r.alert_changes, r.alerts,
+                                               BridgeFix(r.own_ship), r.identities)) {
     if (output_) output_->Send(s);
     if (file_.is_open()) file_ << FormatNavLogLine(r.time_s, s) << "\n";
     ++sentences_;

@@ -20,6 +20,9 @@ namespace lookout {
 // The bridge network of a run (issue 18), for the CLI's watch, record and process and the GUI:
 // navigation inputs in, Lookout's targets and alerts out.
 
+// What the target sentences take from own ship's state at a frame: heading, position, UTC.
+OwnShipFix BridgeFix(const OwnShipInput& own);
+
 // Targets and alerts as the bridge gets them (TTM, ALF, ALC, HBT: BridgeReporter) to a
 // destination: an output URL (udp://, tcp-server://) or a file of timed lines (the nav.nmea
 // format, replayable by `lookout nav file:`). An empty destination sends nothing.

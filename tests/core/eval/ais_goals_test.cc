@@ -14,19 +14,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 
+#include "rendered_scenario.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 namespace lookout {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct AssociationScore {
   long scored = 0, right = 0, wrong = 0, unfused = 0;  // target-frames from 10 s on
@@ -45,38 +41,26 @@ AssociationScore ScoreScenario(const std::string& name) {
   const std::string path = std::string(LOOKOUT_SOURCE_DIR) + "/resources/scenarios/" + name;
   const Scenario scenario = ParseScenario(ReadTextFile(path, "scenario"), path);
   const StereoSimulator simulator(scenario);
-  const fs::path dir =
-      fs::temp_directory_path() / ("lookout_ais_goals_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const std::string truth_path = (dir / "truth.jsonl").string();
-  const std::string nav_path = (dir / "nav.nmea").string();
-  std::vector<StereoFrame> frames;
-  std::vector<std::vector<TruthShip>> ships;  // per frame
-  {
-    std::ofstream truth(truth_path);
-    for (int f = 0; f < simulator.FrameCount(); ++f) {
-      SimulatedFrame s = simulator.Render(f);
-      truth << s.truth_json << "\n";
-      std::vector<TruthShip> in_frame;
-      const nlohmann::json json = nlohmann::json::parse(s.truth_json);  // outlives the loop
-      for (const auto& t : json["targets"]) {
-        TruthShip ship;
-        ship.xz_m =
-            Eigen::Vector2d(t["position_m"][0].get<double>(), t["position_m"][2].get<double>());
-        ship.length_m = t["length_m"].get<double>();
-        if (t.contains("mmsi")) ship.mmsi = t["mmsi"].get<uint32_t>();
-        in_frame.push_back(ship);
-      }
-      ships.push_back(std::move(in_frame));
-      frames.push_back(std::move(s.frame));
+  const testing::RenderedScenario rendered =
+      testing::RenderScenario(simulator, scenario.duration_s, "ais_goals", true);
+  const std::vector<StereoFrame>& frames = rendered.frames;
+  const std::vector<Attitude>& attitudes = rendered.attitudes;
+  const NavLog& log = rendered.nav;
+  // The truth's ships with their MMSI, per frame (the truth reader keeps no MMSI).
+  std::vector<std::vector<TruthShip>> ships;
+  for (const std::string& line : rendered.truth_json) {
+    std::vector<TruthShip> in_frame;
+    const nlohmann::json json = nlohmann::json::parse(line);
+    for (const auto& t : json["targets"]) {
+      TruthShip ship;
+      ship.xz_m =
+          Eigen::Vector2d(t["position_m"][0].get<double>(), t["position_m"][2].get<double>());
+      ship.length_m = t["length_m"].get<double>();
+      if (t.contains("mmsi")) ship.mmsi = t["mmsi"].get<uint32_t>();
+      in_frame.push_back(ship);
     }
-    std::ofstream nav(nav_path);
-    for (const TimedSentence& s : SimulateNavSentences(simulator.scene(), 0.0, scenario.duration_s))
-      nav << FormatNavLogLine(s.time_s, s.sentence) << "\n";
+    ships.push_back(std::move(in_frame));
   }
-  const std::vector<Attitude> attitudes = ReadTruthAttitudes(truth_path);
-  const NavLog log = ReadNavLog(nav_path);
-  fs::remove_all(dir);
   EXPECT_EQ(log.bad_lines, 0);
 
   OwnShipSetup setup;

@@ -10,6 +10,7 @@
 #include "core/io/truth_file.h"
 #include "core/nav/geodesy.h"
 #include "core/nav/nmea_decode.h"
+#include "core/pipeline/bridge_link.h"
 #include "core/pipeline/own_ship_setup.h"
 #include "core/pipeline/recording_analyzer.h"
 #include "core/pipeline/track_rows.h"
@@ -21,18 +22,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 #include <variant>
 
+#include "rendered_scenario.h"
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 namespace lookout {
 namespace {
-
-namespace fs = std::filesystem;
 
 // One TLL as the bridge gets it: its position's distance from the truth, and the range of the
 // target it came from.
@@ -54,29 +51,12 @@ TEST(NavGoals, TrueMotionWhileTurningFromTheNavigationStream) {
   Scenario scenario = ParseScenario(ReadTextFile(path, "scenario"), path);
   scenario.duration_s = 70.0;  // acquisition in the first seconds, then 60 s and some
   const StereoSimulator simulator(scenario);
-  const fs::path dir =
-      fs::temp_directory_path() / ("lookout_nav_goals_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const std::string truth_path = (dir / "truth.jsonl").string();
-  const std::string nav_path = (dir / "nav.nmea").string();
-  std::vector<StereoFrame> frames;
-  {
-    std::ofstream truth(truth_path);
-    for (int f = 0; f < simulator.FrameCount(); ++f) {
-      SimulatedFrame s = simulator.Render(f);
-      truth << s.truth_json << "\n";
-      frames.push_back(std::move(s.frame));
-    }
-    std::ofstream nav(nav_path);
-    for (const TimedSentence& s :
-         SimulateNavSentences(simulator.scene(), 0.0, scenario.duration_s)) {
-      nav << FormatNavLogLine(s.time_s, s.sentence) << "\n";
-    }
-  }
-  const std::vector<TruthFrame> truth = ReadTruthFrames(truth_path);
-  const std::vector<Attitude> attitudes = ReadTruthAttitudes(truth_path);
-  const NavLog log = ReadNavLog(nav_path);
-  fs::remove_all(dir);
+  const testing::RenderedScenario rendered =
+      testing::RenderScenario(simulator, scenario.duration_s, "nav_goals", true);
+  const std::vector<StereoFrame>& frames = rendered.frames;
+  const std::vector<TruthFrame>& truth = rendered.truth;
+  const std::vector<Attitude>& attitudes = rendered.attitudes;
+  const NavLog& log = rendered.nav;
   ASSERT_EQ(log.bad_lines, 0);
 
   // Attitude from the truth as in the suite's goals; heading, COG, SOG and position from the
@@ -112,11 +92,8 @@ TEST(NavGoals, TrueMotionWhileTurningFromTheNavigationStream) {
     }
     // The TLLs the bridge gets, decoded again, against the coaster's true position on the globe
     // (truth's own position and heading, and the coaster's place in the world frame).
-    OwnShipFix fix;
-    fix.heading_deg = r.own_ship.heading_deg;
-    fix.position = r.own_ship.position;
-    fix.utc_s = r.own_ship.utc_s;
-    for (const std::string& line : reporter.Update(r.time_s, r.targets, {}, {}, fix)) {
+    for (const std::string& line :
+         reporter.Update(r.time_s, r.targets, {}, {}, BridgeFix(r.own_ship))) {
       const NmeaDecoded decoded = DecodeNmeaLine(line);
       ASSERT_TRUE(decoded.ok()) << line << ": " << decoded.message;
       const auto* tll = std::get_if<TllData>(&decoded.data);

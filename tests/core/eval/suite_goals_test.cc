@@ -12,17 +12,13 @@
 #include "core/util/yaml_fields.h"
 
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 
+#include "rendered_scenario.h"
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 namespace lookout {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct RunOptions {
   std::string folder = "suite";  // under resources/scenarios
@@ -40,22 +36,9 @@ TrackEvaluation RunScenario(const std::string& name, double duration_s, double f
   scenario.duration_s = duration_s;
   scenario.fps = fps;
   const StereoSimulator simulator(scenario);
-  const fs::path dir =
-      fs::temp_directory_path() / ("lookout_suite_" + name + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const std::string truth_path = (dir / "truth.jsonl").string();
-  std::vector<StereoFrame> frames;
-  {
-    std::ofstream truth(truth_path);
-    for (int f = 0; f < simulator.FrameCount(); ++f) {
-      SimulatedFrame s = simulator.Render(f);
-      truth << s.truth_json << "\n";
-      frames.push_back(std::move(s.frame));
-    }
-  }
-  const std::vector<TruthFrame> truth = ReadTruthFrames(truth_path);
-  const std::vector<Attitude> attitudes = ReadTruthAttitudes(truth_path);
-  fs::remove_all(dir);
+  const testing::RenderedScenario rendered =
+      testing::RenderScenario(simulator, duration_s, "suite_" + name, false);
+  const std::vector<TruthFrame>& truth = rendered.truth;
   const StereoRig rig = ScenarioRig(scenario);
   std::unique_ptr<HullPointTracker> hull;
   if (!rig.hull_points.empty()) {
@@ -63,10 +46,10 @@ TrackEvaluation RunScenario(const std::string& name, double duration_s, double f
   }
   OwnShipSetup own_ship;
   if (run.truth_attitude) own_ship.attitude = AttitudeFrom::kTruth;
-  const std::unique_ptr<FrameAnalyzer> analyzer =
-      MakePipelineAnalyzer(rig, std::move(hull), TruthOwnShip(truth, attitudes, own_ship), path);
+  const std::unique_ptr<FrameAnalyzer> analyzer = MakePipelineAnalyzer(
+      rig, std::move(hull), TruthOwnShip(truth, rendered.attitudes, own_ship), path);
   std::vector<TrackRow> rows;
-  for (const StereoFrame& frame : frames) {
+  for (const StereoFrame& frame : rendered.frames) {
     const FrameResult r = analyzer->Analyze(frame);
     for (const Target& t : r.targets) rows.push_back(ToTrackRow(r, t));
   }
