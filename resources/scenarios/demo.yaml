@@ -3,7 +3,8 @@
 # boat heads towards us; gentle roll and some sun glitter ahead. Own ship steams north-east
 # out of Kiel Bight; the ferry and the container ship send AIS, the fishing boat and the buoy
 # do not (the small craft AIS misses is what the cameras are for); a tanker on the starboard
-# quarter, outside the cameras' view, is known by its AIS alone.
+# beam, outside the cameras' view, is known by its AIS alone: she converges to pass 0.17 NM off
+# in about 3 min, so her AIS raises a CPA alarm the cameras could not.
 duration_s: 30
 fps: 10
 seed: 7
@@ -20,5 +21,5 @@ targets:
      ais: {mmsi: 636012345, name: NORDIC TRADER, callsign: D5AB7}}
   - {name: fishing boat, type: fishing, length_m: 22, start: {x_m: 150, z_m: 600}, course_deg: 200, speed_kn: 7}
   - {name: buoy, type: buoy, length_m: 2, start: {x_m: -60, z_m: 500}}
-  - {name: tanker astern, type: tanker, length_m: 150, start: {x_m: 2400, z_m: -900}, course_deg: 20, speed_kn: 11,
+  - {name: tanker to starboard, type: tanker, length_m: 150, start: {x_m: 1300, z_m: 200}, course_deg: 300, speed_kn: 14,
      ais: {mmsi: 219004567, name: SKAGEN SPIRIT, callsign: OZSK2}}

@@ -3,9 +3,11 @@
 #include "core/alert/bridge_alerts.h"
 #include "gui/display_colors.h"
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
+#include <vector>
 
 #include <QColor>
 
@@ -31,19 +33,27 @@ struct TargetAlertMarks {
   std::set<int> flashing;                // ... of which one is active and unacknowledged
   std::set<int> cpa;                     // targets with an active CPA/TCPA alarm
   std::set<int> suppressed;              // target numbers whose alerts are suppressed
-  bool flash_on = true;                  // the flash's phase: lit (true) or dark
+  // AIS stations no camera target is fused with, by MMSI, with a CPA/TCPA alarm not normal: the
+  // highest priority, and those active and unacknowledged (their triangle flashes).
+  std::map<uint32_t, AlertPriority> stations;
+  std::set<uint32_t> stations_flashing;
+  bool flash_on = true;  // the flash's phase: lit (true) or dark
 
   // The colour target `id` is drawn in now: its alert's while lit, nullopt for its own
   // colour (no alert, or the dark phase of the flash).
   std::optional<QColor> ColorOf(int id, const DisplayColors& colors) const;
+  // The same for an AIS station's symbol.
+  std::optional<QColor> StationColorOf(uint32_t mmsi, const DisplayColors& colors) const;
   bool operator==(const TargetAlertMarks& o) const {
     return alerted == o.alerted && flashing == o.flashing && cpa == o.cpa &&
-           suppressed == o.suppressed && flash_on == o.flash_on;
+           suppressed == o.suppressed && stations == o.stations &&
+           stations_flashing == o.stations_flashing && flash_on == o.flash_on;
   }
   bool operator!=(const TargetAlertMarks& o) const { return !(*this == o); }
 };
 
-// The marks of the alerts in `snapshot`; flash_on stays true.
-TargetAlertMarks MarksFor(const AlertSnapshot& snapshot);
+// The marks of the alerts in `snapshot`; flash_on stays true. An AIS station's alarm marks the
+// camera target fused with it in `ais` (the frame's contacts), else the station.
+TargetAlertMarks MarksFor(const AlertSnapshot& snapshot, const std::vector<AisContact>& ais = {});
 
 }  // namespace lookout::gui

@@ -118,8 +118,10 @@ void MainWindow::OnAlertsChanged(AnalysisSession* session,
 void MainWindow::ShowAlerts(const AlertSnapshot& alerts, bool render_plan) {
   alert_list_->SetAlerts(alerts);
   sound_->SetSounding(alerts.sounding);
-  TargetAlertMarks marks = MarksFor(alerts);
-  bool flash = !marks.flashing.empty();
+  static const std::vector<AisContact> kNoContacts;
+  const bool with_result = shown_ && shown_->result;
+  TargetAlertMarks marks = MarksFor(alerts, with_result ? shown_->result->ais : kNoContacts);
+  bool flash = !marks.flashing.empty() || !marks.stations_flashing.empty();
   for (const Alert& a : alerts.alerts) flash = flash || Unacknowledged(a.state);
   if (flash && !flash_timer_.isActive()) {
     flash_on_ = true;
@@ -150,7 +152,7 @@ void MainWindow::FlashTick() {
   video_->SetAlertMarks(marks_);
   table_->SetAlertMarks(marks_);
   plan_->SetAlertMarks(marks_);
-  if (!marks_.flashing.empty()) plan_->Render();
+  if (!marks_.flashing.empty() || !marks_.stations_flashing.empty()) plan_->Render();
 }
 
 void MainWindow::ClearAlerts() {

@@ -70,6 +70,8 @@ OptionsPanel::OptionsPanel(QWidget* parent)
                              MotionParameters(), &PipelineOptions::motion));
   groups->addWidget(AddGroup(tr("Alerts (alerts:)"), QStringLiteral("alerts"), AlertParameters(),
                              &PipelineOptions::alerts));
+  groups->addWidget(AddGroup(tr("AIS fusion (fusion:)"), QStringLiteral("fusion"),
+                             FusionParameters(), &PipelineOptions::fusion));
   groups->addStretch(1);
   auto* scroll = new QScrollArea;
   scroll->setWidget(content);

@@ -16,8 +16,9 @@ class QLabel;
 namespace lookout::gui {
 
 // The Options panel (a dock): an editor per parameter of the measurement's, the tracker's,
-// own-ship motion's and the alerts' tables (MeasurementParameters(), TrackerParameters(),
-// MotionParameters(), AlertParameters(); GUIDE §2), its range, unit and description from the table.
+// own-ship motion's, the alerts' and the AIS fusion's tables (MeasurementParameters(),
+// TrackerParameters(), MotionParameters(), AlertParameters(), FusionParameters(); GUIDE §2), its
+// range, unit and description from the table.
 // Edits take effect only on Apply, which validates them and emits Applied() with a new immutable
 // PipelineOptions for the worker to swap in (GUIDE §3). Options files are those of
 // LoadPipelineOptions().

@@ -164,7 +164,9 @@ void PlanView::AddAisSymbols(double radius_m, double range_m) {
   ais_symbols_ = 0;
   for (const AisContact& c : ais_) {
     if (c.xz_m.norm() > range_m) continue;
-    const QColor& color = c.lost ? colors_.target_lost : colors_.ais;
+    const QColor color = c.lost
+                             ? colors_.target_lost
+                             : alert_marks_.StationColorOf(c.mmsi, colors_).value_or(colors_.ais);
     // The heading when the station sends one, else its course over ground.
     const double heading_deg = std::isfinite(c.heading_true_deg) && std::isfinite(c.course_deg) &&
                                        std::isfinite(c.course_true_deg)

@@ -41,7 +41,9 @@ std::vector<TargetRow> MakeTargetRows(const FrameResult& r) {
   for (TargetRow& row : rows) {
     row.ais_present = ais_present;
     const auto it = identity_of.find(row.target.id);
-    if (it == identity_of.end() || it->second->source != TargetSource::kFused) continue;
+    if (it == identity_of.end()) continue;
+    row.candidate_mmsi = it->second->candidate_mmsi;
+    if (it->second->source != TargetSource::kFused) continue;
     row.source = TargetSource::kFused;
     row.mmsi = it->second->mmsi;
     row.name = QString::fromStdString(it->second->name);

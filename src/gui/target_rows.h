@@ -25,6 +25,7 @@ struct TargetRow {
   // Own ship's true heading at the frame: bearing and course are shown true ("T"); empty:
   // shown from own heading (the target's own figures are always relative to it).
   std::optional<double> heading_deg;
+  uint32_t candidate_mmsi = 0;  // camera: the AIS station it is being paired with (0: none)
 };
 
 // AIS-only rows are numbered by their MMSI, negative so no target number can clash.

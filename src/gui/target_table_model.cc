@@ -37,6 +37,7 @@ QString SourceText(const TargetRow& row) {
     case TargetSource::kCamera:
       break;
   }
+  if (row.candidate_mmsi != 0) return QObject::tr("camera, AIS pairing");
   return row.ais_present ? QObject::tr("camera, no AIS") : QObject::tr("camera");
 }
 

@@ -183,6 +183,27 @@ void AlertListTest::MarksFlashUntilAcknowledged() {
   s.alerts[0].state = AlertState::kRectifiedUnacknowledged;
   QVERIFY(!MarksFor(s).alerted.count(3));
   QVERIFY(!MarksFor(s).cpa.count(3));
+
+  // An AIS station's alarm marks its triangle while no camera target is fused with it, and
+  // the camera target once one is.
+  AlertSnapshot ais;
+  ais.alerts = {MakeAlert(AlertKind::kAisCpaTcpa, AisAlertInstance(636012345),
+                          AlertPriority::kAlarm, AlertState::kActiveUnacknowledged, 2.0)};
+  AisContact station;
+  station.mmsi = 636012345;
+  TargetAlertMarks alone = MarksFor(ais, {station});
+  QCOMPARE(alone.stations.count(636012345u), size_t{1});
+  QCOMPARE(alone.stations_flashing.count(636012345u), size_t{1});
+  QVERIFY(alone.alerted.empty());
+  QCOMPARE(*alone.StationColorOf(636012345, colors), colors.alert_alarm);
+  alone.flash_on = false;
+  QVERIFY(!alone.StationColorOf(636012345, colors));
+  station.fused_target = 9;
+  const TargetAlertMarks fused = MarksFor(ais, {station});
+  QVERIFY(fused.stations.empty());
+  QCOMPARE(fused.flashing, std::set<int>{9});
+  QCOMPARE(fused.cpa, std::set<int>{9});
+  QVERIFY(MarksFor(ais).stations.empty());  // the station gone from the picture
 }
 
 void AlertListTest::TableMarksSuppressedAndFlashingRows() {

@@ -128,7 +128,7 @@ void MainWindowTest::PlaysTheDemoAndListsTheShipsAtTheirRanges() {
       kLongMs);
   window_->PresentNow();
   const std::vector<Target>& listed = window_->target_table()->target_model()->targets();
-  // Every target a row, and the AIS stations the cameras do not see (the tanker astern, and
+  // Every target a row, and the AIS stations the cameras do not see (the tanker to starboard, and
   // a ship not yet fused) one each.
   int ais_only = 0;
   for (const TargetRow& row : window_->target_table()->target_model()->rows())

@@ -141,10 +141,12 @@ void OptionsPanelTest::ListsTheTablesKeysWithTheirRanges() {
   CheckListed(panel(), TrackerParameters(), QStringLiteral("tracking"));
   CheckListed(panel(), MotionParameters(), QStringLiteral("motion"));
   CheckListed(panel(), AlertParameters(), QStringLiteral("alerts"));
-  QCOMPARE(panel()->keys().size(), static_cast<int>(MeasurementParameters().entries().size() +
-                                                    TrackerParameters().entries().size() +
-                                                    MotionParameters().entries().size() +
-                                                    AlertParameters().entries().size()));
+  CheckListed(panel(), FusionParameters(), QStringLiteral("fusion"));
+  QCOMPARE(
+      panel()->keys().size(),
+      static_cast<int>(MeasurementParameters().entries().size() +
+                       TrackerParameters().entries().size() + MotionParameters().entries().size() +
+                       AlertParameters().entries().size() + FusionParameters().entries().size()));
   QVERIFY(panel()->keys().contains(QStringLiteral("alerts.cpa_limit_m")));
   QVERIFY(panel()->keys().contains(QStringLiteral("alerts.silence_s")));
   QVERIFY(panel()->keys().contains(QStringLiteral("match.window_px")));
@@ -233,6 +235,10 @@ void OptionsPanelTest::SaveThenLoadRoundTrips() {
       qobject_cast<QDoubleSpinBox*>(panel()->editor(QStringLiteral("alerts.silence_s")));
   QVERIFY(silence);
   silence->setValue(45.0);
+  // And the AIS fusion's (fusion:).
+  auto* gate = qobject_cast<QDoubleSpinBox*>(panel()->editor(QStringLiteral("fusion.gate_chi2")));
+  QVERIFY(gate);
+  gate->setValue(20.0);
   const QString saved = temp_.filePath(QStringLiteral("saved.yaml"));
   QVERIFY2(panel()->SaveTo(saved), qPrintable(panel()->message()));
 
@@ -248,6 +254,8 @@ void OptionsPanelTest::SaveThenLoadRoundTrips() {
   QCOMPARE(file_options.alerts.targets.guard_zone, true);
   QCOMPARE(file_options.alerts.silence_s, 45.0);
   QCOMPARE(file_options.alerts.targets.tcpa_limit_s, TargetAlertOptions{}.tcpa_limit_s);
+  QCOMPARE(file_options.fusion.gate_chi2, 20.0);
+  QCOMPARE(file_options.fusion.keep_factor, FusionOptions{}.keep_factor);
 
   panel()->ResetToDefaults();
   QCOMPARE(ConfirmHits()->value(), TrackerOptions{}.confirm_hits);
@@ -260,6 +268,7 @@ void OptionsPanelTest::SaveThenLoadRoundTrips() {
   QCOMPARE(panel()->applied()->measurement.min_height_m, 3.5);
   QCOMPARE(panel()->applied()->alerts.targets.cpa_limit_m, 300.0);
   QCOMPARE(panel()->applied()->alerts.targets.guard_zone, true);
+  QCOMPARE(panel()->applied()->fusion.gate_chi2, 20.0);
   // Applied, the guard zone is drawn on the plan.
   QVERIFY(window_->plan_view()->guard_zone().has_value());
   QCOMPARE(window_->plan_view()->guard_zone()->max_range_m, TargetAlertOptions{}.guard_max_range_m);

@@ -110,7 +110,9 @@ void TargetTableTest::CellsReadAsTheOfficerExpects() {
   TargetRow ais{
       MakeTarget(AisRowId(219004567), 2600.0), TargetSource::kAis, 219004567, {}, true, {}};
   fused.heading_deg = 40.0;  // own heading known: bearing and course true, as radar shows them
-  model.SetRows({fused, alone, ais});
+  TargetRow pairing{MakeTarget(17, 800.0), TargetSource::kCamera, 0, {}, true, {}};
+  pairing.candidate_mmsi = 211876541;  // in the gate of a station, not yet associated
+  model.SetRows({fused, alone, ais, pairing});
   QCOMPARE(Cell(&model, 0, TargetTableModel::kBearing), QStringLiteral("045°T"));
   QVERIFY(Cell(&model, 0, TargetTableModel::kCourse).startsWith(QStringLiteral("040°T")));
   QCOMPARE(Cell(&model, 1, TargetTableModel::kBearing), QStringLiteral("005°"));
@@ -120,7 +122,8 @@ void TargetTableTest::CellsReadAsTheOfficerExpects() {
   QCOMPARE(Cell(&model, 2, TargetTableModel::kSource), QStringLiteral("AIS"));
   QCOMPARE(Cell(&model, 2, TargetTableModel::kNumber), QStringLiteral("AIS"));
   QCOMPARE(Cell(&model, 2, TargetTableModel::kName), QStringLiteral("219004567"));
-  QCOMPARE(model.targets().size(), size_t{2});  // the camera targets only
+  QCOMPARE(Cell(&model, 3, TargetTableModel::kSource), QStringLiteral("camera, AIS pairing"));
+  QCOMPARE(model.targets().size(), size_t{3});  // the camera targets only
 }
 
 void TargetTableTest::SortsByValueWithUnknownsLast() {

@@ -42,6 +42,7 @@ enum class AlertKind {
   kCpaTcpa = 10001,        // a target will pass closer than the CPA limit, soon
   kGuardZone = 10002,      // a new target in the guard zone
   kLostTarget = 10003,     // a tracked target is no longer measured
+  kAisCpaTcpa = 10004,     // as kCpaTcpa for an AIS station; instance AisAlertInstance(mmsi)
   kCameraLost = 10011,     // a camera delivers no images
   kHorizonLost = 10012,    // the sea-sky line is not found: attitude held or level
   kTrackCapacity = 10013,  // target numbers nearly all in use

@@ -44,10 +44,11 @@ void AlertOptions::Check() const {
 }
 
 std::vector<Alert> BridgeAlerts::Update(double time_s, const std::vector<Target>& targets,
-                                        const SensorStatus& sensors, const AlertOptions& options) {
+                                        const SensorStatus& sensors, const AlertOptions& options,
+                                        const std::vector<AisContact>& ais) {
   last_time_s_ = time_s;
   manager_.SetOptions({options.silence_s});
-  std::vector<AlertCondition> active = target_alerts_.Evaluate(targets, options.targets);
+  std::vector<AlertCondition> active = target_alerts_.Evaluate(targets, options.targets, ais);
 
   const bool seen[2] = {sensors.left_camera, sensors.right_camera};
   const char* names[2] = {"left", "right"};

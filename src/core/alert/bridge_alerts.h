@@ -63,8 +63,10 @@ struct AlertSnapshot {
 class BridgeAlerts {
  public:
   // Returns the alerts not normal after this frame.
+  // `ais`: the frame's AIS contacts (FrameResult::ais), for the CPA alarms of AIS stations.
   std::vector<Alert> Update(double time_s, const std::vector<Target>& targets,
-                            const SensorStatus& sensors, const AlertOptions& options);
+                            const SensorStatus& sensors, const AlertOptions& options,
+                            const std::vector<AisContact>& ais = {});
 
   // At the time of the last frame; the next Update() reports the changes. False when it
   // changed nothing (a category A alert acknowledged from a central display, say).

@@ -21,14 +21,41 @@ double CpaOf(const Eigen::Vector4d& s) {
   return (p + t * v).norm();
 }
 
-std::string CpaText(const Target& t) {
+// "Target 3 CPA 0.20 NM in 4.5 min", "AIS BALTIC STAR ...": within ALF's 60 characters.
+std::string CpaText(const std::string& who, double cpa_m, double tcpa_s,
+                    const std::string& suffix = {}) {
   char text[80];
-  std::snprintf(text, sizeof(text), "Target %d CPA %.2f NM in %.1f min", t.id,
-                t.cpa_m / kMetresPerNm, t.tcpa_s / 60.0);
-  return text;
+  std::snprintf(text, sizeof(text), "%s CPA %.2f NM in %.1f min", who.c_str(), cpa_m / kMetresPerNm,
+                tcpa_s / 60.0);
+  return (text + suffix).substr(0, 60);
+}
+
+std::string AisName(const AisContact& c) {
+  return c.name.empty() ? std::to_string(c.mmsi) : c.name;
+}
+
+// CPA and TCPA inside the limits; once raised (`was`), held until one of them exceeds its limit
+// by the clear factor, so a target near a limit does not chatter.
+bool CpaInside(double cpa_m, double tcpa_s, bool was, const TargetAlertOptions& o) {
+  if (!std::isfinite(cpa_m) || !std::isfinite(tcpa_s) || tcpa_s <= 0.0) return false;
+  if (was)
+    return cpa_m <= o.cpa_limit_m * o.clear_factor && tcpa_s <= o.tcpa_limit_s * o.clear_factor;
+  return cpa_m < o.cpa_limit_m && tcpa_s < o.tcpa_limit_s;
+}
+
+AlertCondition CpaAlarm(AlertKind kind, int instance, std::string text) {
+  return {{static_cast<int>(kind), instance},
+          AlertPriority::kAlarm,
+          AlertCategory::kA,
+          std::move(text)};
 }
 
 }  // namespace
+
+int AisAlertInstance(uint32_t mmsi) {
+  const int six = static_cast<int>(mmsi % 1000000u);
+  return six == 0 ? 999999 : six;
+}
 
 const ParameterTable<TargetAlertOptions>& TargetAlertParameters() {
   using O = TargetAlertOptions;
@@ -95,9 +122,37 @@ bool InSector(double bearing_deg, double from_deg, double to_deg) {
 }
 
 std::vector<AlertCondition> TargetAlerts::Evaluate(const std::vector<Target>& targets,
-                                                   const TargetAlertOptions& o) {
+                                                   const TargetAlertOptions& o,
+                                                   const std::vector<AisContact>& ais) {
   std::vector<AlertCondition> active;
   std::set<Life> alive, cpa_now, guard_now;
+  // AIS stations: those no camera target is fused with, and those whose alarm was raised
+  // before the fusion (carried on the camera target's CPA).
+  std::set<int> carried;  // camera targets whose ship's alarm is its station's
+  std::set<uint32_t> ais_now;
+  for (const AisContact& c : ais) {
+    if (!c.placed || c.lost || !(c.range_m <= o.max_range_m)) continue;
+    const bool was = ais_alarmed_.count(c.mmsi) > 0;
+    const auto fused = std::find_if(targets.begin(), targets.end(), [&](const Target& t) {
+      return c.fused_target != 0 && t.id == c.fused_target;
+    });
+    bool on = false;
+    std::string text;
+    if (fused == targets.end()) {
+      on = CpaInside(c.cpa_m, c.tcpa_s, was, o) && (was || c.speed_kn >= o.min_speed_kn);
+      text = CpaText("AIS " + AisName(c), c.cpa_m, c.tcpa_s);
+    } else if (was) {
+      carried.insert(fused->id);
+      on = suppressed_.count(fused->id) == 0 && CpaInside(fused->cpa_m, fused->tcpa_s, true, o);
+      text = CpaText("Target " + std::to_string(fused->id), fused->cpa_m, fused->tcpa_s,
+                     " " + AisName(c));
+    }
+    if (!on) continue;
+    ais_now.insert(c.mmsi);
+    active.push_back(CpaAlarm(AlertKind::kAisCpaTcpa, AisAlertInstance(c.mmsi), text));
+  }
+  ais_alarmed_ = std::move(ais_now);
+
   for (const Target& t : targets) {
     const Life life{t.id, t.first_seen_s};
     alive.insert(life);
@@ -111,21 +166,19 @@ std::vector<AlertCondition> TargetAlerts::Evaluate(const std::vector<Target>& ta
     // of the display (Target::vector_valid): a boat closing fast on a steady bearing has a
     // well-known CPA seconds before its speed is known to 1 kn, and its alarm is due then.
     const bool was = cpa_alarmed_.count(life) > 0;
-    const bool known = std::isfinite(t.cpa_m) && std::isfinite(t.tcpa_s);
     bool cpa = false;
-    if (known && was) {
-      cpa = t.tcpa_s > 0.0 && t.cpa_m <= o.cpa_limit_m * o.clear_factor &&
-            t.tcpa_s <= o.tcpa_limit_s * o.clear_factor;
-    } else if (known && t.state == TrackState::kTracking && t.speed_kn >= o.min_speed_kn &&
-               t.tcpa_s > 0.0 && t.cpa_m < o.cpa_limit_m && t.tcpa_s < o.tcpa_limit_s) {
+    if (carried.count(t.id) > 0) {
+      cpa = false;  // its station's alarm stands for the ship
+    } else if (was) {
+      cpa = CpaInside(t.cpa_m, t.tcpa_s, true, o);
+    } else if (t.state == TrackState::kTracking && t.speed_kn >= o.min_speed_kn &&
+               CpaInside(t.cpa_m, t.tcpa_s, false, o)) {
       cpa = CpaWithSd(t).second <= o.max_cpa_sd_share * o.cpa_limit_m;
     }
     if (cpa) {
       cpa_now.insert(life);
-      active.push_back({{static_cast<int>(AlertKind::kCpaTcpa), t.id},
-                        AlertPriority::kAlarm,
-                        AlertCategory::kA,
-                        CpaText(t)});
+      active.push_back(CpaAlarm(AlertKind::kCpaTcpa, t.id,
+                                CpaText("Target " + std::to_string(t.id), t.cpa_m, t.tcpa_s)));
     }
 
     // Guard zone: a target confirmed inside it is announced once in its life.
@@ -178,6 +231,7 @@ void TargetAlerts::Suppress(int target_id, bool suppressed) {
 
 void TargetAlerts::Reset() {
   cpa_alarmed_.clear();
+  ais_alarmed_.clear();
   guard_announced_.clear();
   guard_active_.clear();
   tracked_since_s_.clear();

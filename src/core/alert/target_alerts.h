@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/alert/alert.h"
+#include "core/fusion/ais_contact.h"
 #include "core/track/target.h"
 #include "core/util/parameters.h"
 
@@ -45,13 +46,24 @@ std::pair<double, double> CpaWithSd(const Target& target);
 // `to_deg`.
 bool InSector(double bearing_deg, double from_deg, double to_deg);
 
+// The ALF alert instance of an AIS station's CPA alarm: IEC 61162-1 allows 1..999999, so the
+// MMSI's last six digits (the MID's three go; two stations in one picture that share the other
+// six are not expected). The alert's text names the station.
+int AisAlertInstance(uint32_t mmsi);
+
 // Target conditions of one frame: CPA/TCPA alarm, new target in the guard zone, lost target.
 // Holds the hysteresis and which targets were already announced; suppressed targets raise
 // nothing (the officer decided so, and the display shows it).
+//
+// CPA alarms are raised for camera targets (fused or not) and for AIS stations no camera
+// target is fused with (outside the view, beyond camera range): one alarm per ship. A station
+// that alarmed before a camera target was fused with it keeps its alarm, now judged on the
+// camera target's CPA, so the fusion does not silence it or raise it a second time.
 class TargetAlerts {
  public:
   std::vector<AlertCondition> Evaluate(const std::vector<Target>& targets,
-                                       const TargetAlertOptions& options);
+                                       const TargetAlertOptions& options,
+                                       const std::vector<AisContact>& ais = {});
   void Suppress(int target_id, bool suppressed);
   bool suppressed(int target_id) const { return suppressed_.count(target_id) > 0; }
   // Every number suppressed (numbers no longer in use are forgotten at the next Evaluate).
@@ -61,6 +73,7 @@ class TargetAlerts {
  private:
   using Life = std::pair<int, double>;  // number and first_seen_s: one target's life
   std::set<Life> cpa_alarmed_;
+  std::set<uint32_t> ais_alarmed_;  // MMSIs
   std::set<Life> guard_announced_;  // raised once per life
   std::set<Life> guard_active_;
   std::map<Life, double> tracked_since_s_;

@@ -76,13 +76,26 @@ AlarmEvaluation EvaluateAlarms(const std::vector<TruthFrame>& truth,
         a.confirmed_s = rows[r].time_s;
     }
   }
+  // An AIS station's alarm belongs to the truth target that sends its MMSI.
+  std::map<int, int> truth_of_station;  // AisAlertInstance -> truth target
+  for (size_t i = 0; i < n; ++i) {
+    const auto& mmsi = truth.front().targets[i].mmsi;
+    if (mmsi) truth_of_station[AisAlertInstance(*mmsi)] = static_cast<int>(i);
+  }
   for (const AlertChange& c : changes) {
-    if (c.cause != "raised" || c.alert.key.identifier != static_cast<int>(AlertKind::kCpaTcpa))
-      continue;
+    const bool camera = c.alert.key.identifier == static_cast<int>(AlertKind::kCpaTcpa);
+    const bool station = c.alert.key.identifier == static_cast<int>(AlertKind::kAisCpaTcpa);
+    if (c.cause != "raised" || !(camera || station)) continue;
     ++out.alarms;
     const int64_t frame = truth[FrameAt(truth, c.time_s)].frame;
-    const auto it = truth_of.find({frame, c.alert.key.instance});
-    const int target = it == truth_of.end() ? -1 : it->second;
+    int target = -1;
+    if (camera) {
+      const auto it = truth_of.find({frame, c.alert.key.instance});
+      if (it != truth_of.end()) target = it->second;
+    } else if (const auto it = truth_of_station.find(c.alert.key.instance);
+               it != truth_of_station.end()) {
+      target = it->second;
+    }
     const bool on_target = target >= 0 && static_cast<size_t>(target) < n;
     if (on_target && std::isnan(out.targets[target].alarm_s))
       out.targets[target].alarm_s = c.time_s;

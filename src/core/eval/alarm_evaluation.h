@@ -48,7 +48,8 @@ struct AlarmEvaluation {
 
 // Scores the CPA alarms among `changes` (an alerts.csv) of a run whose tracks are `rows`,
 // matched to the truth as `association` says: an alarm belongs to the truth target its track
-// (the row of its number at the alarm's frame) lies on.
+// (the row of its number at the alarm's frame) lies on; an AIS station's alarm to the truth
+// target sending its MMSI.
 AlarmEvaluation EvaluateAlarms(const std::vector<TruthFrame>& truth,
                                const std::vector<TrackRow>& rows,
                                const TrackAssociation& association,

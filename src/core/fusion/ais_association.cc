@@ -145,6 +145,7 @@ FusionResult AisAssociator::Update(double time_s, const std::vector<Target>& tar
     const auto r = std::find(rows.begin(), rows.end(), static_cast<int>(i)) - rows.begin();
     id.ambiguous = r < n && ambiguous[r];
     const auto link = links_.find(t.id);
+    if (link != links_.end()) id.candidate_mmsi = link->second.candidate_mmsi;
     if (link != links_.end() && link->second.fused_mmsi != 0) {
       id.source = TargetSource::kFused;
       id.mmsi = link->second.fused_mmsi;

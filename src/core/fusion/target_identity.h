@@ -20,6 +20,9 @@ struct TargetIdentity {
   uint32_t mmsi = 0;                            // fused: the AIS partner's; else 0
   std::string name;                             // fused: the AIS name (empty until sent)
   double fused_since_s = 0.0;
+  // Not fused yet, but the best pair in its gate for less than associate_after_s: the AIS
+  // station it is being paired with (0: none). Displays say "pairing", not "no AIS".
+  uint32_t candidate_mmsi = 0;
   // Its gate holds a free AIS contact nearly as well as its pair (within
   // FusionOptions::ambiguity_margin): no new association; one held stays until the rival is the
   // better. Displays may say "AIS ambiguous".

@@ -148,7 +148,8 @@ void Pipeline::RaiseAlerts(const StereoFrame& frame, const PipelineOptions& opti
   sensors.right_camera = !frame.right.empty();
   sensors.attitude_measured = result->motion.source == AttitudeSource::kGiven ||
                               result->motion.source == AttitudeSource::kHorizon;
-  result->alerts = s.alerts.Update(result->time_s, result->targets, sensors, options.alerts);
+  result->alerts =
+      s.alerts.Update(result->time_s, result->targets, sensors, options.alerts, result->ais);
   result->alert_changes = s.alerts.TakeChanges();
   result->sounding = s.alerts.Sounding();
   for (const Target& t : result->targets) {

@@ -119,6 +119,91 @@ TEST(TargetAlerts, GuardZoneAnnouncesANewTargetOncePerLife) {
   EXPECT_EQ(Count(alerts.Evaluate({boat}, o), AlertKind::kGuardZone), 1);
 }
 
+// An AIS station at (x, z) closing with relative velocity v, placed (own position and heading
+// known), CPA and TCPA by hand as Moving's.
+AisContact Station(uint32_t mmsi, Eigen::Vector2d p, Eigen::Vector2d v, int fused_target = 0) {
+  const Target t = Moving(0, p, v);
+  AisContact c;
+  c.mmsi = mmsi;
+  c.name = "NORDIC TRADER";
+  c.placed = true;
+  c.xz_m = p;
+  c.velocity_rel_mps = v;
+  c.range_m = t.range_m;
+  c.bearing_deg = t.bearing_deg;
+  c.speed_kn = t.speed_kn;
+  c.cpa_m = t.cpa_m;
+  c.tcpa_s = t.tcpa_s;
+  c.fused_target = fused_target;
+  return c;
+}
+
+const AlertCondition* Find(const std::vector<AlertCondition>& c, AlertKind kind) {
+  for (const AlertCondition& a : c) {
+    if (a.key.identifier == static_cast<int>(kind)) return &a;
+  }
+  return nullptr;
+}
+
+TEST(TargetAlerts, AisOnlyStationAlarmsNamedAndClearsWithHysteresis) {
+  TargetAlertOptions o;
+  TargetAlerts alerts;
+  // Astern, out of the cameras' view, overtaking 300 m off at 5 m/s from 1500 m: TCPA 300 s.
+  const auto first = alerts.Evaluate({}, o, {Station(636012345, {300.0, -1500.0}, {0.0, 5.0})});
+  const AlertCondition* alarm = Find(first, AlertKind::kAisCpaTcpa);
+  ASSERT_NE(alarm, nullptr);
+  EXPECT_EQ(alarm->key.instance, 12345);  // the MMSI's last six digits (ALF: 1..999999)
+  EXPECT_EQ(alarm->priority, AlertPriority::kAlarm);
+  EXPECT_EQ(alarm->category, AlertCategory::kA);
+  EXPECT_EQ(alarm->text, "AIS NORDIC TRADER CPA 0.16 NM in 5.0 min");
+  // 500 m: above the limit, within 1.2x: held; 600 m: rectified; 500 m again: not raised anew.
+  EXPECT_EQ(Count(alerts.Evaluate({}, o, {Station(636012345, {500.0, -1400.0}, {0.0, 5.0})}),
+                  AlertKind::kAisCpaTcpa),
+            1);
+  EXPECT_EQ(Count(alerts.Evaluate({}, o, {Station(636012345, {600.0, -1300.0}, {0.0, 5.0})}),
+                  AlertKind::kAisCpaTcpa),
+            0);
+  EXPECT_EQ(Count(alerts.Evaluate({}, o, {Station(636012345, {500.0, -1200.0}, {0.0, 5.0})}),
+                  AlertKind::kAisCpaTcpa),
+            0);
+  // Not placed (no own position), lost, or beyond max_range_m: nothing.
+  AisContact unplaced = Station(211000001, {100.0, 1000.0}, {0.0, -5.0});
+  unplaced.placed = false;
+  AisContact lost = Station(211000002, {100.0, 1000.0}, {0.0, -5.0});
+  lost.lost = true;
+  const AisContact far = Station(211000003, {100.0, 4500.0}, {0.0, -15.0});
+  EXPECT_EQ(Count(alerts.Evaluate({}, o, {unplaced, lost, far}), AlertKind::kAisCpaTcpa), 0);
+}
+
+TEST(TargetAlerts, OneAlarmPerShipThroughTheFusion) {
+  TargetAlertOptions o;
+  // A station that alarmed while AIS only keeps its alarm (same key) once camera target 6 is
+  // fused with it, judged on the camera's CPA; the camera target raises no second one.
+  TargetAlerts alerts;
+  const AisContact alone = Station(211876540, {300.0, 1500.0}, {0.0, -5.0});
+  const int key = AisAlertInstance(211876540);
+  ASSERT_EQ(Count(alerts.Evaluate({}, o, {alone}), AlertKind::kAisCpaTcpa), 1);
+  const Target camera = Moving(6, {310.0, 1480.0}, {0.0, -5.0});
+  const auto fused =
+      alerts.Evaluate({camera}, o, {Station(211876540, {300.0, 1480.0}, {0.0, -5.0}, 6)});
+  EXPECT_EQ(Count(fused, AlertKind::kCpaTcpa), 0);
+  ASSERT_EQ(Count(fused, AlertKind::kAisCpaTcpa), 1);
+  EXPECT_EQ(Find(fused, AlertKind::kAisCpaTcpa)->key.instance, key);
+  EXPECT_EQ(Find(fused, AlertKind::kAisCpaTcpa)->text,
+            "Target 6 CPA 0.17 NM in 4.9 min NORDIC TRADER");
+  // The camera's CPA opens past 1.2x the limit: rectified, and not raised again by either.
+  const Target opened = Moving(6, {700.0, 1400.0}, {0.0, -5.0});
+  const AisContact with = Station(211876540, {300.0, 1400.0}, {0.0, -5.0}, 6);
+  EXPECT_TRUE(alerts.Evaluate({opened}, o, {with}).empty());
+
+  // Fused before any alarm: the camera target's own alarm, none for the station.
+  TargetAlerts second;
+  const auto own =
+      second.Evaluate({camera}, o, {Station(211876540, {300.0, 1480.0}, {0.0, -5.0}, 6)});
+  EXPECT_EQ(Count(own, AlertKind::kCpaTcpa), 1);
+  EXPECT_EQ(Count(own, AlertKind::kAisCpaTcpa), 0);
+}
+
 TEST(InSector, WrapsThroughAhead) {
   EXPECT_TRUE(InSector(0.0, 315.0, 45.0));
   EXPECT_TRUE(InSector(350.0, 315.0, 45.0));

@@ -78,5 +78,26 @@ TEST(EvaluateAlarms, AnAlarmOnNoTrackedTargetIsFalse) {
   EXPECT_NEAR(a.targets[0].delay_s, 1.0, 1e-9);
 }
 
+TEST(EvaluateAlarms, AnAisStationsAlarmBelongsToTheShipSendingItsMmsi) {
+  auto truth = Encounters();
+  for (TruthFrame& f : truth) {
+    f.targets[0].mmsi = 211876540;  // the boat
+    f.targets[1].mmsi = 636012345;  // the ship
+  }
+  std::vector<TrackRow> rows;
+  AddTrack(truth, 0, 3, 0, 300, &rows);
+  AlertChange boat = CpaAlarm(2.0, AisAlertInstance(211876540));
+  boat.alert.key.identifier = static_cast<int>(AlertKind::kAisCpaTcpa);
+  AlertChange ship = CpaAlarm(3.0, AisAlertInstance(636012345));
+  ship.alert.key.identifier = static_cast<int>(AlertKind::kAisCpaTcpa);
+  const AlarmEvaluation a =
+      EvaluateAlarms(truth, rows, AssociateTracks(truth, rows, {}), {boat, ship}, {});
+  EXPECT_EQ(a.alarms, 2);
+  EXPECT_NEAR(a.targets[0].delay_s, 2.0, 1e-9);
+  EXPECT_EQ(a.false_alarms, 1);  // the ship opening on the beam was never near
+  ASSERT_EQ(a.false_alarm_texts.size(), 1u);
+  EXPECT_NE(a.false_alarm_texts[0].find("ship"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace lookout

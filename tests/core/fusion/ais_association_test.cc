@@ -108,11 +108,14 @@ TEST(AisAssociator, AssociatesAfterAFewSecondsDissociatesAfterSeveral) {
   const Target on = CameraTarget(7, {105.0, 1520.0}, 40.0, 5.0);
   double t = 0.0;
   for (; t < 2.95; t += 0.1) {
-    EXPECT_EQ(IdentityOf(fusion.Update(t, {on}, {c}, o), 7).source, TargetSource::kCamera) << t;
+    const TargetIdentity pairing = IdentityOf(fusion.Update(t, {on}, {c}, o), 7);
+    EXPECT_EQ(pairing.source, TargetSource::kCamera) << t;
+    EXPECT_EQ(pairing.candidate_mmsi, 211000001u) << t;  // "pairing", not "no AIS"
   }
   const FusionResult fused = fusion.Update(3.0, {on}, {c}, o);
   const TargetIdentity& id = IdentityOf(fused, 7);
   EXPECT_EQ(id.source, TargetSource::kFused);
+  EXPECT_EQ(id.candidate_mmsi, 0u);
   EXPECT_EQ(id.mmsi, 211000001u);
   EXPECT_EQ(id.name, "SHIP 1");
   EXPECT_EQ(fused.contacts.at(0).fused_target, 7);
