@@ -63,6 +63,7 @@ class AlertDisplayTest : public QObject {
   void initTestCase();
   void FishingBoatRaisesItsCpaAlarmAndFlashes();
   void NoCpaAlarmForTheFerryOrTheContainerShip();
+  void TankerOutsideTheViewAlarmsByItsAis();
   void AcknowledgeWhilePausedStopsTheFlashing();
   void SuppressedTargetIsMarkedAndRaisesNothing();
   void SoundIsOffWithoutAnAudioDevice();
@@ -175,6 +176,27 @@ void AlertDisplayTest::NoCpaAlarmForTheFerryOrTheContainerShip() {
     QVERIFY2(!CpaAlarmOf(id), qPrintable(QStringLiteral("a CPA alarm for the %1 (target %2)")
                                              .arg(QString::fromStdString(name))
                                              .arg(id)));
+  }
+}
+
+void AlertDisplayTest::TankerOutsideTheViewAlarmsByItsAis() {
+  // The tanker to starboard converges to pass 0.17 NM off, outside the cameras' view: only its
+  // AIS tells, and its station's alarm stands in the list and lights its triangle.
+  const TruthTarget* tanker = Named(truth_[99], "tanker to starboard");
+  QVERIFY(tanker && tanker->bearing_deg > 40.0);  // the view spans +-21.5 deg
+  constexpr uint32_t kTankerMmsi = 219004567;
+  const Alert* alarm = window_->alert_list()->model()->Find(
+      {static_cast<int>(AlertKind::kAisCpaTcpa), AisAlertInstance(kTankerMmsi)});
+  QVERIFY2(alarm, "no AIS CPA/TCPA alarm for the tanker to starboard");
+  QCOMPARE(alarm->priority, AlertPriority::kAlarm);
+  QCOMPARE(alarm->state, AlertState::kActiveUnacknowledged);
+  QVERIFY2(QString::fromStdString(alarm->text).startsWith(QStringLiteral("AIS ")),
+           alarm->text.c_str());
+  QVERIFY(window_->plan_view()->alert_marks().stations.count(kTankerMmsi));
+  // The ferry's and the container ship's stations raise none (their CPAs are wide).
+  for (const uint32_t mmsi : {211876540u, 636012345u}) {
+    QVERIFY(!window_->alert_list()->model()->Find(
+        {static_cast<int>(AlertKind::kAisCpaTcpa), AisAlertInstance(mmsi)}));
   }
 }
 

@@ -48,7 +48,8 @@ std::vector<Alert> BridgeAlerts::Update(double time_s, const std::vector<Target>
                                         const std::vector<AisContact>& ais) {
   last_time_s_ = time_s;
   manager_.SetOptions({options.silence_s});
-  std::vector<AlertCondition> active = target_alerts_.Evaluate(targets, options.targets, ais);
+  std::vector<AlertCondition> active =
+      target_alerts_.Evaluate(time_s, targets, options.targets, ais);
 
   const bool seen[2] = {sensors.left_camera, sensors.right_camera};
   const char* names[2] = {"left", "right"};

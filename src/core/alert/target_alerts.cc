@@ -43,6 +43,29 @@ bool CpaInside(double cpa_m, double tcpa_s, bool was, const TargetAlertOptions& 
   return cpa_m < o.cpa_limit_m && tcpa_s < o.tcpa_limit_s;
 }
 
+// An alarm that was raised stays until its condition has been outside the clear limits for
+// clear_after_s (`outside_since_s` keeps when it left them).
+template <typename Key>
+bool HeldOn(bool inside, bool was, const Key& key, double time_s, const TargetAlertOptions& o,
+            std::map<Key, double>* outside_since_s) {
+  if (inside || !was) {
+    outside_since_s->erase(key);
+    return inside;
+  }
+  const double since = outside_since_s->emplace(key, time_s).first->second;
+  if (time_s - since < o.clear_after_s) return true;
+  outside_since_s->erase(key);
+  return false;
+}
+
+// Forgets the holds of alarms no longer standing.
+template <typename Key>
+void ForgetHolds(const std::set<Key>& standing, std::map<Key, double>* outside_since_s) {
+  for (auto it = outside_since_s->begin(); it != outside_since_s->end();) {
+    it = standing.count(it->first) ? std::next(it) : outside_since_s->erase(it);
+  }
+}
+
 AlertCondition CpaAlarm(AlertKind kind, int instance, std::string text) {
   return {{static_cast<int>(kind), instance},
           AlertPriority::kAlarm,
@@ -67,6 +90,8 @@ const ParameterTable<TargetAlertOptions>& TargetAlertParameters() {
                   [](O& o) -> double& { return o.tcpa_limit_s; })
           .Double("clear_factor", "A CPA alarm clears once CPA or TCPA exceed the limit x this", "",
                   1, 3, [](O& o) -> double& { return o.clear_factor; })
+          .Double("clear_after_s", "... and has stayed so for this long", "s", 0, 60,
+                  [](O& o) -> double& { return o.clear_after_s; })
           .Double("max_cpa_sd_share",
                   "No CPA alarm while the CPA's s.d. exceeds this share of "
                   "the limit",
@@ -121,7 +146,8 @@ bool InSector(double bearing_deg, double from_deg, double to_deg) {
   return width == 0.0 || wrap(bearing_deg - from_deg) <= width;
 }
 
-std::vector<AlertCondition> TargetAlerts::Evaluate(const std::vector<Target>& targets,
+std::vector<AlertCondition> TargetAlerts::Evaluate(double time_s,
+                                                   const std::vector<Target>& targets,
                                                    const TargetAlertOptions& o,
                                                    const std::vector<AisContact>& ais) {
   std::vector<AlertCondition> active;
@@ -147,10 +173,11 @@ std::vector<AlertCondition> TargetAlerts::Evaluate(const std::vector<Target>& ta
       text = CpaText("Target " + std::to_string(fused->id), fused->cpa_m, fused->tcpa_s,
                      " " + AisName(c));
     }
-    if (!on) continue;
+    if (!HeldOn(on, was, c.mmsi, time_s, o, &ais_outside_since_s_)) continue;
     ais_now.insert(c.mmsi);
     active.push_back(CpaAlarm(AlertKind::kAisCpaTcpa, AisAlertInstance(c.mmsi), text));
   }
+  ForgetHolds(ais_now, &ais_outside_since_s_);
   ais_alarmed_ = std::move(ais_now);
 
   for (const Target& t : targets) {
@@ -170,7 +197,8 @@ std::vector<AlertCondition> TargetAlerts::Evaluate(const std::vector<Target>& ta
     if (carried.count(t.id) > 0) {
       cpa = false;  // its station's alarm stands for the ship
     } else if (was) {
-      cpa = CpaInside(t.cpa_m, t.tcpa_s, true, o);
+      cpa = HeldOn(CpaInside(t.cpa_m, t.tcpa_s, true, o), true, life, time_s, o,
+                   &cpa_outside_since_s_);
     } else if (t.state == TrackState::kTracking && t.speed_kn >= o.min_speed_kn &&
                CpaInside(t.cpa_m, t.tcpa_s, false, o)) {
       cpa = CpaWithSd(t).second <= o.max_cpa_sd_share * o.cpa_limit_m;
@@ -204,6 +232,7 @@ std::vector<AlertCondition> TargetAlerts::Evaluate(const std::vector<Target>& ta
                         "Target " + std::to_string(t.id) + " lost"});
     }
   }
+  ForgetHolds(cpa_now, &cpa_outside_since_s_);
   cpa_alarmed_ = std::move(cpa_now);
   guard_active_ = std::move(guard_now);
   // Forget the lives that ended (their number may come back as another target).
@@ -232,6 +261,8 @@ void TargetAlerts::Suppress(int target_id, bool suppressed) {
 void TargetAlerts::Reset() {
   cpa_alarmed_.clear();
   ais_alarmed_.clear();
+  cpa_outside_since_s_.clear();
+  ais_outside_since_s_.clear();
   guard_announced_.clear();
   guard_active_.clear();
   tracked_since_s_.clear();

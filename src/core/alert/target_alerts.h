@@ -20,6 +20,9 @@ struct TargetAlertOptions {
   // Hysteresis: an alarm is rectified only once CPA or TCPA exceeds its limit by this factor,
   // so a target near a limit does not chatter. 1..3
   double clear_factor = 1.2;
+  // ... and has stayed so for this long: an early vector's TCPA swings across the limit from
+  // frame to frame, and each swing would otherwise raise the alarm anew. 0..60
+  double clear_after_s = 3.0;
   // The CPA must be known to better than this share of the limit (its s.d. from the track's
   // covariance): a vector still being learnt gives no alarm, a wrong one being worse. 0.05..5
   double max_cpa_sd_share = 0.5;
@@ -61,7 +64,7 @@ int AisAlertInstance(uint32_t mmsi);
 // camera target's CPA, so the fusion does not silence it or raise it a second time.
 class TargetAlerts {
  public:
-  std::vector<AlertCondition> Evaluate(const std::vector<Target>& targets,
+  std::vector<AlertCondition> Evaluate(double time_s, const std::vector<Target>& targets,
                                        const TargetAlertOptions& options,
                                        const std::vector<AisContact>& ais = {});
   void Suppress(int target_id, bool suppressed);
@@ -74,6 +77,9 @@ class TargetAlerts {
   using Life = std::pair<int, double>;  // number and first_seen_s: one target's life
   std::set<Life> cpa_alarmed_;
   std::set<uint32_t> ais_alarmed_;  // MMSIs
+  // Alarms held while their condition is outside the clear limits: since when.
+  std::map<Life, double> cpa_outside_since_s_;
+  std::map<uint32_t, double> ais_outside_since_s_;
   std::set<Life> guard_announced_;  // raised once per life
   std::set<Life> guard_active_;
   std::map<Life, double> tracked_since_s_;

@@ -58,7 +58,10 @@ struct TrackerOptions {
   double bearing_sd_deg = 0.03;   // 0.0001..10
   // How much a ship's measured middle moves about on it from frame to frame, as edges come
   // and go: it dominates across the line of sight, where the bearing itself is precise.
-  double centre_sd_m = 20.0;           // 0..1000
+  double centre_sd_m = 20.0;  // 0..1000
+  // ... at most this share of the target's apparent width (a small boat's middle cannot move
+  // 20 m on it; a long ship's can), once its width is known. 0.01..10
+  double centre_sd_share = 0.4;
   double acceleration_sd_mps2 = 0.05;  // 0.0001..10
   // Two targets whose measured separation stays that of one hull are one ship whose middle
   // showed no edges (bow and stern): the younger merges into the older once it is this old

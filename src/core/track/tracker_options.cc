@@ -66,6 +66,8 @@ const ParameterTable<TrackerOptions>& TrackerParameters() {
           .Double("centre_sd_m",
                   "How much a ship's measured middle moves about on it between frames", "m", 0,
                   1000, [](O& o) -> double& { return o.centre_sd_m; })
+          .Double("centre_sd_share", "... at most this share of the target's apparent width", "",
+                  0.01, 10, [](O& o) -> double& { return o.centre_sd_share; })
           .Double("acceleration_sd_mps2", "Targets' manoeuvring (Kalman process noise)", "m/s2",
                   0.0001, 10, [](O& o) -> double& { return o.acceleration_sd_mps2; })
           .Double("merge_after_s",

@@ -93,12 +93,16 @@ struct Tracker::State {
 
   // Covariance of a stereo position measurement at xz: range along the line of sight,
   // bearing across it.
-  Eigen::Matrix2d MeasurementCovariance(const Eigen::Vector2d& xz, const TrackerOptions& o) const {
+  // `width_m`: the target's apparent width across the line of sight (0: not known yet).
+  Eigen::Matrix2d MeasurementCovariance(const Eigen::Vector2d& xz, const TrackerOptions& o,
+                                        double width_m = 0.0) const {
     const double range = std::max(1.0, xz.norm());
     const Eigen::Vector2d along = xz / range;
     const Eigen::Vector2d across(along.y(), -along.x());
     const double sd_along = StereoRangeSd(range, focal_px, baseline_m, o.disparity_sd_px);
-    const double sd_across = std::hypot(range * DegToRad(o.bearing_sd_deg), o.centre_sd_m);
+    const double centre_sd =
+        width_m > 0.0 ? std::min(o.centre_sd_m, o.centre_sd_share * width_m) : o.centre_sd_m;
+    const double sd_across = std::hypot(range * DegToRad(o.bearing_sd_deg), centre_sd);
     return sd_along * sd_along * along * along.transpose() +
            sd_across * sd_across * across * across.transpose();
   }
@@ -228,7 +232,10 @@ struct Tracker::State {
 
   void Measure(TargetTrack& target, const Eigen::Vector2d& xz, double time_s,
                const TrackerOptions& o, const Eigen::Matrix2d& extra = Eigen::Matrix2d::Zero()) {
-    target.filter.Update(xz, MeasurementCovariance(xz, o) + extra);
+    // The width counts once measured over a few frames: a ship's first clusters are often a
+    // part of it, and a small width would make the filter trust a jumping middle.
+    const double width_m = target.updates >= kConfidenceFrames ? target.width_m : 0.0;
+    target.filter.Update(xz, MeasurementCovariance(xz, o, width_m) + extra);
     target.last_update_s = time_s;
     if (!target.updated) {
       target.updated = true;

@@ -49,41 +49,64 @@ TEST(CpaWithSd, CrossingTargetMatchesHandGeometry) {
 }
 
 TEST(TargetAlerts, CpaAlarmRaisedInsideLimitsAndClearedWithHysteresis) {
-  TargetAlertOptions o;  // 463 m, 360 s, clear at 1.2x
+  TargetAlertOptions o;   // 463 m, 360 s, clear at 1.2x
+  o.clear_after_s = 0.0;  // the factor alone (CpaAlarmHeldThroughBriefSwings: the time)
   TargetAlerts alerts;
   // Head-on, passing 300 m off at 5 m/s closing from 1500 m: TCPA 300 s.
-  EXPECT_EQ(
-      Count(alerts.Evaluate({Moving(4, {300.0, 1500.0}, {0.0, -5.0})}, o), AlertKind::kCpaTcpa), 1);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {Moving(4, {300.0, 1500.0}, {0.0, -5.0})}, o),
+                  AlertKind::kCpaTcpa),
+            1);
   // CPA grows to 500 m (above the limit, below 1.2x): the alarm holds.
-  EXPECT_EQ(
-      Count(alerts.Evaluate({Moving(4, {500.0, 1400.0}, {0.0, -5.0})}, o), AlertKind::kCpaTcpa), 1);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {Moving(4, {500.0, 1400.0}, {0.0, -5.0})}, o),
+                  AlertKind::kCpaTcpa),
+            1);
   // 600 m: above 1.2 x 463 = 555.6 m, rectified.
-  EXPECT_EQ(
-      Count(alerts.Evaluate({Moving(4, {600.0, 1300.0}, {0.0, -5.0})}, o), AlertKind::kCpaTcpa), 0);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {Moving(4, {600.0, 1300.0}, {0.0, -5.0})}, o),
+                  AlertKind::kCpaTcpa),
+            0);
   // And 500 m again is not enough to raise it anew.
-  EXPECT_EQ(
-      Count(alerts.Evaluate({Moving(4, {500.0, 1200.0}, {0.0, -5.0})}, o), AlertKind::kCpaTcpa), 0);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {Moving(4, {500.0, 1200.0}, {0.0, -5.0})}, o),
+                  AlertKind::kCpaTcpa),
+            0);
+}
+
+TEST(TargetAlerts, CpaAlarmHeldThroughBriefSwings) {
+  TargetAlertOptions o;  // clear after 3 s outside 1.2x the limits
+  TargetAlerts alerts;
+  const Target inside = Moving(4, {300.0, 1500.0}, {0.0, -5.0});  // TCPA 300 s
+  const Target swung = Moving(4, {300.0, 1500.0}, {0.0, -3.0});   // TCPA 500 s > 432 s
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {inside}, o), AlertKind::kCpaTcpa), 1);
+  // An early vector's TCPA swings out for a frame and back: one alarm all along.
+  EXPECT_EQ(Count(alerts.Evaluate(0.1, {swung}, o), AlertKind::kCpaTcpa), 1);
+  EXPECT_EQ(Count(alerts.Evaluate(0.2, {inside}, o), AlertKind::kCpaTcpa), 1);
+  // Out for good from 1 s: held until 3 s have passed, then rectified.
+  EXPECT_EQ(Count(alerts.Evaluate(1.0, {swung}, o), AlertKind::kCpaTcpa), 1);
+  EXPECT_EQ(Count(alerts.Evaluate(3.9, {swung}, o), AlertKind::kCpaTcpa), 1);
+  EXPECT_EQ(Count(alerts.Evaluate(4.0, {swung}, o), AlertKind::kCpaTcpa), 0);
+  EXPECT_EQ(Count(alerts.Evaluate(4.1, {swung}, o), AlertKind::kCpaTcpa), 0);
 }
 
 TEST(TargetAlerts, NoCpaAlarmOutsideTheLimitsOrOnceItPassed) {
   TargetAlertOptions o;
   TargetAlerts alerts;
   // Close but 10 min away (TCPA 600 s > 360 s).
-  EXPECT_EQ(
-      Count(alerts.Evaluate({Moving(1, {100.0, 3000.0}, {0.0, -5.0})}, o), AlertKind::kCpaTcpa), 0);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {Moving(1, {100.0, 3000.0}, {0.0, -5.0})}, o),
+                  AlertKind::kCpaTcpa),
+            0);
   // Passed (opening): TCPA < 0.
-  EXPECT_EQ(
-      Count(alerts.Evaluate({Moving(2, {100.0, -300.0}, {0.0, -5.0})}, o), AlertKind::kCpaTcpa), 0);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {Moving(2, {100.0, -300.0}, {0.0, -5.0})}, o),
+                  AlertKind::kCpaTcpa),
+            0);
   // Acquiring: not yet confirmed.
   Target acquiring = Moving(3, {100.0, 1000.0}, {0.0, -5.0});
   acquiring.state = TrackState::kAcquiring;
-  EXPECT_EQ(Count(alerts.Evaluate({acquiring}, o), AlertKind::kCpaTcpa), 0);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {acquiring}, o), AlertKind::kCpaTcpa), 0);
   // Tracking with course and speed still provisional (Target::vector_valid false) but its CPA
   // well known: the alarm is due, as the CPA's own s.d. decides (UntrustedVectorRaisesNoAlarm
   // checks the bound itself).
   Target provisional = Moving(5, {100.0, 1000.0}, {0.0, -5.0});
   provisional.vector_valid = false;
-  EXPECT_EQ(Count(alerts.Evaluate({provisional}, o), AlertKind::kCpaTcpa), 1);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {provisional}, o), AlertKind::kCpaTcpa), 1);
 }
 
 TEST(TargetAlerts, UntrustedVectorRaisesNoAlarm) {
@@ -91,10 +114,10 @@ TEST(TargetAlerts, UntrustedVectorRaisesNoAlarm) {
   TargetAlerts alerts;
   // CPA 100 m in 200 s, but the velocity s.d. of 2 m/s makes the CPA's s.d. ~400 m: no alarm
   // (its CPA could as well be 500 m); once the filter settles (0.1 m/s) it alarms.
-  EXPECT_EQ(Count(alerts.Evaluate({Moving(1, {100.0, 1000.0}, {0.0, -5.0}, 5.0, 2.0)}, o),
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {Moving(1, {100.0, 1000.0}, {0.0, -5.0}, 5.0, 2.0)}, o),
                   AlertKind::kCpaTcpa),
             0);
-  EXPECT_EQ(Count(alerts.Evaluate({Moving(1, {100.0, 990.0}, {0.0, -5.0}, 5.0, 0.1)}, o),
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {Moving(1, {100.0, 990.0}, {0.0, -5.0}, 5.0, 0.1)}, o),
                   AlertKind::kCpaTcpa),
             1);
 }
@@ -107,16 +130,16 @@ TEST(TargetAlerts, GuardZoneAnnouncesANewTargetOncePerLife) {
   o.guard_to_deg = 45.0;
   TargetAlerts alerts;
   Target boat = Moving(7, {0.0, 900.0}, {0.0, -1.0}, 5.0, 5.0);  // outside: 900 m
-  EXPECT_EQ(Count(alerts.Evaluate({boat}, o), AlertKind::kGuardZone), 0);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {boat}, o), AlertKind::kGuardZone), 0);
   boat.range_m = 700.0;
-  EXPECT_EQ(Count(alerts.Evaluate({boat}, o), AlertKind::kGuardZone), 1);
-  EXPECT_EQ(Count(alerts.Evaluate({boat}, o), AlertKind::kGuardZone), 1);  // while inside
-  boat.bearing_deg = 90.0;                                                 // leaves the sector
-  EXPECT_EQ(Count(alerts.Evaluate({boat}, o), AlertKind::kGuardZone), 0);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {boat}, o), AlertKind::kGuardZone), 1);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {boat}, o), AlertKind::kGuardZone), 1);  // while inside
+  boat.bearing_deg = 90.0;                                                      // leaves the sector
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {boat}, o), AlertKind::kGuardZone), 0);
   boat.bearing_deg = 10.0;  // comes back: the same target is not announced again
-  EXPECT_EQ(Count(alerts.Evaluate({boat}, o), AlertKind::kGuardZone), 0);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {boat}, o), AlertKind::kGuardZone), 0);
   boat.first_seen_s = 50.0;  // a new target under the same number is
-  EXPECT_EQ(Count(alerts.Evaluate({boat}, o), AlertKind::kGuardZone), 1);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {boat}, o), AlertKind::kGuardZone), 1);
 }
 
 // An AIS station at (x, z) closing with relative velocity v, placed (own position and heading
@@ -147,9 +170,11 @@ const AlertCondition* Find(const std::vector<AlertCondition>& c, AlertKind kind)
 
 TEST(TargetAlerts, AisOnlyStationAlarmsNamedAndClearsWithHysteresis) {
   TargetAlertOptions o;
+  o.clear_after_s = 0.0;
   TargetAlerts alerts;
   // Astern, out of the cameras' view, overtaking 300 m off at 5 m/s from 1500 m: TCPA 300 s.
-  const auto first = alerts.Evaluate({}, o, {Station(636012345, {300.0, -1500.0}, {0.0, 5.0})});
+  const auto first =
+      alerts.Evaluate(0.0, {}, o, {Station(636012345, {300.0, -1500.0}, {0.0, 5.0})});
   const AlertCondition* alarm = Find(first, AlertKind::kAisCpaTcpa);
   ASSERT_NE(alarm, nullptr);
   EXPECT_EQ(alarm->key.instance, 12345);  // the MMSI's last six digits (ALF: 1..999999)
@@ -157,13 +182,13 @@ TEST(TargetAlerts, AisOnlyStationAlarmsNamedAndClearsWithHysteresis) {
   EXPECT_EQ(alarm->category, AlertCategory::kA);
   EXPECT_EQ(alarm->text, "AIS NORDIC TRADER CPA 0.16 NM in 5.0 min");
   // 500 m: above the limit, within 1.2x: held; 600 m: rectified; 500 m again: not raised anew.
-  EXPECT_EQ(Count(alerts.Evaluate({}, o, {Station(636012345, {500.0, -1400.0}, {0.0, 5.0})}),
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {}, o, {Station(636012345, {500.0, -1400.0}, {0.0, 5.0})}),
                   AlertKind::kAisCpaTcpa),
             1);
-  EXPECT_EQ(Count(alerts.Evaluate({}, o, {Station(636012345, {600.0, -1300.0}, {0.0, 5.0})}),
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {}, o, {Station(636012345, {600.0, -1300.0}, {0.0, 5.0})}),
                   AlertKind::kAisCpaTcpa),
             0);
-  EXPECT_EQ(Count(alerts.Evaluate({}, o, {Station(636012345, {500.0, -1200.0}, {0.0, 5.0})}),
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {}, o, {Station(636012345, {500.0, -1200.0}, {0.0, 5.0})}),
                   AlertKind::kAisCpaTcpa),
             0);
   // Not placed (no own position), lost, or beyond max_range_m: nothing.
@@ -172,20 +197,21 @@ TEST(TargetAlerts, AisOnlyStationAlarmsNamedAndClearsWithHysteresis) {
   AisContact lost = Station(211000002, {100.0, 1000.0}, {0.0, -5.0});
   lost.lost = true;
   const AisContact far = Station(211000003, {100.0, 4500.0}, {0.0, -15.0});
-  EXPECT_EQ(Count(alerts.Evaluate({}, o, {unplaced, lost, far}), AlertKind::kAisCpaTcpa), 0);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {}, o, {unplaced, lost, far}), AlertKind::kAisCpaTcpa), 0);
 }
 
 TEST(TargetAlerts, OneAlarmPerShipThroughTheFusion) {
   TargetAlertOptions o;
+  o.clear_after_s = 0.0;
   // A station that alarmed while AIS only keeps its alarm (same key) once camera target 6 is
   // fused with it, judged on the camera's CPA; the camera target raises no second one.
   TargetAlerts alerts;
   const AisContact alone = Station(211876540, {300.0, 1500.0}, {0.0, -5.0});
   const int key = AisAlertInstance(211876540);
-  ASSERT_EQ(Count(alerts.Evaluate({}, o, {alone}), AlertKind::kAisCpaTcpa), 1);
+  ASSERT_EQ(Count(alerts.Evaluate(0.0, {}, o, {alone}), AlertKind::kAisCpaTcpa), 1);
   const Target camera = Moving(6, {310.0, 1480.0}, {0.0, -5.0});
   const auto fused =
-      alerts.Evaluate({camera}, o, {Station(211876540, {300.0, 1480.0}, {0.0, -5.0}, 6)});
+      alerts.Evaluate(0.0, {camera}, o, {Station(211876540, {300.0, 1480.0}, {0.0, -5.0}, 6)});
   EXPECT_EQ(Count(fused, AlertKind::kCpaTcpa), 0);
   ASSERT_EQ(Count(fused, AlertKind::kAisCpaTcpa), 1);
   EXPECT_EQ(Find(fused, AlertKind::kAisCpaTcpa)->key.instance, key);
@@ -194,12 +220,12 @@ TEST(TargetAlerts, OneAlarmPerShipThroughTheFusion) {
   // The camera's CPA opens past 1.2x the limit: rectified, and not raised again by either.
   const Target opened = Moving(6, {700.0, 1400.0}, {0.0, -5.0});
   const AisContact with = Station(211876540, {300.0, 1400.0}, {0.0, -5.0}, 6);
-  EXPECT_TRUE(alerts.Evaluate({opened}, o, {with}).empty());
+  EXPECT_TRUE(alerts.Evaluate(0.0, {opened}, o, {with}).empty());
 
   // Fused before any alarm: the camera target's own alarm, none for the station.
   TargetAlerts second;
   const auto own =
-      second.Evaluate({camera}, o, {Station(211876540, {300.0, 1480.0}, {0.0, -5.0}, 6)});
+      second.Evaluate(0.0, {camera}, o, {Station(211876540, {300.0, 1480.0}, {0.0, -5.0}, 6)});
   EXPECT_EQ(Count(own, AlertKind::kCpaTcpa), 1);
   EXPECT_EQ(Count(own, AlertKind::kAisCpaTcpa), 0);
 }
@@ -218,21 +244,21 @@ TEST(TargetAlerts, LostWarningOnlyForATargetTrackedLongEnough) {
   Target t = Moving(2, {0.0, 1000.0}, {0.0, -1.0});
   for (double time = 0.0; time <= 12.0; time += 1.0) {
     t.time_s = time;
-    alerts.Evaluate({t}, o);
+    alerts.Evaluate(time, {t}, o);
   }
   t.state = TrackState::kLost;
   t.time_s = 13.0;
-  EXPECT_EQ(Count(alerts.Evaluate({t}, o), AlertKind::kLostTarget), 1);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {t}, o), AlertKind::kLostTarget), 1);
 
   TargetAlerts brief;  // tracked 3 s only, then lost: glitter, not a ship
   Target g = Moving(3, {0.0, 1000.0}, {0.0, -1.0});
   for (double time = 0.0; time <= 3.0; time += 1.0) {
     g.time_s = time;
-    brief.Evaluate({g}, o);
+    brief.Evaluate(time, {g}, o);
   }
   g.state = TrackState::kLost;
   g.time_s = 4.0;
-  EXPECT_EQ(Count(brief.Evaluate({g}, o), AlertKind::kLostTarget), 0);
+  EXPECT_EQ(Count(brief.Evaluate(0.0, {g}, o), AlertKind::kLostTarget), 0);
 }
 
 TEST(TargetAlerts, SuppressedTargetRaisesNothingUntilItsNumberIsFree) {
@@ -240,11 +266,11 @@ TEST(TargetAlerts, SuppressedTargetRaisesNothingUntilItsNumberIsFree) {
   TargetAlerts alerts;
   const Target t = Moving(4, {300.0, 1500.0}, {0.0, -5.0});
   alerts.Suppress(4, true);
-  EXPECT_TRUE(alerts.Evaluate({t}, o).empty());
+  EXPECT_TRUE(alerts.Evaluate(0.0, {t}, o).empty());
   EXPECT_TRUE(alerts.suppressed(4));
-  alerts.Evaluate({}, o);  // target dropped: the suppression goes with it
+  alerts.Evaluate(0.0, {}, o);  // target dropped: the suppression goes with it
   EXPECT_FALSE(alerts.suppressed(4));
-  EXPECT_EQ(Count(alerts.Evaluate({t}, o), AlertKind::kCpaTcpa), 1);
+  EXPECT_EQ(Count(alerts.Evaluate(0.0, {t}, o), AlertKind::kCpaTcpa), 1);
 }
 
 }  // namespace
