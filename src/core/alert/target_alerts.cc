@@ -75,6 +75,11 @@ AlertCondition CpaAlarm(AlertKind kind, int instance, std::string text) {
 
 }  // namespace
 
+bool CpaTrusted(const Target& t, const TargetAlertOptions& o) {
+  return std::isfinite(t.cpa_m) && std::isfinite(t.tcpa_s) &&
+         CpaWithSd(t).second <= o.max_cpa_sd_share * o.cpa_limit_m;
+}
+
 int AisAlertInstance(uint32_t mmsi) {
   const int six = static_cast<int>(mmsi % 1000000u);
   return six == 0 ? 999999 : six;
@@ -152,8 +157,9 @@ std::vector<AlertCondition> TargetAlerts::Evaluate(double time_s,
                                                    const std::vector<AisContact>& ais) {
   std::vector<AlertCondition> active;
   std::set<Life> alive, cpa_now, guard_now;
-  // AIS stations: those no camera target is fused with, and those whose alarm was raised
-  // before the fusion (carried on the camera target's CPA).
+  // AIS stations: those no camera target is fused with; those fused with a camera target
+  // whose own CPA is not yet trusted (the station's GNSS CPA is known at once); and those
+  // whose alarm was raised before (carried, on the camera's CPA once trusted).
   std::set<int> carried;  // camera targets whose ship's alarm is its station's
   std::set<uint32_t> ais_now;
   for (const AisContact& c : ais) {
@@ -167,11 +173,17 @@ std::vector<AlertCondition> TargetAlerts::Evaluate(double time_s,
     if (fused == targets.end()) {
       on = CpaInside(c.cpa_m, c.tcpa_s, was, o) && (was || c.speed_kn >= o.min_speed_kn);
       text = CpaText("AIS " + AisName(c), c.cpa_m, c.tcpa_s);
-    } else if (was) {
-      carried.insert(fused->id);
-      on = suppressed_.count(fused->id) == 0 && CpaInside(fused->cpa_m, fused->tcpa_s, true, o);
-      text = CpaText("Target " + std::to_string(fused->id), fused->cpa_m, fused->tcpa_s,
-                     " " + AisName(c));
+    } else {
+      const Target& t = *fused;
+      const bool trusted = CpaTrusted(t, o);
+      const bool camera_alarmed = cpa_alarmed_.count({t.id, t.first_seen_s}) > 0;
+      if (was || (!trusted && !camera_alarmed)) {
+        carried.insert(t.id);
+        const double cpa_m = trusted ? t.cpa_m : c.cpa_m, tcpa_s = trusted ? t.tcpa_s : c.tcpa_s;
+        on = suppressed_.count(t.id) == 0 && CpaInside(cpa_m, tcpa_s, was, o) &&
+             (was || c.speed_kn >= o.min_speed_kn);
+        text = CpaText("Target " + std::to_string(t.id), cpa_m, tcpa_s, " " + AisName(c));
+      }
     }
     if (!HeldOn(on, was, c.mmsi, time_s, o, &ais_outside_since_s_)) continue;
     ais_now.insert(c.mmsi);
@@ -201,7 +213,7 @@ std::vector<AlertCondition> TargetAlerts::Evaluate(double time_s,
                    &cpa_outside_since_s_);
     } else if (t.state == TrackState::kTracking && t.speed_kn >= o.min_speed_kn &&
                CpaInside(t.cpa_m, t.tcpa_s, false, o)) {
-      cpa = CpaWithSd(t).second <= o.max_cpa_sd_share * o.cpa_limit_m;
+      cpa = CpaTrusted(t, o);
     }
     if (cpa) {
       cpa_now.insert(life);

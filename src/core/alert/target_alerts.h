@@ -45,6 +45,10 @@ const ParameterTable<TargetAlertOptions>& TargetAlertParameters();
 // covariance (first-order propagation, the Jacobian by central differences).
 std::pair<double, double> CpaWithSd(const Target& target);
 
+// The target's CPA is known well enough to alarm on: finite, its s.d. within
+// max_cpa_sd_share of the limit.
+bool CpaTrusted(const Target& target, const TargetAlertOptions& options);
+
 // True when the bearing (clockwise from ahead) lies in the sector from `from_deg` clockwise to
 // `to_deg`.
 bool InSector(double bearing_deg, double from_deg, double to_deg);
@@ -59,9 +63,11 @@ int AisAlertInstance(uint32_t mmsi);
 // nothing (the officer decided so, and the display shows it).
 //
 // CPA alarms are raised for camera targets (fused or not) and for AIS stations no camera
-// target is fused with (outside the view, beyond camera range): one alarm per ship. A station
-// that alarmed before a camera target was fused with it keeps its alarm, now judged on the
-// camera target's CPA, so the fusion does not silence it or raise it a second time.
+// target is fused with (outside the view, beyond camera range): one alarm per ship. A fused
+// ship whose camera CPA is not yet trusted alarms on its station's CPA, under the station's
+// key; a station that alarmed (before the fusion, or so) keeps its alarm, judged on the
+// camera target's CPA once that is trusted, so the fusion neither silences it nor raises it a
+// second time.
 class TargetAlerts {
  public:
   std::vector<AlertCondition> Evaluate(double time_s, const std::vector<Target>& targets,

@@ -222,7 +222,20 @@ TEST(TargetAlerts, OneAlarmPerShipThroughTheFusion) {
   const AisContact with = Station(211876540, {300.0, 1400.0}, {0.0, -5.0}, 6);
   EXPECT_TRUE(alerts.Evaluate(0.0, {opened}, o, {with}).empty());
 
-  // Fused before any alarm: the camera target's own alarm, none for the station.
+  // Fused with a camera target whose CPA is not yet trusted (velocity s.d. 2 m/s): the
+  // station's CPA raises the ship's alarm at once, under the station's key.
+  TargetAlerts early;
+  const Target untrusted = Moving(6, {310.0, 1480.0}, {0.0, -5.0}, 5.0, 2.0);
+  ASSERT_FALSE(CpaTrusted(untrusted, o));
+  const auto by_ais =
+      early.Evaluate(0.0, {untrusted}, o, {Station(211876540, {300.0, 1480.0}, {0.0, -5.0}, 6)});
+  EXPECT_EQ(Count(by_ais, AlertKind::kCpaTcpa), 0);
+  ASSERT_EQ(Count(by_ais, AlertKind::kAisCpaTcpa), 1);
+  EXPECT_EQ(Find(by_ais, AlertKind::kAisCpaTcpa)->text,
+            "Target 6 CPA 0.16 NM in 4.9 min NORDIC TRADER");
+
+  // Fused before any alarm with a trusted camera CPA: the camera target's own alarm, none for
+  // the station.
   TargetAlerts second;
   const auto own =
       second.Evaluate(0.0, {camera}, o, {Station(211876540, {300.0, 1480.0}, {0.0, -5.0}, 6)});
