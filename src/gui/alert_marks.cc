@@ -30,19 +30,28 @@ const QColor& AlertColor(AlertPriority priority, const DisplayColors& colors) {
   return colors.alert_caution;
 }
 
-std::optional<QColor> TargetAlertMarks::StationColorOf(uint32_t mmsi,
-                                                       const DisplayColors& colors) const {
-  const auto it = stations.find(mmsi);
-  if (it == stations.end()) return std::nullopt;
-  if (!flash_on && stations_flashing.count(mmsi) > 0) return std::nullopt;
+namespace {
+
+// The colour of the symbol under `key`: its alert's while lit, nullopt for its own colour.
+template <typename Key>
+std::optional<QColor> LitColor(const std::map<Key, AlertPriority>& alerted,
+                               const std::set<Key>& flashing, bool flash_on, Key key,
+                               const DisplayColors& colors) {
+  const auto it = alerted.find(key);
+  if (it == alerted.end()) return std::nullopt;
+  if (!flash_on && flashing.count(key) > 0) return std::nullopt;
   return AlertColor(it->second, colors);
 }
 
+}  // namespace
+
+std::optional<QColor> TargetAlertMarks::StationColorOf(uint32_t mmsi,
+                                                       const DisplayColors& colors) const {
+  return LitColor(stations, stations_flashing, flash_on, mmsi, colors);
+}
+
 std::optional<QColor> TargetAlertMarks::ColorOf(int id, const DisplayColors& colors) const {
-  const auto it = alerted.find(id);
-  if (it == alerted.end()) return std::nullopt;
-  if (!flash_on && flashing.count(id) > 0) return std::nullopt;
-  return AlertColor(it->second, colors);
+  return LitColor(alerted, flashing, flash_on, id, colors);
 }
 
 TargetAlertMarks MarksFor(const AlertSnapshot& snapshot, const std::vector<AisContact>& ais) {

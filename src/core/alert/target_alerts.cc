@@ -168,26 +168,27 @@ std::vector<AlertCondition> TargetAlerts::Evaluate(double time_s,
     const auto fused = std::find_if(targets.begin(), targets.end(), [&](const Target& t) {
       return c.fused_target != 0 && t.id == c.fused_target;
     });
-    bool on = false;
-    std::string text;
-    if (fused == targets.end()) {
-      on = CpaInside(c.cpa_m, c.tcpa_s, was, o) && (was || c.speed_kn >= o.min_speed_kn);
-      text = CpaText("AIS " + AisName(c), c.cpa_m, c.tcpa_s);
-    } else {
+    double cpa_m = c.cpa_m, tcpa_s = c.tcpa_s;
+    std::string who = "AIS " + AisName(c), suffix;
+    if (fused != targets.end()) {
       const Target& t = *fused;
       const bool trusted = CpaTrusted(t, o);
-      const bool camera_alarmed = cpa_alarmed_.count({t.id, t.first_seen_s}) > 0;
-      if (was || (!trusted && !camera_alarmed)) {
-        carried.insert(t.id);
-        const double cpa_m = trusted ? t.cpa_m : c.cpa_m, tcpa_s = trusted ? t.tcpa_s : c.tcpa_s;
-        on = suppressed_.count(t.id) == 0 && CpaInside(cpa_m, tcpa_s, was, o) &&
-             (was || c.speed_kn >= o.min_speed_kn);
-        text = CpaText("Target " + std::to_string(t.id), cpa_m, tcpa_s, " " + AisName(c));
+      // The camera target's own alarm stands for the ship, or will once it is due.
+      if (!was && (trusted || cpa_alarmed_.count({t.id, t.first_seen_s}) > 0)) continue;
+      carried.insert(t.id);
+      if (suppressed_.count(t.id) > 0) continue;
+      if (trusted) {
+        cpa_m = t.cpa_m;
+        tcpa_s = t.tcpa_s;
       }
+      who = "Target " + std::to_string(t.id);
+      suffix = " " + AisName(c);
     }
+    const bool on = CpaInside(cpa_m, tcpa_s, was, o) && (was || c.speed_kn >= o.min_speed_kn);
     if (!HeldOn(on, was, c.mmsi, time_s, o, &ais_outside_since_s_)) continue;
     ais_now.insert(c.mmsi);
-    active.push_back(CpaAlarm(AlertKind::kAisCpaTcpa, AisAlertInstance(c.mmsi), text));
+    active.push_back(CpaAlarm(AlertKind::kAisCpaTcpa, AisAlertInstance(c.mmsi),
+                              CpaText(who, cpa_m, tcpa_s, suffix)));
   }
   ForgetHolds(ais_now, &ais_outside_since_s_);
   ais_alarmed_ = std::move(ais_now);

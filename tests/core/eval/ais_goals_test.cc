@@ -20,7 +20,6 @@
 
 #include "rendered_scenario.h"
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 namespace lookout {
 namespace {
@@ -69,20 +68,14 @@ AssociationScore ScoreScenario(const std::string& name, const Scenario& scenario
   const std::vector<StereoFrame>& frames = rendered.frames;
   const std::vector<Attitude>& attitudes = rendered.attitudes;
   const NavLog& log = rendered.nav;
-  // The truth's ships with their MMSI, per frame (the truth reader keeps no MMSI).
+  // The truth's ships per frame, with their MMSI (0: none).
   std::vector<std::vector<TruthShip>> ships;
-  for (const std::string& line : rendered.truth_json) {
-    std::vector<TruthShip> in_frame;
-    const nlohmann::json json = nlohmann::json::parse(line);
-    for (const auto& t : json["targets"]) {
-      TruthShip ship;
-      ship.xz_m =
-          Eigen::Vector2d(t["position_m"][0].get<double>(), t["position_m"][2].get<double>());
-      ship.length_m = t["length_m"].get<double>();
-      if (t.contains("mmsi")) ship.mmsi = t["mmsi"].get<uint32_t>();
-      in_frame.push_back(ship);
+  for (const TruthFrame& frame : rendered.truth) {
+    std::vector<TruthShip>& in_frame = ships.emplace_back();
+    for (const TruthTarget& t : frame.targets) {
+      in_frame.push_back(
+          {Eigen::Vector2d(t.position_m.x(), t.position_m.z()), t.length_m, t.mmsi.value_or(0u)});
     }
-    ships.push_back(std::move(in_frame));
   }
   EXPECT_EQ(log.bad_lines, 0);
 
