@@ -9,9 +9,21 @@ function(lookout_target_defaults target)
       target_compile_options(${target} PRIVATE -Werror)
     endif()
   endif()
-  if(LOOKOUT_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
-    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  # Sanitizers that stop at the first report, so a test or a fuzz run fails on it.
+  set(sanitizers "")
+  if(LOOKOUT_SANITIZE OR LOOKOUT_FUZZ)
+    set(sanitizers address,undefined)
+  elseif(LOOKOUT_TSAN)
+    set(sanitizers thread)
+  endif()
+  if(sanitizers)
+    target_compile_options(${target} PRIVATE -fsanitize=${sanitizers} -fno-omit-frame-pointer
+                                             -fno-sanitize-recover=all)
+    target_link_options(${target} PRIVATE -fsanitize=${sanitizers})
+  endif()
+  if(LOOKOUT_FUZZ)
+    # Coverage for libFuzzer in every library of ours; the harnesses link its main.
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endfunction()
 
@@ -74,10 +86,11 @@ function(lookout_add_library)
   lookout_target_defaults(${ARG_NAME})
 endfunction()
 
-# lookout_add_test(NAME name [SERIAL] SRCS ... LINK ...): one gtest binary, tests discovered by
-# CTest. SERIAL: its tests run alone (real-time cameras starve beside a test processing flat out).
+# lookout_add_test(NAME name [SERIAL] SRCS ... LINK ... [LABELS ...]): one gtest binary, tests
+# discovered by CTest. SERIAL: its tests run alone (real-time cameras starve beside a test
+# processing flat out). LABELS for `ctest -L` / `-LE`: slow, live (README, Tests).
 function(lookout_add_test)
-  cmake_parse_arguments(ARG "SERIAL" "NAME" "SRCS;LINK" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "NAME" "SRCS;LINK;LABELS" ${ARGN})
   set(serial FALSE)
   if(ARG_SERIAL)
     set(serial TRUE)
@@ -90,5 +103,5 @@ function(lookout_add_test)
   lookout_target_defaults(${ARG_NAME})
   gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "LOOKOUT_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output"
-               RUN_SERIAL ${serial})
+               RUN_SERIAL ${serial} LABELS "${ARG_LABELS}")
 endfunction()

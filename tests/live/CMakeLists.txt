@@ -15,10 +15,10 @@ target_link_libraries(lookout_rtsp_test_server
 lookout_target_defaults(lookout_rtsp_test_server)
 
 lookout_add_test(NAME live_rtsp_server_test SERIAL SRCS rtsp_test_server_test.cc
-  LINK lookout_rtsp_test_server)
+  LINK lookout_rtsp_test_server LABELS live)
 
 # The live source and `lookout record` end to end against the server; runs the CLI.
 lookout_add_test(NAME live_cameras_test SERIAL SRCS live_cameras_test.cc
-  LINK lookout_rtsp_test_server Threads::Threads)
+  LINK lookout_rtsp_test_server Threads::Threads LABELS live)
 target_compile_definitions(live_cameras_test PRIVATE LOOKOUT_CLI="$<TARGET_FILE:lookout>")
 add_dependencies(live_cameras_test lookout)

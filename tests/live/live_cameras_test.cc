@@ -241,7 +241,7 @@ TEST(LiveStereoSourceRtsp, PairsTheSameFrameOfBothCameras) {
   const LiveStatus status = source.status();
   collector.Stop();
 
-  int pairs = 0, same = 0, unreadable = 0, early_pairs = 0, early_same = 0;
+  int pairs = 0, same = 0, unreadable = 0, early_pairs = 0, early_same = 0, max_behind = 0;
   std::vector<double> latency_ms;
   for (const Got& g : collector.Frames()) {
     if (g.at < settled) {
@@ -257,6 +257,7 @@ TEST(LiveStereoSourceRtsp, PairsTheSameFrameOfBothCameras) {
     if (!g.left_code) continue;
     if (const auto pushed = server.PushTime(Side::kLeft, *g.left_code)) {
       latency_ms.push_back(Seconds(g.at - *pushed) * 1e3);
+      max_behind = std::max(max_behind, server.PushedAfter(Side::kLeft, *g.left_code, g.at));
     }
   }
   const double same_share = pairs > 0 ? static_cast<double>(same) / pairs : 0.0;
@@ -264,10 +265,12 @@ TEST(LiveStereoSourceRtsp, PairsTheSameFrameOfBothCameras) {
       "first second: %d pairs, %d of the same frame; then %d pairs in 3 s: %.1f %% of "
       "the same frame, %d with an unreadable code\n",
       early_pairs, early_same, pairs, 100.0 * same_share, unreadable);
-  std::printf("latency (Next() - left push): median %.1f ms, max %.1f ms over %zu pairs\n",
-              Median(latency_ms),
-              latency_ms.empty() ? 0.0 : *std::max_element(latency_ms.begin(), latency_ms.end()),
-              latency_ms.size());
+  std::printf(
+      "latency (Next() - left push): median %.1f ms, max %.1f ms over %zu pairs; up to %d "
+      "frames behind the server\n",
+      Median(latency_ms),
+      latency_ms.empty() ? 0.0 : *std::max_element(latency_ms.begin(), latency_ms.end()),
+      latency_ms.size(), max_behind);
   for (const CameraStatus& camera : status.cameras) {
     std::printf("%s: %s, %.1f fps, %lld frames, %lld reconnects\n", camera.name.c_str(),
                 CameraStateName(camera.state), camera.fps, static_cast<long long>(camera.frames),
@@ -283,8 +286,9 @@ TEST(LiveStereoSourceRtsp, PairsTheSameFrameOfBothCameras) {
   EXPECT_GE(pairs, 20);  // 30 expected
   EXPECT_GE(same_share, 0.9);
   ASSERT_FALSE(latency_ms.empty());
-  // Not a speed test: a pipeline that queues up instead of keeping the newest frame.
-  EXPECT_LT(Median(latency_ms), 1000.0);
+  // Not a speed test: a pipeline that queues up instead of keeping the newest frame falls
+  // behind by more frames than it holds (decoder, pairer, the collector's wait).
+  EXPECT_LE(max_behind, 4);
 }
 
 struct OffsetRun {

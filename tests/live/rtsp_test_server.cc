@@ -488,6 +488,16 @@ std::optional<std::chrono::steady_clock::time_point> RtspTestServer::PushTime(Si
   return it->second;
 }
 
+int RtspTestServer::PushedAfter(Side side, uint32_t code, Clock::time_point by) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  const auto& times = impl_->mounts[side == Side::kLeft ? 0 : 1].push_times;
+  int count = 0;
+  for (auto it = times.upper_bound(code & kFrameCodeMask); it != times.end(); ++it) {
+    if (it->second <= by) ++count;
+  }
+  return count;
+}
+
 void RtspTestServer::StopMount(Side side, StopMode mode) {
   std::lock_guard<std::mutex> control(impl_->control_mutex);
   impl_->Stop({&impl_->mounts[side == Side::kLeft ? 0 : 1]}, mode == StopMode::kEndOfStream);

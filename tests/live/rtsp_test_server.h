@@ -49,6 +49,11 @@ class RtspTestServer {
   // When the frame carrying `code` was handed to this side's encoder; nullopt when it was not
   // (no client then, mount stopped, or too long ago: the last 10000 codes are kept).
   std::optional<std::chrono::steady_clock::time_point> PushTime(Side side, uint32_t code) const;
+  // How many frames this side pushed after the one carrying `code`, up to `by`: how far behind
+  // the stream is a client that receives `code` at `by`. A count of frames, not a time, is what
+  // tells a client that queues frames from one that keeps the newest (issue 25: tests assert
+  // counts, not milliseconds).
+  int PushedAfter(Side side, uint32_t code, std::chrono::steady_clock::time_point by) const;
 
   // How a stopped camera's stream ends for the clients that are connected.
   enum class StopMode {

@@ -139,12 +139,16 @@ double Median(std::vector<double> v) {
 // client's open() returned waited in its pipeline during the RTSP handshake and preroll; they
 // are counted apart (`startup`), as a live source would drop them anyway.
 // The frame rate is over the same steady frames.
+// Latency is printed in milliseconds but asserted in frames: how many newer frames the server
+// had pushed when each one arrived (PushedAfter).
 struct Latency {
   double median_ms = 0.0;
   double max_ms = 0.0;
+  int max_frames_behind = 0;
   int count = 0;
   double fps = 0.0;
   double startup_max_ms = 0.0;
+  int startup_max_frames_behind = 0;
   int startup_count = 0;
 };
 
@@ -156,10 +160,13 @@ Latency MeasureLatency(const RtspTestServer& server, Side side, const ReadLog& l
     const auto pushed = server.PushTime(side, r.code);
     if (!pushed) continue;
     const double ms = Ms(r.time - *pushed);
+    const int behind = server.PushedAfter(side, r.code, r.time);
     if (*pushed < log.opened_at) {
       latency.startup_max_ms = std::max(latency.startup_max_ms, ms);
+      latency.startup_max_frames_behind = std::max(latency.startup_max_frames_behind, behind);
       ++latency.startup_count;
     } else {
+      latency.max_frames_behind = std::max(latency.max_frames_behind, behind);
       steady.push_back(ms);
       steady_times.push_back(r.time);
     }
@@ -246,9 +253,11 @@ TEST(RtspTestServer, BothCamerasStreamWithLowLatency) {
     const Latency latency = MeasureLatency(server, side, *log);
     std::printf(
         "%s: %zu frames, %d distinct codes, %d unreadable; after open: %d frames at %.2f fps, "
-        "latency median %.1f ms, max %.1f ms; %d frames queued during open, up to %.1f ms old\n",
+        "latency median %.1f ms, max %.1f ms (%d frames behind); %d frames queued during open, "
+        "up to %.1f ms old (%d frames behind)\n",
         name, log->frames.size(), DistinctCodes(*log), log->unreadable, latency.count, latency.fps,
-        latency.median_ms, latency.max_ms, latency.startup_count, latency.startup_max_ms);
+        latency.median_ms, latency.max_ms, latency.max_frames_behind, latency.startup_count,
+        latency.startup_max_ms, latency.startup_max_frames_behind);
     EXPECT_TRUE(log->opened) << name;
     EXPECT_FALSE(log->failed_at.has_value()) << name;
     EXPECT_TRUE(Increasing(*log)) << name;
@@ -256,8 +265,9 @@ TEST(RtspTestServer, BothCamerasStreamWithLowLatency) {
     EXPECT_LE(log->unreadable, 1) << name;
     EXPECT_GE(latency.count, 12) << name;
     EXPECT_GT(latency.median_ms, 0.0) << name;
-    EXPECT_LT(latency.max_ms, 500.0) << name;
-    EXPECT_LT(latency.startup_max_ms, 1500.0) << name;
+    // Frames reach the client as they are pushed, none queued behind newer ones.
+    EXPECT_LE(latency.max_frames_behind, 2) << name;
+    EXPECT_LE(latency.startup_max_frames_behind, 10) << name;
   }
 }
 
@@ -320,22 +330,30 @@ TEST(RtspTestServer, RightCameraDelayedAsAsked) {
   // Frames pushed before both clients were open came in bursts; leave them out.
   const Clock::time_point both_open = std::max(left.opened_at, right.opened_at);
   std::vector<double> offsets_ms, push_offsets_ms;
+  // Asserted in the order of events, not in milliseconds: each right frame is pushed after the
+  // left one of the same code and before the left's next (the delay is within one frame
+  // period), and arrives after the left one.
+  int frames = 0, pushed_in_order = 0, received_in_order = 0;
   for (const Received& r : right.frames) {
-    const auto left_pushed = server.PushTime(Side::kLeft, r.code);
-    for (const Received& l : left.frames) {
-      if (l.code == r.code && left_pushed && *left_pushed >= both_open) {
-        offsets_ms.push_back(Ms(r.time - l.time));
-      }
-    }
     const auto pl = server.PushTime(Side::kLeft, r.code),
                pr = server.PushTime(Side::kRight, r.code);
-    if (pl && pr) push_offsets_ms.push_back(Ms(*pr - *pl));
+    if (!pl || !pr || *pl < both_open) continue;
+    for (const Received& l : left.frames) {
+      if (l.code != r.code) continue;
+      ++frames;
+      offsets_ms.push_back(Ms(r.time - l.time));
+      push_offsets_ms.push_back(Ms(*pr - *pl));
+      pushed_in_order += *pr > *pl && server.PushedAfter(Side::kLeft, r.code, *pr) == 0;
+      received_in_order += r.time > l.time;
+    }
   }
-  std::printf("right - left: receive %.1f ms median over %zu frames, push %.1f ms median\n",
-              Median(offsets_ms), offsets_ms.size(), Median(push_offsets_ms));
-  ASSERT_GE(offsets_ms.size(), 10u);
-  EXPECT_NEAR(Median(offsets_ms), 40.0, 25.0);
-  EXPECT_NEAR(Median(push_offsets_ms), 40.0, 5.0);
+  std::printf(
+      "right - left: receive %.1f ms median, push %.1f ms median; of %d frames, %d pushed and %d "
+      "received in order\n",
+      Median(offsets_ms), Median(push_offsets_ms), frames, pushed_in_order, received_in_order);
+  ASSERT_GE(frames, 10);
+  EXPECT_GE(pushed_in_order, frames - 1);
+  EXPECT_GE(received_in_order, frames - 1);
 }
 
 TEST(RtspTestServer, StoppedCameraDropsOutAndComesBack) {

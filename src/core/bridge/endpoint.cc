@@ -1,6 +1,7 @@
 #include "core/bridge/endpoint.h"
 
 #include "core/util/check.h"
+#include "core/util/untrusted_text.h"
 
 #include <cstdlib>
 #include <set>
@@ -32,6 +33,11 @@ void ParseHostPort(const std::string& rest, Endpoint* e, int default_port) {
 }  // namespace
 
 Endpoint ParseEndpoint(const std::string& url) {
+  // Found by fuzzing (tests/fuzz): a NUL cut the text strtol and the messages saw.
+  const size_t control = FirstControlCharacter(url);
+  LOOKOUT_CHECK(control == std::string::npos)
+      << "'" << PrintableText(url) << "': a control character at position " << control + 1
+      << " (not a navigation endpoint)";
   Endpoint e;
   e.url = url;
   const auto starts = [&](const char* prefix) { return url.rfind(prefix, 0) == 0; };

@@ -27,7 +27,11 @@ Eigen::Vector3d ReadVector(const YamlFields& f, const char* key) {
 }  // namespace
 
 CameraFile LoadCameraFile(const std::string& path) {
-  const YAML::Node root = ParseYamlText(ReadTextFile(path, "camera calibration file"), path);
+  return ParseCameraFile(ReadTextFile(path, "camera calibration file"), path);
+}
+
+CameraFile ParseCameraFile(const std::string& yaml_text, const std::string& path) {
+  const YAML::Node root = ParseYamlText(yaml_text, path);
   const YamlFields top(root, path, "");
   top.RejectUnknown({"format_version", "camera", "calibration"});
   const int version = top.Int("format_version", -1, -1, 1000);

@@ -21,6 +21,7 @@ struct CameraFile {
 };
 
 CameraFile LoadCameraFile(const std::string& path);
+CameraFile ParseCameraFile(const std::string& yaml_text, const std::string& path);
 void SaveCameraFile(const CameraFile& file, const std::string& path);
 CameraFile CameraFileFrom(const CameraCalibration& calibration);
 CameraCalibration CalibrationFrom(const CameraFile& file);  // residuals left empty

@@ -1,6 +1,8 @@
 #include "core/calib/surveyed_points.h"
 
 #include "core/util/check.h"
+#include "core/util/number_text.h"
+#include "core/util/untrusted_text.h"
 #include "core/util/yaml_fields.h"
 
 #include <cmath>
@@ -66,11 +68,15 @@ std::vector<SurveyedPoint> ParsePointTable(const std::string& csv_text,
       if (c >= static_cast<int>(cells.size()) || cells[c].empty()) {
         throw Error(where + "column '" + required[k] + "' is empty");
       }
-      char* end = nullptr;
-      v[k] = std::strtod(cells[c].c_str(), &end);
-      if (*end != '\0') {
-        throw Error(where + "column '" + required[k] + "': '" + cells[c] + "' is not a number");
-      }
+      // Found by fuzzing (tests/fuzz/findings/surveyed_csv): strtod took "1E376" as infinity
+      // and stopped at a NUL; a survey holds finite numbers only.
+      const std::string cell =
+          std::string("column '") + required[k] + "': '" + PrintableText(cells[c]) + "'";
+      std::string_view number(cells[c]);
+      if (number.size() > 1 && number[0] == '+')
+        number.remove_prefix(1);  // "+12.5", as surveyors write
+      if (!ParseWhole(number, &v[k])) throw Error(where + cell + " is not a number");
+      if (!std::isfinite(v[k])) throw Error(where + cell + " is not finite");
     }
     SurveyedPoint p;
     p.name = name_col >= 0 && name_col < static_cast<int>(cells.size()) && !cells[name_col].empty()

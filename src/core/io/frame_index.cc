@@ -39,14 +39,17 @@ std::string FormatFrameIndexLine(int64_t index, const FrameTimes& times) {
 }
 
 FrameIndexFile ReadFrameIndex(const std::string& path) {
-  FrameIndexFile result;
   std::ifstream file(path, std::ios::binary);
-  if (!file) return result;
+  if (!file) return FrameIndexFile{};
   const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  if (text.empty()) return result;
+  return ParseFrameIndex(text, path);
+}
+
+FrameIndexFile ParseFrameIndex(std::string_view all, const std::string& path) {
+  FrameIndexFile result;
+  if (all.empty()) return result;
   result.exists = true;
 
-  const std::string_view all(text);
   const std::string_view header_text(kFrameIndexHeader);
   size_t line_start = all.find('\n');
   if (line_start == std::string_view::npos) {

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace lookout {
@@ -31,6 +32,8 @@ struct FrameIndexFile {
 // Reads frames.csv at `path`. Throws lookout::Error naming the file when its header names other
 // columns (not a Lookout frame index); a missing file, cut lines and bad rows are not errors.
 FrameIndexFile ReadFrameIndex(const std::string& path);
+// The same for the file's text; `label` names it in messages.
+FrameIndexFile ParseFrameIndex(std::string_view text, const std::string& label);
 
 // Returns `rows` cut or extended to `frame_count` rows. Extra rows continue from the last known
 // time at 1 / fps per frame, so times stay increasing; with no rows, times are index / fps.

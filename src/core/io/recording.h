@@ -27,6 +27,9 @@ struct RecordingInfo {
   int h264_crf = 14;  // recording.yaml does not keep it
 };
 
+// Reads recording.yaml's text; throws lookout::Error naming `path` and the field.
+RecordingInfo ParseRecordingInfo(const std::string& yaml_text, const std::string& path);
+
 // A stereo recording is a directory (see docs/ARCHITECTURE.md, "Recording format"):
 //   left.mkv, right.mkv   FFV1 (or UT Video, or intra-only H.264) in Matroska, every frame a
 //                         keyframe, playable by ffmpeg and VLC

@@ -32,8 +32,10 @@ int64_t ReportedFrameCount(const cv::VideoCapture& capture) {
   return static_cast<int64_t>(count);
 }
 
-RecordingInfo ReadInfo(const std::string& path) {
-  const YAML::Node root = LoadYamlFile(path);
+}  // namespace
+
+RecordingInfo ParseRecordingInfo(const std::string& yaml_text, const std::string& path) {
+  const YAML::Node root = ParseYamlText(yaml_text, path);
   const YamlFields fields(root, path, "");
   for (const char* key : {"format_version", "fps", "width_px", "height_px"}) {
     if (!fields.Has(key)) fields.Fail(key, "missing (the recording is incomplete or damaged)");
@@ -54,6 +56,8 @@ RecordingInfo ReadInfo(const std::string& path) {
   info.video_codec = fields.String("video_codec", info.video_codec);
   return info;
 }
+
+namespace {
 
 // One of the two videos, read frame by frame; knows which frame it decodes next.
 class VideoStream {
@@ -209,7 +213,8 @@ struct RecordingReader::Impl {
 void RecordingReader::Impl::Open() {
   LOOKOUT_CHECK(std::filesystem::is_directory(dir))
       << "the recording directory '" << dir << "' does not exist (or is not a directory)";
-  info = ReadInfo(JoinPath(dir, recording_files::kInfo));
+  const std::string info_path = JoinPath(dir, recording_files::kInfo);
+  info = ParseRecordingInfo(ReadTextFile(info_path, "recording description"), info_path);
   const std::string frames_path = JoinPath(dir, recording_files::kFrames);
   FrameIndexFile index = ReadFrameIndex(frames_path);
   const int64_t rows = static_cast<int64_t>(index.rows.size());

@@ -1,6 +1,8 @@
 #include "core/live/source_spec.h"
 
 #include "core/util/check.h"
+#include "core/util/number_text.h"
+#include "core/util/untrusted_text.h"
 
 #include <sstream>
 
@@ -30,6 +32,11 @@ std::map<std::string, std::string> ParseQuery(const std::string& spec, const std
 SourceSpec ParseSourceSpec(const std::string& text) {
   LOOKOUT_CHECK(!text.empty()) << "camera source is empty; expected e.g. rtsp://host/stream, "
                                   "v4l2:///dev/video0, gst:PIPELINE or file:PATH";
+  // Found by fuzzing (tests/fuzz): a NUL made the message empty, and a spec reaches GStreamer.
+  const size_t control = FirstControlCharacter(text);
+  LOOKOUT_CHECK(control == std::string::npos)
+      << "camera '" << PrintableText(text) << "': a control character at position " << control + 1
+      << " (a source is a URL, a device, a pipeline or a file name)";
   SourceSpec spec;
   spec.text = text;
   if (StartsWith(text, "v4l2://")) {
@@ -47,8 +54,10 @@ SourceSpec ParseSourceSpec(const std::string& text) {
       LOOKOUT_CHECK(key == "width" || key == "height" || key == "fps")
           << "camera '" << text << "': unknown parameter '" << key
           << "' (known: width, height, fps)";
-      LOOKOUT_CHECK(!value.empty() && value.find_first_not_of("0123456789.") == std::string::npos)
-          << "camera '" << text << "': " << key << " must be a number, got '" << value << "'";
+      double number = 0.0;
+      LOOKOUT_CHECK(ParseWhole(value, &number) && number > 0.0 && number < 1e5)
+          << "camera '" << text << "': " << key << " must be a positive number, got '" << value
+          << "'";
     }
   } else if (StartsWith(text, "rtsp://") || StartsWith(text, "rtsps://")) {
     spec.kind = SourceKind::kRtsp;

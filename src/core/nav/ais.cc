@@ -221,6 +221,15 @@ AisDecoded DecodeAisPayload(std::string_view payload, int fill_bits) {
   m.type = static_cast<int>(bits.Unsigned(0, 6));
   m.repeat = static_cast<int>(bits.Unsigned(6, 2));
   m.mmsi = bits.Unsigned(8, 30);
+  // Found by fuzzing (tests/fuzz): a damaged payload that passed the checksum gave message
+  // ids and MMSIs no station sends, counted as good messages of an unknown type.
+  if (m.type < 1 || m.type > 27) {
+    return PayloadError("message id " + std::to_string(m.type) +
+                        " is not an AIS message (ITU-R M.1371: 1..27)");
+  }
+  if (m.mmsi > 999999999u) {
+    return PayloadError("MMSI " + std::to_string(m.mmsi) + " has more than 9 digits");
+  }
   const int part = m.type == 24 ? static_cast<int>(bits.Unsigned(38, 2)) : 0;
   const bool known = (m.type >= 1 && m.type <= 3) || m.type == 5 || m.type == 18 || m.type == 19 ||
                      (m.type == 24 && part <= 1);

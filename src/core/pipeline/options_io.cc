@@ -2,6 +2,7 @@
 
 #include "core/util/check.h"
 #include "core/util/parameters.h"
+#include "core/util/parameters_impl.h"
 #include "core/util/yaml_fields.h"
 
 namespace lookout {
@@ -41,6 +42,28 @@ PipelineOptions ParsePipelineOptions(const std::string& yaml_text, const std::st
 
 PipelineOptions LoadPipelineOptions(const std::string& path) {
   return ParsePipelineOptions(ReadTextFile(path, "options file"), path);
+}
+
+namespace {
+
+template <typename O>
+void AppendValues(const ParameterTable<O>& table, const O& options, const std::string& section,
+                  std::vector<std::pair<std::string, std::string>>* values) {
+  for (const auto& e : table.entries()) {
+    values->emplace_back(section + e.info.key, FormatParameter(e.info, e.get(options)));
+  }
+}
+
+}  // namespace
+
+std::string FormatPipelineOptions(const PipelineOptions& o) {
+  std::vector<std::pair<std::string, std::string>> values;
+  AppendValues(MeasurementParameters(), o.measurement, "", &values);
+  AppendValues(TrackerParameters(), o.tracking, "tracking.", &values);
+  AppendValues(MotionParameters(), o.motion, "motion.", &values);
+  AppendValues(AlertParameters(), o.alerts, "alerts.", &values);
+  AppendValues(FusionParameters(), o.fusion, "fusion.", &values);
+  return NestYamlParameters(values);
 }
 
 }  // namespace lookout

@@ -16,5 +16,7 @@ MeasurementOptions ParseMeasurementOptions(const std::string& yaml_text, const s
 // (TrackerParameters()), own-ship motion's under `motion:` (MotionParameters()).
 PipelineOptions LoadPipelineOptions(const std::string& path);
 PipelineOptions ParsePipelineOptions(const std::string& yaml_text, const std::string& label);
+// Every key of the options, as a file ParsePipelineOptions reads back to the same options.
+std::string FormatPipelineOptions(const PipelineOptions& options);
 
 }  // namespace lookout

@@ -94,6 +94,11 @@ namespace {
 void Flatten(const YAML::Node& node, const std::string& prefix, const std::string& label,
              std::vector<ParameterText>* out) {
   for (const auto& item : node) {
+    if (!item.first.IsScalar()) {
+      // Found by fuzzing (tests/fuzz): a YAML complex key ("? a: b") is not text.
+      throw Error(label + ":" + std::to_string(item.first.Mark().line + 1) + ": " + prefix +
+                  "(a key that is not text)");
+    }
     const std::string key = prefix + item.first.as<std::string>();
     const YAML::Node& value = item.second;
     const int line = value.Mark().line + 1;

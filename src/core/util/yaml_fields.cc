@@ -21,12 +21,16 @@ std::string YamlFields::KeyPath(const std::string& key) const {
 }
 
 void YamlFields::Fail(const std::string& key, const std::string& what) const {
-  throw Error(file_ + ": " + KeyPath(key) + ": " + what);
+  const std::string where = KeyPath(key);
+  throw Error(file_ + ": " + (where.empty() ? "" : where + ": ") + what);
 }
 
 void YamlFields::RejectUnknown(std::initializer_list<const char*> known) const {
   if (!node_ || !node_.IsMap()) return;
   for (const auto& item : node_) {
+    // Found by fuzzing (tests/fuzz): a YAML complex key ("? a: b") is not text.
+    if (!item.first.IsScalar())
+      Fail("", "a key that is not text (line " + std::to_string(item.first.Mark().line + 1) + ")");
     const std::string key = item.first.as<std::string>();
     bool found = false;
     std::string list;
@@ -131,7 +135,7 @@ std::string ReadTextFile(const std::string& path, const std::string& what) {
 YAML::Node ParseYamlText(const std::string& text, const std::string& file_label) {
   try {
     return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
+  } catch (const YAML::Exception& e) {
     throw Error(file_label + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
                 ": " + e.msg);
   }

@@ -56,5 +56,17 @@ TEST(ParseEndpoint, BadOnesAreNamed) {
   }
 }
 
+TEST(ParseEndpoint, AControlCharacterIsNamedNotCutAt) {
+  // Found by fuzzing (tests/fuzz): strtol stopped at the NUL and took port 2000.
+  try {
+    ParseEndpoint(std::string("udp://:2000\0x", 13));
+    ADD_FAILURE() << "parsed";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("udp://:2000\\x00x': a control character at position 12"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace lookout

@@ -30,6 +30,20 @@ TEST(SurveyedPoints, ReadsColumnsInAnyOrderWithOptionalNames) {
   EXPECT_EQ(p[1].name, "#2");
 }
 
+TEST(SurveyedPoints, InfinityAndTextAfterANulAreNoNumbers) {
+  // Found by fuzzing (tests/fuzz/findings/surveyed_csv): strtod read "1E376" as infinity and
+  // stopped at a NUL.
+  EXPECT_NE(ErrorOf("x_m,y_m,z_m,u_px,v_px\n1,2,1E376,4,5\n").find("'1E376' is not a number"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("x_m,y_m,z_m,u_px,v_px\n1,2,inf,4,5\n").find("'z_m': 'inf' is not finite"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string("x_m,y_m,z_m,u_px,v_px\n1,2,3,4,5\0x\n", 34))
+                .find("'v_px': '5\\x00x' is not a number"),
+            std::string::npos);
+  EXPECT_EQ(ParseSurveyedPoints("x_m,y_m,z_m,u_px,v_px\n+1,2,3,4,5\n", "p.csv")[0].position_m.x(),
+            1.0);
+}
+
 TEST(SurveyedPoints, NamesTheFileLineAndColumnOfBadInput) {
   EXPECT_NE(ErrorOf("x_m,y_m,z_m,u_px\n1,2,3,4\n").find("points.csv: column 'v_px' missing"),
             std::string::npos);

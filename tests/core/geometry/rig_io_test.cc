@@ -75,6 +75,13 @@ TEST(RigIo, NonNumericValueIsReported) {
   EXPECT_NE(message.find("number"), std::string::npos) << message;
 }
 
+TEST(RigIo, AKeyThatIsNotTextIsReported) {
+  // Found by fuzzing (tests/fuzz/findings/rig_yaml): yaml-cpp's own exception escaped.
+  const std::string message = ErrorOf("format_version: 1\n? name: x\n");
+  EXPECT_NE(message.find("rig.yaml: a key that is not text (line 2)"), std::string::npos)
+      << message;
+}
+
 TEST(RigIo, MissingFileIsReported) {
   try {
     LoadRig("/nonexistent/rig.yaml");

@@ -44,6 +44,13 @@ TEST(SourceSpec, BadSpecsSayWhatIsWrong) {
   EXPECT_NE(ErrorOf([] { ParseSourceSpec("v4l2:///dev/video0?width=big"); }).find("number"),
             std::string::npos);
   EXPECT_NE(ErrorOf([] { ParseSourceSpec("gst:"); }).find("nothing after"), std::string::npos);
+  // Found by fuzzing (tests/fuzz/findings/source_spec): digits and dots that are no number,
+  // and a control character, which also emptied the message when it was a NUL.
+  EXPECT_NE(ErrorOf([] { ParseSourceSpec("v4l2:///dev/video0?fps=."); }).find("number"),
+            std::string::npos);
+  const std::string with_nul("rtsp://cam\0era/1", 16);
+  EXPECT_NE(ErrorOf([&] { ParseSourceSpec(with_nul); }).find("'rtsp://cam\\x00era/1': a control"),
+            std::string::npos);
 }
 
 TEST(FrameGrabber, AMissingDeviceIsNamed) {

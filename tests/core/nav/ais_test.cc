@@ -356,6 +356,19 @@ TEST(AisDecoder, BadPayloadsNamed) {
   const AisDecoded number =
       decoder.Add(Framed(FrameNmeaSentence('!', "AIVDM,2,3,1,B,15M6,0")), 0.0);
   EXPECT_EQ(number.error, NmeaError::kBadField);
+  // Found by fuzzing (tests/fuzz/findings/nmea): message ids and MMSIs no station sends were
+  // good messages of an unknown type.
+  for (const char* payload : {"05M67FC000G?ufbE`FepT@3n00Sa", "w5M67FC000G?ufbE`FepT@3n00Sa"}) {
+    const AisDecoded id = decoder.Add(
+        Framed(FrameNmeaSentence('!', std::string("AIVDM,1,1,,B,") + payload + ",0")), 0.0);
+    EXPECT_EQ(id.error, NmeaError::kBadAisPayload) << payload;
+    EXPECT_NE(id.message.find("is not an AIS message"), std::string::npos) << id.message;
+  }
+  const AisDecoded mmsi =
+      decoder.Add(Framed(FrameNmeaSentence('!', "AIVDM,1,1,,B,1?wwwwh,0")), 0.0);
+  EXPECT_EQ(mmsi.error, NmeaError::kBadAisPayload);
+  EXPECT_NE(mmsi.message.find("MMSI 1073741823 has more than 9 digits"), std::string::npos)
+      << mmsi.message;
 }
 
 // gpsd's decoder (Debian gpsd-clients) reads the same sentences independently of ours: every

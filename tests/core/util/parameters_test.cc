@@ -74,6 +74,8 @@ TEST(ParameterTable, ErrorsNameTheFileLineAndKey) {
   EXPECT_EQ(ErrorOf("inner:\n  gain: 2\n"), "opts.yaml:2: inner.gain must be in [0, 1], got 2");
   EXPECT_EQ(ErrorOf("enabled: yes please\n"),
             "opts.yaml:1: enabled: expected a valid value, got 'yes please'");
+  // Found by fuzzing (tests/fuzz/findings/options_yaml): yaml-cpp's own exception escaped.
+  EXPECT_EQ(ErrorOf("inner:\n  ? gain: 2\n"), "opts.yaml:2: inner.(a key that is not text)");
 }
 
 TEST(ParameterTable, CheckRejectsNanAndOutOfRange) {

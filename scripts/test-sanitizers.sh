@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Runs the tests under sanitizers (issue 25; tests/fuzz/README.md has the fuzzing):
+#   scripts/test-sanitizers.sh [asan|tsan|all]   (default: all)
+# asan: every test but the GUI's under AddressSanitizer and UndefinedBehaviorSanitizer, in
+#       build-asan; the first report fails the test.
+# tsan: the tests of the parts that run threads (the hand-over slot, paced playback, the
+#       recorder, live cameras and pairing, the navigation inputs and NMEA output, the analysis
+#       loop) under ThreadSanitizer, in build-tsan.
+# Suppressions, each with its reason, are in scripts/sanitizers/.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+which="${1:-all}"
+jobs="${LOOKOUT_JOBS:-2}"
+export CCACHE_NOHASHDIR=1 CCACHE_BASEDIR="$root"
+supp="$root/scripts/sanitizers"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
+
+configure() {  # build dir, cmake options...
+  local dir="$1"
+  shift
+  [ -f "$dir/CMakeCache.txt" ] ||
+    cmake -S "$root" -B "$dir" -G Ninja -DLOOKOUT_BUILD_GUI=OFF -DLOOKOUT_BUILD_BENCH=OFF "$@" \
+      > /dev/null
+}
+
+if [ "$which" = asan ] || [ "$which" = all ]; then
+  configure "$root/build-asan" -DLOOKOUT_SANITIZE=ON
+  cmake --build "$root/build-asan" -j"$jobs"
+  ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs" --timeout 1800
+fi
+
+if [ "$which" = tsan ] || [ "$which" = all ]; then
+  configure "$root/build-tsan" -DLOOKOUT_TSAN=ON
+  threaded=(core_util_test core_io_test core_live_test core_bridge_test core_pipeline_test
+            live_cameras_test live_rtsp_server_test lookout)
+  cmake --build "$root/build-tsan" -j"$jobs" --target "${threaded[@]}"
+  # The tests that start threads: those of the thread hand-over, playback, recorder, live
+  # cameras, navigation inputs and output, and the analysis loop.
+  ctest --test-dir "$root/build-tsan" --output-on-failure -j1 --timeout 1800 \
+    -R 'LatestSlot|PacedPlayback|Recording|Live|Camera|Pairing|NavInput|NmeaOutput|AnalysisLoop|RtspTestServer|Record'
+fi

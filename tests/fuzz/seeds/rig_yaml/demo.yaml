@@ -1,0 +1,26 @@
+# Lookout stereo rig calibration. Ship frame: X starboard, Y up, Z ahead, origin on the waterline below the rig centre.
+format_version: 1
+name: simulated 8.140000 m rig
+cameras:
+  left:
+    width_px: 720
+    height_px: 480
+    alpha_u: 913.91324243915074
+    alpha_v: 913.91324243915074
+    beta: 0
+    u0: 359.5
+    v0: 239.5
+    distortion: {model: none, k1: 0, k2: 0, p1: 0, p2: 0, k3: 0}
+    position_ship_m: [-4.0700000000000003, 20, 0]
+    phi_deg: [-0, 0, 0]
+  right:
+    width_px: 720
+    height_px: 480
+    alpha_u: 913.91324243915074
+    alpha_v: 913.91324243915074
+    beta: 0
+    u0: 359.5
+    v0: 239.5
+    distortion: {model: none, k1: 0, k2: 0, p1: 0, p2: 0, k3: 0}
+    position_ship_m: [4.0700000000000003, 20, 0]
+    phi_deg: [-0, 0, 0]
