@@ -42,8 +42,9 @@ for h in "${harnesses[@]}"; do
   "$build/tests/fuzz/${h}_fuzz" -max_total_time="$seconds" -max_len=16384 -timeout=10 \
     -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$artifacts/" \
     "$corpus" "${seeds[@]}" > "$log" 2>&1 || true
+  # A run that fails on its first input prints no coverage.
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  coverage=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
+  coverage=$({ grep -o 'cov: [0-9]*' "$log" || true; } | tail -1 | cut -d' ' -f2)
   crashes=$(find "$artifacts" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' \
     -o -name 'oom-*' \) | wc -l)
   printf '%-16s %12s %10s %8s %9s\n' "$h" "${executions:-?}" "${coverage:-?}" \

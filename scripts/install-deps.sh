@@ -22,6 +22,9 @@ packages=(
   libgstreamer-plugins-base1.0-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  # fuzzing the parsers (scripts/fuzz.sh): clang with libFuzzer and the sanitizers' runtimes,
+  # llvm-symbolizer for readable reports
+  clang libclang-rt-14-dev llvm
   # geodesy of the navigation layer (src/core/nav/geodesy.cc, issue 18)
   libgeographiclib-dev
   # gpsdecode, the independent AIS decoder the nav tests compare against (issue 18); gpsd and

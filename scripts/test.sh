@@ -6,7 +6,9 @@
 #   2. the whole tree (CLI, GUI, benchmarks) and the GUI tests, in a real X window (the others
 #      are the same code and ran in step 1);
 #   3. the Debian package of that tree, checked with lintian and run (scripts/check-package.sh);
-#      as root (as .ci/run runs, on a throwaway machine) also installed and run from /usr.
+#      as root (as .ci/run runs, on a throwaway machine) also installed and run from /usr;
+#   4. every parser fuzzed for a short while (scripts/fuzz.sh, LOOKOUT_FUZZ_SECONDS each, 30 by
+#      default; 0 skips it): clang, libFuzzer, ASan and UBSan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -35,3 +37,8 @@ fi
 install_check=()
 [ "$(id -u)" -eq 0 ] && install_check=(--install)
 bash scripts/check-package.sh build "${install_check[@]}"
+
+fuzz_seconds="${LOOKOUT_FUZZ_SECONDS:-30}"
+if [ "$fuzz_seconds" -gt 0 ]; then
+  bash scripts/fuzz.sh "$fuzz_seconds" build-fuzz
+fi

@@ -60,7 +60,7 @@ class TcpServerOutput : public NmeaOutput {
     const int on = 1;
     setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &on, sizeof(on));
     if (bind(listen_fd_, reinterpret_cast<const sockaddr*>(&address), length) != 0 ||
-        listen(listen_fd_, 8) != 0) {
+        listen(listen_fd_, 2 * kMaxNmeaClients) != 0) {
       const std::string why = Why();
       close(listen_fd_);
       throw Error(e.url + ": cannot serve on TCP port " + std::to_string(e.port) + ": " + why);
@@ -95,6 +95,13 @@ class TcpServerOutput : public NmeaOutput {
     while (true) {
       const int fd = accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
       if (fd < 0) return;
+      if (static_cast<int>(clients_.size()) >= kMaxNmeaClients) {
+        close(fd);
+        ++status_.refused;
+        status_.error =
+            "a client refused: " + std::to_string(kMaxNmeaClients) + " are connected already";
+        continue;
+      }
       clients_.push_back(fd);
     }
   }

@@ -13,8 +13,13 @@ struct NmeaOutputStatus {
   long sentences = 0;  // handed to Send()
   long failed = 0;     // not delivered (a send error; a client too slow, dropped)
   int clients = 0;     // tcp-server: connected now
+  long refused = 0;    // tcp-server: connections closed at once, kMaxNmeaClients already in
   std::string error;   // the last failure
 };
+
+// A tcp-server takes this many clients at most (chart plotters, a multiplexer, a VDR): a host
+// on the ship's network that opens connections without end cannot use up descriptors.
+inline constexpr int kMaxNmeaClients = 16;
 
 // Where Lookout's sentences go: udp://HOST:PORT (unicast or broadcast), tcp-server://[BIND]:PORT
 // (clients such as OpenCPN connect; a client that does not keep up is dropped, never waited

@@ -60,6 +60,19 @@ TEST(NmeaOutput, TcpServerToATcpInput) {
   EXPECT_EQ(server->status().clients, 0);
 }
 
+TEST(NmeaOutput, TcpServerTakesAtMostItsClients) {
+  const int port = PortFor(5);
+  auto server = OpenNmeaOutput(ParseEndpoint("tcp-server://127.0.0.1:" + std::to_string(port)));
+  std::vector<std::unique_ptr<LineReader>> clients;
+  for (int i = 0; i < kMaxNmeaClients + 3; ++i) {
+    clients.push_back(OpenLineReader(ParseEndpoint("tcp://127.0.0.1:" + std::to_string(port))));
+  }
+  server->Send(kRmc);
+  EXPECT_EQ(server->status().clients, kMaxNmeaClients);
+  EXPECT_EQ(server->status().refused, 3);
+  EXPECT_EQ(clients.front()->ReadLine(2.0).value_or(""), kRmc);
+}
+
 TEST(NmeaOutput, FileAppendsWithLineEnds) {
   const std::string path =
       (std::filesystem::temp_directory_path() / ("out_" + std::to_string(getpid()) + ".nmea"))
