@@ -3,6 +3,7 @@
 // file, an alert log and a recording of the watch; own ship and alert commands from the bridge's
 // navigation inputs, targets and alerts out to it (issue 18).
 #include "cli/command.h"
+#include "cli/health_log.h"
 #include "cli/live_common.h"
 #include "core/alert/alert_log.h"
 #include "core/io/track_csv.h"
@@ -41,6 +42,8 @@ struct WatchArgs {
   double connect_timeout_s = 15.0;
   double tolerance_ms = 0.0;
   std::string codec = "h264";
+  std::string health;  // health log to write; empty: none
+  double health_interval_s = 10.0;
 };
 
 // "#3 1234 m 012.3° 8.1 kn CPA 420 m in 6.5 min" for each target being tracked.
@@ -91,6 +94,9 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
   std::unique_ptr<AlertLogFile> alert_log;
   if (!args.alerts.empty()) alert_log = std::make_unique<AlertLogFile>(args.alerts);
 
+  std::unique_ptr<HealthLog> health;
+  if (!args.health.empty())
+    health = std::make_unique<HealthLog>(args.health, args.health_interval_s);
   BridgeOutput bridge_out(args.nmea_out);
   BridgeInputs bridge_in(args.nav, nav_feed);
 
@@ -119,6 +125,10 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
   std::map<int, Target> last_of;
   int64_t alerts_raised = 0;
   while (!Interrupted() && (args.duration_s <= 0.0 || seconds() < args.duration_s)) {
+    if (health) {  // every interval, frames or not
+      const RecorderStatus recording = recorder ? recorder->status() : RecorderStatus{};
+      health->Tick(seconds(), source.status(), recorder ? &recording : nullptr);
+    }
     StereoFrame frame;
     if (!source.NextFor(&frame, std::chrono::milliseconds(100))) continue;
     if (recorder) recorder->Submit(frame);
@@ -129,6 +139,9 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
       const FrameResult result = analyzer->Analyze(frame);
       bridge_out.Send(result);
       ++frames;
+      if (health) {
+        health->AddFrame(source.NowS() - std::max(frame.left_time_s, frame.right_time_s));
+      }
       process_ms += result.times.total_ms;
       for (const Target& t : result.targets) {
         last_of[t.id] = t;
@@ -152,6 +165,10 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
       last_failure = e.what();
     }
   }
+  if (health) {
+    const RecorderStatus recording = recorder ? recorder->status() : RecorderStatus{};
+    health->Tick(seconds(), source.status(), recorder ? &recording : nullptr, true);
+  }
   bridge_in.SetRecorder(nullptr);
   if (recorder) recorder->Stop();
   bridge_out.Finish();
@@ -166,6 +183,12 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
        << " dropped while processing, " << live.cameras[0].reconnects + live.cameras[1].reconnects
        << " reconnections\n";
   if (failed) text << "  " << failed << " frames failed; the last: " << last_failure << "\n";
+  const LatencySummary latency = health ? health->Overall() : LatencySummary{};
+  if (health) {
+    text << "  latency from capture to processed: median " << latency.p50_ms << " ms, 99th "
+         << latency.p99_ms << " ms, 99.9th " << latency.p999_ms << " ms, max " << latency.max_ms
+         << " ms (health log " << args.health << ")\n";
+  }
   text << "  alerts raised: " << alerts_raised << "\n";
   if (!args.nav.empty()) text << "  " << bridge_in.StatusLine() << "\n";
   if (bridge_out.enabled()) text << "  " << bridge_out.Summary() << "\n";
@@ -192,6 +215,11 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
         {"alerts_raised", alerts_raised},
         {"nmea_sentences", bridge_out.sentences()},
         {"offset_ms", live.pairing.offset_s * 1e3},
+        {"latency_ms",
+         {{"p50", latency.p50_ms},
+          {"p99", latency.p99_ms},
+          {"p999", latency.p999_ms},
+          {"max", latency.max_ms}}},
         {"targets", targets}},
        text.str());
 }
@@ -225,6 +253,11 @@ void AddWatchCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--attitude", args->attitude, "auto (sea-sky line, hull points) or level")
       ->check(CLI::IsMember({"auto", "level"}));
   cmd->add_option("--duration-s", args->duration_s, "Stop after this many seconds (0: Ctrl-C)");
+  cmd->add_option("--health", args->health,
+                  "Write a health log (CSV): memory, descriptors, threads, frames, drops and "
+                  "latency percentiles every --health-interval-s (scripts/soak.sh)");
+  cmd->add_option("--health-interval-s", args->health_interval_s,
+                  "Seconds between the health log's rows (default 10)");
   cmd->add_option("--connect-timeout-s", args->connect_timeout_s,
                   "Give up when no pair came within this time (default 15)");
   cmd->add_option("--tolerance-ms", args->tolerance_ms,

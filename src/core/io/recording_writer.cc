@@ -6,11 +6,16 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <ctime>
+#include <exception>
 #include <filesystem>
-#include <future>
+#include <functional>
 #include <iostream>
+#include <mutex>
 #include <system_error>
+#include <thread>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 #include <yaml-cpp/yaml.h>
@@ -265,9 +270,72 @@ std::string InfoYaml(const RecordingInfo& info) {
 
 }  // namespace
 
+namespace {
+
+// Runs one job at a time for its owner, who then waits for it: the right video's encoding
+// beside the left's. One thread for the recording's life, not one per frame (a long watch's
+// thread count stays flat, issue 25).
+class HelperThread {
+ public:
+  HelperThread() : thread_([this] { Run(); }) {}
+  ~HelperThread() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  void Start(std::function<void()> job) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_ = std::move(job);
+    done_ = false;
+    wake_.notify_all();
+  }
+  // Waits for the job started last; rethrows what it threw.
+  void Wait() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [this] { return done_; });
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+
+ private:
+  void Run() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (true) {
+      wake_.wait(lock, [this] { return stopping_ || job_; });
+      if (stopping_) return;
+      std::function<void()> job = std::move(job_);
+      job_ = nullptr;
+      lock.unlock();
+      std::exception_ptr error;
+      try {
+        job();
+      } catch (...) {
+        error = std::current_exception();
+      }
+      lock.lock();
+      error_ = error;
+      done_ = true;
+      wake_.notify_all();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::function<void()> job_;
+  std::exception_ptr error_;
+  bool done_ = true;
+  bool stopping_ = false;
+  std::thread thread_;  // last: starts once the rest is there
+};
+
+}  // namespace
+
 struct RecordingWriter::Impl {
   std::unique_ptr<MatroskaVideoWriter> left;
   std::unique_ptr<MatroskaVideoWriter> right;
+  HelperThread right_encoder;
   std::ofstream frames_csv;
   std::ofstream truth;  // opened by the first AppendTruth()
   std::ofstream nav;    // opened by the first AppendNav()
@@ -337,14 +405,14 @@ void RecordingWriter::Write(const StereoFrame& frame) {
         << "x" << expected.height;
   }
   // Both cameras encoded at once: a pair takes as long as one image, not two.
-  auto right = std::async(std::launch::async, [&] { impl_->right->Write(frame.right); });
+  impl_->right_encoder.Start([&] { impl_->right->Write(frame.right); });
   std::string left_failure;
   try {
     impl_->left->Write(frame.left);
   } catch (const std::exception& e) {
     left_failure = e.what();
   }
-  right.get();  // rethrows the right video's failure
+  impl_->right_encoder.Wait();  // rethrows the right video's failure
   if (!left_failure.empty()) throw Error(left_failure);
   // After the videos: a kill in between leaves a frame without a row, which the reader
   // rebuilds, never a row without a frame.

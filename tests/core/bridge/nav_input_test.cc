@@ -3,12 +3,16 @@
 #include "core/bridge/nav_input.h"
 
 #include "core/bridge/nmea_output.h"
+#include "core/nav/nmea_sentence.h"
 
+#include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <random>
 #include <thread>
 #include <vector>
 
@@ -60,6 +64,46 @@ TEST(NavInput, DecodesAndCountsWhatArrivesOnUdp) {
   EXPECT_EQ(s.decoded.sentences_ok, 2);
   EXPECT_EQ(s.decoded.bad_checksum, 1);
   EXPECT_EQ(s.decoded.too_long, 1);
+  EXPECT_FALSE(s.decoded.last_error.empty());
+}
+
+TEST(NavInput, AFloodOfGarbageIsCountedAndTheGoodLinesStillArrive) {
+  // Issue 25, fault injection: 10,000 lines of garbage in about a second, a good heading every
+  // 100th line, then a last heading that must arrive. What UDP delivers is counted line by line.
+  const std::string url = "udp://127.0.0.1:" + std::to_string(PortFor(4));
+  std::atomic<long> good{0};
+  std::atomic<bool> last_arrived{false};
+  const std::string last = FrameNmeaSentence('$', "HEHDT,123.4,T");
+  NavInput input(ParseEndpoint(url), [&](const NavLine& line, const std::string& text, double) {
+    good += line.sentence.ok();
+    if (text == last) last_arrived = true;
+  });
+  input.Start();
+  ASSERT_TRUE(WaitFor([&] { return input.status().connected; }));
+  auto out = OpenNmeaOutput(ParseEndpoint(url));
+  std::mt19937 random(10000);
+  constexpr int kLines = 10000;
+  for (int i = 0; i < kLines; ++i) {
+    if (i % 100 == 0) {
+      out->Send(FrameNmeaSentence('$', "HEHDT," + std::to_string(100 + i / 100) + ".0,T"));
+    } else {
+      std::string garbage(1 + random() % 120, ' ');
+      for (char& c : garbage) {  // printable or high bytes: no line ends, never blank
+        const unsigned byte = 0x21 + random() % 0xDE;
+        c = static_cast<char>(byte < 0x7F ? byte : byte + 1);
+      }
+      out->Send(garbage);
+    }
+    if (i % 10 == 9) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  out->Send(last);
+  ASSERT_TRUE(WaitFor([&] { return last_arrived.load(); }, 30.0));
+  const NavInputSnapshot s = input.status();
+  std::printf("%ld of %d lines arrived: %ld good, %ld rejected, %ld unknown\n", s.lines, kLines + 1,
+              s.decoded.sentences_ok, s.decoded.rejected(), s.decoded.unknown);
+  EXPECT_EQ(s.decoded.sentences_ok + s.decoded.rejected() + s.decoded.unknown, s.lines);
+  EXPECT_EQ(good.load(), s.decoded.sentences_ok);
+  EXPECT_GE(s.decoded.rejected(), 1);
   EXPECT_FALSE(s.decoded.last_error.empty());
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -309,12 +311,14 @@ TEST_F(RecordingTest, WriterKilledBeforeTheFirstFrameLeavesAnEmptyRecording) {
   EXPECT_EQ(ReadFile(reader.CalibrationPath()), "calibration: test\n");
 }
 
-TEST_F(RecordingTest, KilledWhileWritingKeepsAllFramesBeforeTheKill) {
-  const std::string dir = Dir();
+// Starts a writer in a child process and SIGKILLs it once it has written `frames` pairs and
+// then `delay_us` more microseconds: wherever it is in a Write() by then. Returns the pairs it
+// had written (Write() returned) when it died.
+int64_t KillWriterWhileWriting(const std::string& dir, int64_t frames, int delay_us) {
   int ready[2];
-  ASSERT_EQ(::pipe(ready), 0);
+  if (::pipe(ready) != 0) return -1;
   const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
+  if (pid < 0) return -1;
   if (pid == 0) {
     ::close(ready[0]);
     try {
@@ -329,20 +333,22 @@ TEST_F(RecordingTest, KilledWhileWritingKeepsAllFramesBeforeTheKill) {
     }
   }
   ::close(ready[1]);
-  // Kill the writer at whatever point of a Write() it has reached after 20 frames.
-  constexpr int64_t kAtLeast = 20;
-  for (int64_t i = 0; i < kAtLeast; ++i) {
-    char done = 0;
-    ASSERT_EQ(::read(ready[0], &done, 1), 1);
-  }
+  int64_t written = 0;
+  char done = 0;
+  while (written < frames && ::read(ready[0], &done, 1) == 1) ++written;
+  std::this_thread::sleep_for(std::chrono::microseconds(delay_us));
   ::kill(pid, SIGKILL);
+  while (::read(ready[0], &done, 1) == 1) ++written;  // those that finished before the kill
   ::close(ready[0]);
   int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFSIGNALED(status));
+  if (::waitpid(pid, &status, 0) != pid || !WIFSIGNALED(status)) return -1;
+  return written;
+}
 
+// Every pair a killed writer had written is there and decodes, with its times.
+void ExpectEveryWrittenFrame(const std::string& dir, int64_t written) {
   RecordingReader reader(dir);
-  ASSERT_GE(reader.frame_count(), kAtLeast);
+  ASSERT_GE(reader.frame_count(), written);
   StereoFrame frame;
   int64_t read = 0;
   while (reader.ReadNext(&frame)) {
@@ -354,6 +360,29 @@ TEST_F(RecordingTest, KilledWhileWritingKeepsAllFramesBeforeTheKill) {
     ++read;
   }
   EXPECT_EQ(read, reader.frame_count());
+}
+
+TEST_F(RecordingTest, KilledWhileWritingKeepsAllFramesBeforeTheKill) {
+  const int64_t written = KillWriterWhileWriting(Dir(), 20, 0);
+  ASSERT_GE(written, 20);
+  ExpectEveryWrittenFrame(Dir(), written);
+}
+
+TEST_F(RecordingTest, KilledAtFiftyMomentsKeepsEveryFrameWritten) {
+  // Issue 25, fault injection: SIGKILL after 1 to 30 pairs and 0 to 20 ms more, so it lands
+  // anywhere in a Write(): in a video's cluster, between the videos, in frames.csv's line.
+  std::mt19937 random(25);
+  for (int kill = 0; kill < 50; ++kill) {
+    const std::string dir = Dir() + "_" + std::to_string(kill);
+    const int64_t frames = 1 + static_cast<int64_t>(random() % 30);
+    const int delay_us = static_cast<int>(random() % 20000);
+    const int64_t written = KillWriterWhileWriting(dir, frames, delay_us);
+    ASSERT_GE(written, frames) << "kill " << kill;
+    SCOPED_TRACE("kill " + std::to_string(kill) + " after " + std::to_string(written) +
+                 " pairs and " + std::to_string(delay_us) + " us");
+    ExpectEveryWrittenFrame(dir, written);
+    fs::remove_all(dir);
+  }
 }
 
 TEST_F(RecordingTest, MissingFrameIndexIsRebuilt) {
