@@ -1,11 +1,10 @@
 // The soak's short version (issue 25; scripts/soak.sh runs the hour). Its own binary, run
 // alone: two file cameras on the live clock starve beside tests processing flat out.
-#include "cli_run.h"
-
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "cli_run.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -16,9 +15,9 @@ using lookout::testing::Lookout;
 using lookout::testing::TempDir;
 namespace fs = std::filesystem;
 
-// Two minutes of two file cameras looping an 8 s scene, processed and recorded, with a health row every 5 s. After the first
-// 30 s (buffers, the encoder, the allocator's arenas) nothing may grow: descriptors and threads
-// stay as they are, memory within 5 %. Sizes and counts, not times.
+// Two minutes of two file cameras looping an 8 s scene, processed and recorded, with a health row
+// every 5 s. After the first 30 s (buffers, the encoder, the allocator's arenas) nothing may grow:
+// descriptors and threads stay as they are, memory within 5 %. Sizes and counts, not times.
 TEST(Soak, WatchWithRecordingHoldsItsMemoryDescriptorsAndThreads) {
   const fs::path dir = TempDir("soak");
   std::ofstream(dir / "s.yaml")

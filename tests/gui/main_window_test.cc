@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 
 #include "gui_test_support.h"
 #include <QAction>
@@ -68,6 +69,8 @@ class MainWindowTest : public QObject {
   void SwitchesPalettesAndSavesScreenshots();
   void ResizesAndKeepsDrawing();
   void CorruptRecordingShowsAnErrorAndStaysResponsive();
+  void BadCalibrationIsNamedAndTheOpenRecordingStays();
+  void CutVideoNamesTheFirstMissingFrameAndStaysResponsive();
   void UndecodableFrameShowsAnErrorAndStaysResponsive();
   void ClosesCleanlyWhilePlaying();
   void RemembersLayoutAndViewSettings();
@@ -247,6 +250,49 @@ void MainWindowTest::CorruptRecordingShowsAnErrorAndStaysResponsive() {
   QTRY_COMPARE_WITH_TIMEOUT(window_->shown_frame()->index, before - 1, kShortMs);
   box->close();
   window_->SetErrorDialogsEnabled(false);
+}
+
+// Issue 25, fault injection: a recording whose calibration.yaml lost a field.
+void MainWindowTest::BadCalibrationIsNamedAndTheOpenRecordingStays() {
+  const QString dir = temp_.filePath(QStringLiteral("bad_calibration"));
+  testing::WriteSmallRecording(dir, 3);
+  std::ofstream(QDir(dir).filePath(QStringLiteral("calibration.yaml")).toStdString())
+      << "format_version: 1\ncameras: {left: {width_px: 160}}\n";
+  QSignalSpy errors(window_.get(), &MainWindow::ErrorReported);
+  window_->OpenRecording(dir);
+  QTRY_COMPARE_WITH_TIMEOUT(errors.count(), 1, kShortMs);
+  const QString message = errors[0][0].toString();
+  QVERIFY2(message.contains(QStringLiteral("calibration.yaml")) &&
+               message.contains(QStringLiteral("cameras.left")),
+           qPrintable(message));
+  QCOMPARE(window_->summary().dir, demo_);
+  const qint64 before = window_->shown_frame()->index;
+  window_->Step(1);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->shown_frame()->index, before + 1, kShortMs);
+}
+
+// Issue 25, fault injection: a recording whose left video was cut after it was closed (a copy
+// that stopped). It opens; the first frame past the cut is named, and the frames before it
+// still show.
+void MainWindowTest::CutVideoNamesTheFirstMissingFrameAndStaysResponsive() {
+  const QString dir = temp_.filePath(QStringLiteral("cut_video"));
+  testing::WriteSmallRecording(dir, 12);
+  QFile video(QDir(dir).filePath(QStringLiteral("left.mkv")));
+  QVERIFY(video.resize(video.size() / 2));
+  QSignalSpy opened(window_.get(), &MainWindow::RecordingOpened);
+  QSignalSpy errors(window_.get(), &MainWindow::ErrorReported);
+  window_->OpenRecording(dir);
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, kShortMs);
+  window_->Step(11);
+  QTRY_VERIFY_WITH_TIMEOUT(errors.count() >= 1, kShortMs);
+  const QString message = errors[0][0].toString();
+  QVERIFY2(
+      message.contains(QStringLiteral("left.mkv")) && message.contains(QStringLiteral("frame")),
+      qPrintable(message));
+  window_->Step(-100);
+  QTRY_COMPARE_WITH_TIMEOUT(window_->shown_frame()->index, qint64{0}, kShortMs);
+  window_->OpenRecording(demo_);  // as the tests after this one expect
+  QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 2, kShortMs);
 }
 
 void MainWindowTest::UndecodableFrameShowsAnErrorAndStaysResponsive() {
