@@ -25,6 +25,10 @@ function(lookout_target_defaults target)
     # Coverage for libFuzzer in every library of ours; the harnesses link its main.
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
+  get_target_property(type ${target} TYPE)
+  if(LOOKOUT_TSAN AND type STREQUAL "EXECUTABLE")
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/tsan_serial_opencv.cc)
+  endif()
 endfunction()
 
 # Include roots: every library of ours publishes a folder of the build tree holding a single
