@@ -1,14 +1,18 @@
 #include "core/live/live_recorder.h"
 
 #include "core/geometry/rig_io.h"
+#include "core/io/recording.h"
 #include "core/util/check.h"
 
 #include <atomic>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace lookout {
@@ -126,6 +130,60 @@ TEST_F(LiveRecorderTest, StopsCleanlyWhenTheDiskFillsUp) {
   EXPECT_EQ(reader.frame_count(), status.frames_written);
   EXPECT_EQ(reader.Read(reader.frame_count() - 1).left.at<cv::Vec3b>(0, 0)[0],
             reader.frame_count() - 1);
+}
+
+// Issue 25, fault injection: the disk fills for real mid-recording. In a child process
+// RLIMIT_FSIZE makes every write past 96 kB fail (EFBIG, as ENOSPC would); the free-space check
+// sees plenty, so only the failing writes can stop it. The recording must stop, say why naming
+// the folder, and keep every pair written before.
+TEST_F(LiveRecorderTest, WritesThatFailStopTheRecordingAndKeepWhatWasWritten) {
+  int report[2];
+  ASSERT_EQ(::pipe(report), 0);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::close(report[0]);
+    ::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{96 << 10, 96 << 10};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    RecorderOptions options = Patient();
+    options.free_bytes = [](const std::string&) { return uint64_t{1} << 40; };
+    LiveRecorder recorder(dir(), Info(), "calibration: test\n", options);
+    cv::RNG random(25);
+    for (int k = 0; k < 100 && recorder.status().recording; ++k) {
+      StereoFrame pair = Pair(k);
+      random.fill(pair.left, cv::RNG::UNIFORM, 0, 256);  // noise: no codec makes it small
+      random.fill(pair.right, cv::RNG::UNIFORM, 0, 256);
+      recorder.Submit(pair);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    WaitForWriter(recorder);
+    const RecorderStatus status = recorder.status();
+    const std::string text = std::to_string(status.frames_written) + "\n" + status.stopped_because;
+    if (::write(report[1], text.data(), text.size()) != static_cast<ssize_t>(text.size())) {
+      ::_exit(3);
+    }
+    ::_exit(status.recording ? 2 : 0);
+  }
+  ::close(report[1]);
+  std::string text;
+  char buffer[512];
+  for (ssize_t n; (n = ::read(report[0], buffer, sizeof(buffer))) > 0;) text.append(buffer, n);
+  ::close(report[0]);
+  int exit_status = 0;
+  ASSERT_EQ(::waitpid(pid, &exit_status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(exit_status)) << text;
+  EXPECT_EQ(WEXITSTATUS(exit_status), 0) << "still recording after 100 pairs: " << text;
+  const size_t line_end = text.find('\n');
+  ASSERT_NE(line_end, std::string::npos) << text;
+  const int64_t written = std::stoll(text.substr(0, line_end));
+  const std::string why = text.substr(line_end + 1);
+  std::printf("stopped after %lld pairs: %s\n", static_cast<long long>(written), why.c_str());
+  EXPECT_GE(written, 1);
+  EXPECT_NE(why.find(dir()), std::string::npos) << why;
+  RecordingReader reader(dir());
+  EXPECT_GE(reader.frame_count(), written);
+  for (int64_t i = 0; i < written; ++i) EXPECT_FALSE(reader.Read(i).left.empty()) << i;
 }
 
 // A writer that cannot keep up never holds up the caller: beyond the backlog, pairs are
