@@ -46,6 +46,7 @@ enum class AlertKind {
   kCameraLost = 10011,     // a camera delivers no images
   kHorizonLost = 10012,    // the sea-sky line is not found: attitude held or level
   kTrackCapacity = 10013,  // target numbers nearly all in use
+  kCameraFrozen = 10014,   // a camera repeats the same image while time goes on
 };
 
 // A condition as a condition evaluator sees it in one frame: true while it lasts.

@@ -29,6 +29,9 @@ const ParameterTable<AlertOptions>& AlertParameters() {
                   1, 600, [](O& o) -> double& { return o.silence_s; })
           .Double("camera_lost_s", "Alarm when a camera delivers no images for this long", "s", 0,
                   60, [](O& o) -> double& { return o.camera_lost_s; })
+          .Double("camera_frozen_s",
+                  "Alarm when a camera repeats the same image for this long (a hung encoder)", "s",
+                  0.5, 60, [](O& o) -> double& { return o.camera_frozen_s; })
           .Bool("horizon_alert", "Warning when the sea-sky line stays unfound",
                 [](O& o) -> bool& { return o.horizon_alert; })
           .Double("horizon_lost_s", "... for this long (attitude held, then level)", "s", 1, 600,
@@ -59,6 +62,13 @@ std::vector<Alert> BridgeAlerts::Update(double time_s, const std::vector<Target>
                         AlertPriority::kAlarm,
                         AlertCategory::kB,
                         std::string("The ") + names[c] + " camera delivers no images"});
+    }
+    const bool frozen = c == 0 ? sensors.left_frozen : sensors.right_frozen;
+    if (Lasting(frozen, time_s, &camera_frozen_since_s_[c]) >= options.camera_frozen_s) {
+      active.push_back({{static_cast<int>(AlertKind::kCameraFrozen), c + 1},
+                        AlertPriority::kAlarm,
+                        AlertCategory::kB,
+                        std::string("The ") + names[c] + " camera image is frozen"});
     }
   }
   // Without both images the attitude is not measured either: the camera alert says why.
@@ -113,6 +123,7 @@ void BridgeAlerts::Reset() {
   manager_.Reset();
   target_alerts_.Reset();
   camera_missing_since_s_[0] = camera_missing_since_s_[1] = -1.0;
+  camera_frozen_since_s_[0] = camera_frozen_since_s_[1] = -1.0;
   attitude_unmeasured_since_s_ = -1.0;
 }
 

@@ -15,6 +15,7 @@ struct AlertOptions {
   TargetAlertOptions targets;
   double silence_s = 30.0;       // a silenced alert sounds again after this, 1..600
   double camera_lost_s = 1.0;    // a camera without images this long raises an alarm, 0..60
+  double camera_frozen_s = 2.0;  // ... one repeating the same image this long, 0.5..60
   bool horizon_alert = true;     // warning when the sea-sky line stays unfound
   double horizon_lost_s = 10.0;  // ... this long (attitude held, then level), 1..600
   int capacity_caution_at = 90;  // caution when this many target numbers are in use, 1..99
@@ -28,6 +29,9 @@ const ParameterTable<AlertOptions>& AlertParameters();
 struct SensorStatus {
   bool left_camera = true;   // the frame has a left image
   bool right_camera = true;  // and a right one
+  // The camera's image is the same, bit for bit, as in the frame before (FrozenImageWatch).
+  bool left_frozen = false;
+  bool right_frozen = false;
   // The attitude of this frame was measured (sea-sky line, hull points) or given (an IMU),
   // not held or assumed level.
   bool attitude_measured = true;
@@ -83,6 +87,7 @@ class BridgeAlerts {
   AlertManager manager_;
   TargetAlerts target_alerts_;
   double camera_missing_since_s_[2] = {-1.0, -1.0};
+  double camera_frozen_since_s_[2] = {-1.0, -1.0};
   double attitude_unmeasured_since_s_ = -1.0;
   double last_time_s_ = 0.0;
 };

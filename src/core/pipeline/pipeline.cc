@@ -1,6 +1,7 @@
 #include "core/pipeline/pipeline.h"
 
 #include "core/fusion/ais_association.h"
+#include "core/pipeline/frozen_image_watch.h"
 #include "core/track/template_follower.h"
 
 #include <chrono>
@@ -28,6 +29,7 @@ struct Pipeline::State {
   StereoMeasurement measurement;
   Tracker tracker;
   BridgeAlerts alerts;
+  FrozenImageWatch frozen[2];  // left, right
   AisAssociator fusion;
   std::map<int, TemplateFollower> manual;  // by target number
   Eigen::Vector3d right_phi_deg;           // the calibration's
@@ -146,6 +148,8 @@ void Pipeline::RaiseAlerts(const StereoFrame& frame, const PipelineOptions& opti
   SensorStatus sensors;
   sensors.left_camera = !frame.left.empty();
   sensors.right_camera = !frame.right.empty();
+  sensors.left_frozen = s.frozen[0].Repeated(frame.left, frame.left_time_s);
+  sensors.right_frozen = s.frozen[1].Repeated(frame.right, frame.right_time_s);
   sensors.attitude_measured = result->motion.source == AttitudeSource::kGiven ||
                               result->motion.source == AttitudeSource::kHorizon;
   result->alerts =
@@ -236,6 +240,7 @@ AlertSnapshot Pipeline::CurrentAlerts() const { return state_->alerts.Snapshot()
 
 void Pipeline::Reset() {
   state_->alerts.Reset();
+  for (FrozenImageWatch& watch : state_->frozen) watch.Reset();
   state_->fusion.Reset();
   state_->motion.Reset();
   state_->tracker.Reset();

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <thread>
 
 namespace lookout::testing {
@@ -44,12 +45,17 @@ class FakeGrabber : public FrameGrabber {
     int64_t k = static_cast<int64_t>(std::ceil((now - plan_.phase_s) * plan_.fps - 0.25));
     if (k <= last_k_) k = last_k_ + 1;
     last_k_ = k;
-    std::this_thread::sleep_until(
-        epoch_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                     std::chrono::duration<double>(plan_.phase_s + k / plan_.fps)));
+    captured_ = epoch_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(plan_.phase_s + k / plan_.fps));
+    std::this_thread::sleep_until(captured_);
     *bgr = cv::Mat(plan_.rows, plan_.cols, CV_8UC3, cv::Scalar::all(static_cast<double>(k % 256)));
     ++delivered_;
     return true;
+  }
+  // Image k was taken at its instant on the fake camera's clock, and says so, as a camera
+  // that stamps its images: pairing does not depend on how late a busy machine ran the grab.
+  std::optional<std::chrono::steady_clock::time_point> CaptureTime() const override {
+    return captured_;
   }
 
  private:
@@ -58,6 +64,7 @@ class FakeGrabber : public FrameGrabber {
   std::chrono::steady_clock::time_point epoch_;
   int delivered_ = 0;
   int64_t last_k_ = -1;
+  std::chrono::steady_clock::time_point captured_;
 };
 
 inline CameraStream::Opener FakeOpener(FakeCameraPlan plan, FakeCameraState* state,

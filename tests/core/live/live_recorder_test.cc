@@ -148,17 +148,20 @@ TEST_F(LiveRecorderTest, WritesThatFailStopTheRecordingAndKeepWhatWasWritten) {
     ::setrlimit(RLIMIT_FSIZE, &limit);
     RecorderOptions options = Patient();
     options.free_bytes = [](const std::string&) { return uint64_t{1} << 40; };
-    LiveRecorder recorder(dir(), Info(), "calibration: test\n", options);
-    cv::RNG random(25);
-    for (int k = 0; k < 100 && recorder.status().recording; ++k) {
-      StereoFrame pair = Pair(k);
-      random.fill(pair.left, cv::RNG::UNIFORM, 0, 256);  // noise: no codec makes it small
-      random.fill(pair.right, cv::RNG::UNIFORM, 0, 256);
-      recorder.Submit(pair);
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    WaitForWriter(recorder);
-    const RecorderStatus status = recorder.status();
+    RecorderStatus status;
+    {
+      LiveRecorder recorder(dir(), Info(), "calibration: test\n", options);
+      cv::RNG random(25);
+      for (int k = 0; k < 100 && recorder.status().recording; ++k) {
+        StereoFrame pair = Pair(k);
+        random.fill(pair.left, cv::RNG::UNIFORM, 0, 256);  // noise: no codec makes it small
+        random.fill(pair.right, cv::RNG::UNIFORM, 0, 256);
+        recorder.Submit(pair);
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      WaitForWriter(recorder);
+      status = recorder.status();
+    }  // the writer thread joined before the child exits
     const std::string text = std::to_string(status.frames_written) + "\n" + status.stopped_because;
     if (::write(report[1], text.data(), text.size()) != static_cast<ssize_t>(text.size())) {
       ::_exit(3);

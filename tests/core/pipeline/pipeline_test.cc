@@ -157,5 +157,45 @@ TEST(Pipeline, ShipLeavingTheViewRaisesOneLostTargetWarning) {
   EXPECT_LT(lost[0].time_s, out_of_view_s + options.tracking.lost_after_s + 2.0);
 }
 
+// Issue 25, fault injection: the right camera freezes (its encoder hangs and repeats the last
+// image) for 4 s of a 7 s run. The frozen-camera alarm comes 2 s (camera_frozen_s) into it,
+// for the right camera only, and is rectified when the images move again; none before.
+TEST(Pipeline, AFrozenCameraRaisesItsAlarmAndClearsWhenItMovesAgain) {
+  const Scenario scenario = ParseScenario(
+      "duration_s: 7\nfps: 10\nseed: 7\n"
+      "rig: {camera: {width_px: 320, height_px: 240, hfov_deg: 43}}\n"
+      "targets: [{name: ferry, type: ferry, length_m: 100, start: {x_m: -150, z_m: 900},"
+      " course_deg: 90, speed_kn: 14}]\n",
+      "frozen.yaml");
+  const StereoSimulator sim(scenario);
+  Pipeline pipeline(sim.scene().rig());
+  const PipelineOptions options;
+  const AlertKey right_frozen{static_cast<int>(AlertKind::kCameraFrozen), 2};
+  cv::Mat last_right;
+  int raised_at = -1, cleared_at = -1, left_frozen = 0;
+  for (int f = 0; f < 70; ++f) {
+    SimulatedFrame frame = sim.Render(f);
+    if (f == 20) last_right = frame.frame.right.clone();
+    if (f >= 20 && f < 60) frame.frame.right = last_right.clone();  // frozen from frame 20
+    OwnShipInput own_ship;
+    own_ship.attitude = sim.scene().AttitudeAt(frame.frame.left_time_s);
+    own_ship.velocity_mps = Eigen::Vector2d::Zero();
+    const FrameResult result = pipeline.ProcessFrame(frame.frame, own_ship, options);
+    for (const AlertChange& c : result.alert_changes) {
+      if (c.alert.key == right_frozen && c.cause == "raised") raised_at = f;
+      if (c.alert.key == right_frozen && c.alert.state == AlertState::kRectifiedUnacknowledged &&
+          cleared_at < 0) {
+        cleared_at = f;
+      }
+      left_frozen += c.alert.key.identifier == right_frozen.identifier && c.alert.key.instance == 1;
+    }
+  }
+  // The first repeat is frame 21; 2 s of repeats later, frame 41 (or 42: frame times jitter).
+  EXPECT_GE(raised_at, 41);
+  EXPECT_LE(raised_at, 42);
+  EXPECT_EQ(cleared_at, 60);
+  EXPECT_EQ(left_frozen, 0);
+}
+
 }  // namespace
 }  // namespace lookout
