@@ -21,14 +21,8 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 fi
 targets=()
 for h in "${harnesses[@]}"; do targets+=("${h}_fuzz"); done
-ninja -C "$build" -j2 "${targets[@]}" > "$build/fuzz-build.log" ||
+ninja -C "$build" -j"${LOOKOUT_JOBS:-2}" "${targets[@]}" > "$build/fuzz-build.log" ||
   { tail -30 "$build/fuzz-build.log" >&2; exit 1; }
-
-# Where each harness's seeds are: tests/fuzz/CMakeLists.txt registers them with its replay test.
-inputs_of() {
-  ctest --test-dir "$build" -R "^fuzz_replay\.$1\$" --show-only=json-v1 |
-    python3 -c 'import json,sys; t=json.load(sys.stdin)["tests"][0]["command"]; print("\n".join(t[1:]))'
-}
 
 found=0
 printf '%-16s %12s %10s %8s %9s\n' harness executions "cov edges" corpus findings
@@ -36,7 +30,8 @@ for h in "${harnesses[@]}"; do
   corpus="$build/corpus/$h" artifacts="$build/artifacts/$h"
   rm -rf "$artifacts"
   mkdir -p "$corpus" "$artifacts"
-  mapfile -t seeds < <(inputs_of "$h")
+  # Its seeds and kept findings, as tests/fuzz/CMakeLists.txt gives them to its replay test.
+  mapfile -t seeds < "$build/tests/fuzz/${h}_fuzz.inputs"
   log="$build/artifacts/$h.log"
   # Findings stop a run early; -max_len leaves room for whole configuration files.
   "$build/tests/fuzz/${h}_fuzz" -max_total_time="$seconds" -max_len=16384 -timeout=10 \

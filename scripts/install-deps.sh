@@ -25,6 +25,8 @@ packages=(
   # fuzzing the parsers (scripts/fuzz.sh): clang with libFuzzer and the sanitizers' runtimes,
   # llvm-symbolizer for readable reports
   clang libclang-rt-14-dev llvm
+  # scripts/soak.sh's summary
+  python3
   # geodesy of the navigation layer (src/core/nav/geodesy.cc, issue 18)
   libgeographiclib-dev
   # gpsdecode, the independent AIS decoder the nav tests compare against (issue 18); gpsd and

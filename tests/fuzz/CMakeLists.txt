@@ -23,6 +23,9 @@ function(lookout_add_fuzzer)
     list(APPEND inputs ${findings}/${ARG_NAME})
   endif()
   add_test(NAME fuzz_replay.${ARG_NAME} COMMAND ${target} ${inputs})
+  # scripts/fuzz.sh reads the same inputs, one per line.
+  list(JOIN inputs "\n" lines)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${target}.inputs "${lines}\n")
   set_tests_properties(fuzz_replay.${ARG_NAME} PROPERTIES LABELS fuzz)
 endfunction()
 
