@@ -38,10 +38,7 @@ void HealthLog::AddFrame(double latency_s) {
   window_s_.push_back(latency_s);
 }
 
-void HealthLog::Tick(double time_s, const LiveStatus& live, const RecorderStatus* recording,
-                     bool final) {
-  if (!final && wrote_row_ && time_s - last_row_s_ < interval_s_) return;
-  if (!final && !wrote_row_ && time_s < interval_s_) return;
+void HealthLog::WriteRow(double time_s, const LiveStatus& live, const RecorderStatus* recording) {
   const ProcessResources r = ReadProcessResources();
   const LatencySummary window = SummariseLatencies(window_s_);
   char row[320];
@@ -55,7 +52,6 @@ void HealthLog::Tick(double time_s, const LiveStatus& live, const RecorderStatus
   LOOKOUT_CHECK(out_) << path_ << ": write failed (disk full?)";
   window_s_.clear();
   last_row_s_ = time_s;
-  wrote_row_ = true;
 }
 
 }  // namespace lookout

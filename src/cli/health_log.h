@@ -27,9 +27,9 @@ class HealthLog {
   HealthLog(const std::string& path, double interval_s);
 
   void AddFrame(double latency_s);
-  // Writes a row when the interval has passed since the last one (or at once when `final`).
-  void Tick(double time_s, const LiveStatus& live, const RecorderStatus* recording,
-            bool final = false);
+  // Whether a row is due: the interval has passed since the last one (or since the start).
+  bool Due(double time_s) const { return time_s - last_row_s_ >= interval_s_; }
+  void WriteRow(double time_s, const LiveStatus& live, const RecorderStatus* recording);
   LatencySummary Overall() const { return SummariseLatencies(all_s_); }
 
  private:
@@ -37,7 +37,6 @@ class HealthLog {
   double interval_s_;
   std::ofstream out_;
   double last_row_s_ = 0.0;
-  bool wrote_row_ = false;
   std::vector<double> all_s_, window_s_;
 };
 

@@ -119,16 +119,18 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
 
   const Clock::time_point start = Clock::now();
   const auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  // A health row: the statuses are read only when one is due, not on every frame.
+  const auto write_health = [&] {
+    const RecorderStatus recording = recorder ? recorder->status() : RecorderStatus{};
+    health->WriteRow(seconds(), source.status(), recorder ? &recording : nullptr);
+  };
   double last_line_s = 0.0, process_ms = 0.0;
   int64_t frames = 0, failed = 0;
   std::string last_failure;
   std::map<int, Target> last_of;
   int64_t alerts_raised = 0;
   while (!Interrupted() && (args.duration_s <= 0.0 || seconds() < args.duration_s)) {
-    if (health) {  // every interval, frames or not
-      const RecorderStatus recording = recorder ? recorder->status() : RecorderStatus{};
-      health->Tick(seconds(), source.status(), recorder ? &recording : nullptr);
-    }
+    if (health && health->Due(seconds())) write_health();  // frames or not
     StereoFrame frame;
     if (!source.NextFor(&frame, std::chrono::milliseconds(100))) continue;
     if (recorder) recorder->Submit(frame);
@@ -165,10 +167,7 @@ void RunWatch(WatchArgs args, const GlobalOptions& global) {
       last_failure = e.what();
     }
   }
-  if (health) {
-    const RecorderStatus recording = recorder ? recorder->status() : RecorderStatus{};
-    health->Tick(seconds(), source.status(), recorder ? &recording : nullptr, true);
-  }
+  if (health) write_health();  // the last row, at the end
   bridge_in.SetRecorder(nullptr);
   if (recorder) recorder->Stop();
   bridge_out.Finish();
