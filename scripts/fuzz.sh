@@ -12,7 +12,8 @@ build="${2:-$root/build-fuzz}"
 shift $(($# > 2 ? 2 : $#))
 harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] ||
-  harnesses=(nmea rig_yaml options_yaml scenario_yaml recording_files surveyed_csv source_spec)
+  harnesses=(nmea rig_yaml options_yaml scenario_yaml recording_files surveyed_csv source_spec
+             matroska)
 
 command -v clang++ > /dev/null || { echo "fuzz: clang++ not found (scripts/install-deps.sh)" >&2; exit 1; }
 if [ ! -f "$build/CMakeCache.txt" ]; then

@@ -1,20 +1,34 @@
 #!/usr/bin/env bash
 # A long watch on two live cameras with recording on (issue 25, soak):
-#   scripts/soak.sh [SECONDS] [WORK_DIR] [LOOKOUT]
-# Renders the demo once into WORK_DIR/demo (default build/soak), then runs `lookout watch` on
-# its two videos as live file: cameras (read at their frame rate, looping) with recording on for
-# SECONDS (default 3600) and a health row every 10 s (`watch --health`). Prints memory,
-# descriptors and threads after a minute's warm-up and at the end, with their slopes, the
-# latency percentiles and the drops, each against its goal; fails when a goal is missed.
+#   scripts/soak.sh [--rtsp] [SECONDS] [WORK_DIR] [LOOKOUT]
+# Renders the demo once into WORK_DIR/demo (default build/soak, build/soak-rtsp), then runs `lookout watch` with
+# recording on for SECONDS (default 3600) and a health row every 10 s (`watch --health`), on
+# the demo's two videos as live file: cameras (read at their frame rate, looping) or, with
+# --rtsp, on two H.264 network cameras of the loopback RTSP server playing its first 30 s
+# (lookout_rtsp_camera_pair, built with the tests). Prints memory, descriptors and threads after
+# a minute's warm-up and at the end, with their slopes, the latency percentiles and the drops,
+# each against its goal; fails when a goal is missed.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
+rtsp=0
+[ "${1:-}" = --rtsp ] && { rtsp=1; shift; }
 seconds="${1:-3600}"
-work="${2:-$root/build/soak}"
+work="${2:-$root/build/soak$([ "$rtsp" = 1 ] && echo -rtsp)}"
 lookout="${3:-$root/build/src/cli/lookout}"
 mkdir -p "$work"
 [ -f "$work/demo/truth.jsonl" ] || "$lookout" sim "$root/resources/scenarios/demo.yaml" -o "$work/demo" >&2
 rm -rf "$work/recording"
-"$lookout" --json watch "file:$work/demo/left.mkv" "file:$work/demo/right.mkv" \
+cameras=("file:$work/demo/left.mkv" "file:$work/demo/right.mkv")
+if [ "$rtsp" = 1 ]; then
+  server="$(dirname "$lookout")/../../tests/live/lookout_rtsp_camera_pair"
+  "$server" "$work/demo" 300 $((seconds + 60)) > "$work/urls.txt" &
+  server_pid=$!
+  trap 'kill $server_pid 2> /dev/null || true' EXIT
+  for _ in $(seq 300); do [ "$(wc -l < "$work/urls.txt")" -ge 2 ] && break; sleep 0.1; done
+  mapfile -t cameras < "$work/urls.txt"
+  [ ${#cameras[@]} -eq 2 ] || { echo "soak: $server did not start" >&2; exit 1; }
+fi
+"$lookout" --json watch "${cameras[@]}" \
   --rig "$work/demo/calibration.yaml" --record "$work/recording" --health "$work/health.csv" \
   --duration-s "$seconds" > "$work/watch.json"
 "$lookout" --json info "$work/recording" > "$work/recording.json"

@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
 # Runs the tests under sanitizers (issue 25; tests/fuzz/README.md has the fuzzing):
-#   scripts/test-sanitizers.sh [asan|tsan|all]   (default: all)
-# asan: every test but the GUI's under AddressSanitizer and UndefinedBehaviorSanitizer, in
-#       build-asan; the first report fails the test.
-# tsan: the tests of the parts that run threads (the hand-over slot, paced playback, the
-#       recorder, live cameras and pairing, the navigation inputs and NMEA output, the analysis
-#       loop) under ThreadSanitizer, in build-tsan.
+#   scripts/test-sanitizers.sh [asan|tsan|tsan-core|all]   (default: all)
+# asan:      every test but the GUI's under AddressSanitizer and UndefinedBehaviorSanitizer, in
+#            build-fuzz: the clang build scripts/fuzz.sh makes its harnesses in (its libFuzzer
+#            coverage instrumentation changes nothing else), so one sanitizer build serves both.
+#            The first report fails the test.
+# tsan:      the tests of the parts that run threads (the hand-over slot and helper thread,
+#            paced playback, the recorder, live cameras and pairing, the RTSP server, the
+#            navigation inputs and NMEA output, the analysis loop) under ThreadSanitizer, in
+#            build-tsan.
+# tsan-core: the same for the layers below the pipeline only (util, io, live, bridge; no RTSP
+#            server, no CLI), in build-tsan-core: what CI runs (scripts/test.sh).
 # Suppressions, each with its reason, are in scripts/sanitizers/.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -26,10 +31,16 @@ configure() {  # build dir, cmake options...
       > /dev/null
 }
 
+# The tests that start threads: those of the thread hand-over, playback, the recorder, live
+# cameras, the navigation inputs and output, and (tsan) the RTSP server and the analysis loop.
+threaded_core='LatestSlot|PacedPlayback|Recording|LiveRecorder|CameraStream|LiveStereoSource|FrameGrabber|StereoPairer|NavInput|NmeaOutput'
+
 if [ "$which" = asan ] || [ "$which" = all ]; then
-  configure "$root/build-asan" -DLOOKOUT_SANITIZE=ON
-  cmake --build "$root/build-asan" -j"$jobs"
-  ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs" --timeout 1800
+  command -v clang++ > /dev/null || { echo "asan: clang++ not found (scripts/install-deps.sh)" >&2; exit 1; }
+  [ -f "$root/build-fuzz/CMakeCache.txt" ] ||
+    CC=clang CXX=clang++ configure "$root/build-fuzz" -DLOOKOUT_FUZZ=ON
+  cmake --build "$root/build-fuzz" -j"$jobs"
+  ctest --test-dir "$root/build-fuzz" --output-on-failure -j"$jobs" --timeout 1800
 fi
 
 if [ "$which" = tsan ] || [ "$which" = all ]; then
@@ -37,8 +48,15 @@ if [ "$which" = tsan ] || [ "$which" = all ]; then
   threaded=(core_util_test core_io_test core_live_test core_bridge_test core_pipeline_test
             live_cameras_test live_rtsp_server_test lookout)
   cmake --build "$root/build-tsan" -j"$jobs" --target "${threaded[@]}"
-  # The tests that start threads: those of the thread hand-over, playback, recorder, live
-  # cameras, navigation inputs and output, and the analysis loop.
   ctest --test-dir "$root/build-tsan" --output-on-failure -j1 --timeout 1800 \
-    -R 'LatestSlot|PacedPlayback|Recording|Live|Camera|Pairing|NavInput|NmeaOutput|AnalysisLoop|RtspTestServer|Record'
+    -R "$threaded_core|AnalysisLoop|RtspTestServer|Record|Live"
+fi
+
+# Its own build tree, which holds only these four binaries (ccache shares build-tsan's objects).
+if [ "$which" = tsan-core ]; then
+  configure "$root/build-tsan-core" -DLOOKOUT_TSAN=ON
+  cmake --build "$root/build-tsan-core" -j"$jobs" \
+    --target core_util_test core_io_test core_live_test core_bridge_test
+  ctest --test-dir "$root/build-tsan-core" --output-on-failure -j"$jobs" --timeout 1800 \
+    -R "$threaded_core"
 fi

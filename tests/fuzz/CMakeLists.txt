@@ -38,3 +38,6 @@ lookout_add_fuzzer(NAME recording_files LINK lookout::io
   INPUTS ${seeds}/recording_yaml ${seeds}/frames_csv)
 lookout_add_fuzzer(NAME surveyed_csv LINK lookout::calib INPUTS ${seeds}/surveyed_csv)
 lookout_add_fuzzer(NAME source_spec LINK lookout::live lookout::bridge INPUTS ${seeds}/source_spec)
+lookout_add_fuzzer(NAME matroska LINK lookout::io INPUTS ${seeds}/matroska)
+target_compile_definitions(matroska_fuzz PRIVATE
+  LOOKOUT_MATROSKA_RECORDING="${CMAKE_CURRENT_SOURCE_DIR}/matroska_recording")

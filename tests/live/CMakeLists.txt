@@ -22,3 +22,8 @@ lookout_add_test(NAME live_cameras_test SERIAL SRCS live_cameras_test.cc
   LINK lookout_rtsp_test_server Threads::Threads LABELS live)
 target_compile_definitions(live_cameras_test PRIVATE LOOKOUT_CLI="$<TARGET_FILE:lookout>")
 add_dependencies(live_cameras_test lookout)
+
+# The RTSP soak's cameras (scripts/soak.sh --rtsp): a recording served as two network cameras.
+add_executable(lookout_rtsp_camera_pair rtsp_camera_pair_main.cc)
+target_link_libraries(lookout_rtsp_camera_pair PRIVATE lookout_rtsp_test_server lookout::io)
+lookout_target_defaults(lookout_rtsp_camera_pair)

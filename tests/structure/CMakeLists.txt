@@ -11,5 +11,6 @@ foreach(probe allowed upward)
   # Both build in the one build tree: never two at a time.
   set_tests_properties(structure_track_${probe}_include PROPERTIES RESOURCE_LOCK build_tree)
 endforeach()
+# gcc says "No such file or directory", clang "file not found".
 set_tests_properties(structure_track_upward_include PROPERTIES
-  PASS_REGULAR_EXPRESSION "core/pipeline/frame_result.h: No such file or directory")
+  PASS_REGULAR_EXPRESSION "core/pipeline/frame_result.h'?:? (No such file or directory|file not found)")

@@ -3,6 +3,7 @@
 #include "core/sim/calibration_session.h"
 #include "core/sim/scene.h"
 #include "core/util/check.h"
+#include "core/util/random_draws.h"
 
 #include <algorithm>
 #include <cmath>
@@ -275,8 +276,7 @@ CalibrationSessionPlan PlanCalibrationSession(const Scenario& scenario,
   std::normal_distribution<double> noise(0.0, spec.survey_noise_m);
   for (SessionPoint& p : plan.points) {
     p.surveyed_m = p.position_ship_m;
-    if (spec.survey_noise_m > 0.0)
-      p.surveyed_m += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    if (spec.survey_noise_m > 0.0) p.surveyed_m += DrawVector3(noise, rng);
   }
   return plan;
 }

@@ -2,6 +2,7 @@
 
 #include "core/sim/hull_markers.h"
 #include "core/util/check.h"
+#include "core/util/random_draws.h"
 #include "core/util/yaml_fields.h"
 
 #include <cctype>
@@ -343,7 +344,7 @@ StereoRig ScenarioRig(const Scenario& s) {
     // A camera pitched down by tilt_deg has φx = -tilt_deg (Eq. 7-2 in the Y-down frame).
     cam.phi_deg = Eigen::Vector3d(-r.tilt_deg, 0.0, 0.0);
     if (r.misalignment_deg > 0.0) {
-      cam.phi_deg += Eigen::Vector3d(misalign(rng), misalign(rng), misalign(rng));
+      cam.phi_deg += DrawVector3(misalign, rng);
     }
   }
   rig.hull_points = HullPointsOfMarkers(rig, r.hull_markers);

@@ -2,6 +2,7 @@
 
 #include "core/calib/surveyed_points.h"
 #include "core/geometry/rig.h"
+#include "core/util/random_draws.h"
 
 #include <random>
 #include <vector>
@@ -37,15 +38,15 @@ inline std::vector<SurveyedPoint> HarbourLandmarks(const RigCamera& camera, int 
   while (static_cast<int>(points.size()) < count) {
     // Log-uniform distance, so near and far marks are both well represented.
     const double range = 30.0 * std::pow(50.0, unit(rng));
-    const Eigen::Vector2d px(20 + unit(rng) * (in.width_px - 40),
-                             20 + unit(rng) * (in.height_px - 40));
+    const double row = unit(rng);  // first, as gcc drew the pair (core/util/random_draws.h)
+    const Eigen::Vector2d px(20 + unit(rng) * (in.width_px - 40), 20 + row * (in.height_px - 40));
     const Eigen::Vector3d ray = cam.Unproject(px);
     const Eigen::Vector3d p = camera.position_ship_m + range * ray;
     if (p.y() < 0.5 || p.y() > 60.0) continue;  // on the surface or up to a tall mast
     SurveyedPoint s;
     s.name = "L" + std::to_string(points.size() + 1);
     s.position_m = p;
-    s.pixel = *cam.Project(p) + Eigen::Vector2d(noise(rng), noise(rng));
+    s.pixel = *cam.Project(p) + DrawVector2(noise, rng);
     points.push_back(s);
   }
   return points;

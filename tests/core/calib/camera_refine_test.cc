@@ -3,6 +3,8 @@
 // the estimates over noise draws.
 #include "core/calib/camera_refine.h"
 
+#include "core/util/random_draws.h"
+
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -97,7 +99,7 @@ TEST(RefineCamera, CovarianceAgreesWithTheSpreadOverNoiseDraws) {
     std::mt19937 rng(100 + draw);
     std::normal_distribution<double> noise(0.0, kNoisePx);
     std::vector<SurveyedPoint> points = exact;
-    for (SurveyedPoint& p : points) p.pixel += Eigen::Vector2d(noise(rng), noise(rng));
+    for (SurveyedPoint& p : points) p.pixel += DrawVector2(noise, rng);
     const CameraCalibration cal = RefineCamera(points, Perturbed(truth), RefineOptions{});
     Eigen::Matrix<double, 7, 1> error, sigma;
     error << cal.camera.phi_deg - truth.phi_deg, cal.camera.position_ship_m - truth.position_ship_m,

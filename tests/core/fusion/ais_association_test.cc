@@ -214,12 +214,13 @@ TEST(AisAssociator, TwoShips200mApartOnNearBearingsNeverSwapped) {
       const double drift = 3.0 * t;  // both closing at 3 m/s
       const AisContact a = Contact(211000001, at(1500.0 - drift, 10.0), 180.0, 6.0);
       const AisContact b = Contact(211000002, at(1700.0 - drift, 11.0), 180.0, 6.0);
-      std::vector<Target> targets = {CameraTarget(
-          1, at(1500.0 - drift + noise(rng), 10.0 + 0.05 * noise(rng) / 30.0), 30.0, 3.0)};
-      if (both) {
-        targets.push_back(CameraTarget(
-            2, at(1700.0 - drift + noise(rng), 11.0 + 0.05 * noise(rng) / 30.0), 30.0, 3.0));
-      }
+      // Bearing noise before range noise, as gcc drew them (core/util/random_draws.h).
+      const auto noisy = [&](double range, double bearing_deg) {
+        const double bearing_noise = noise(rng);
+        return at(range + noise(rng), bearing_deg + 0.05 * bearing_noise / 30.0);
+      };
+      std::vector<Target> targets = {CameraTarget(1, noisy(1500.0 - drift, 10.0), 30.0, 3.0)};
+      if (both) targets.push_back(CameraTarget(2, noisy(1700.0 - drift, 11.0), 30.0, 3.0));
       const FusionResult r = fusion.Update(t, targets, {a, b}, o);
       for (const TargetIdentity& id : r.identities) {
         if (id.source != TargetSource::kFused) continue;

@@ -1,6 +1,8 @@
 // The rotation of a camera to the ship from hull points (Eq. 7-1, 7-2), on exact projections.
 #include "core/horizon/hull_rotation.h"
 
+#include "core/util/random_draws.h"
+
 #include <random>
 
 #include <gtest/gtest.h>
@@ -33,7 +35,7 @@ TEST(FitCameraRotation, RecoversTheTurnExactly) {
   std::mt19937 rng(5);
   std::normal_distribution<double> turn(0.0, 0.3);
   for (int trial = 0; trial < 20; ++trial) {
-    const Eigen::Vector3d truth = cam.phi_deg + Eigen::Vector3d(turn(rng), turn(rng), turn(rng));
+    const Eigen::Vector3d truth = cam.phi_deg + DrawVector3(turn, rng);
     const RotationFit fit = FitCameraRotation(cam, kPoints, Seen(cam, truth));
     ASSERT_TRUE(fit.ok);
     EXPECT_LT((fit.phi_deg - truth).cwiseAbs().maxCoeff(), 1e-8);

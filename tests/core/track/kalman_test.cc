@@ -1,5 +1,7 @@
 #include "core/track/kalman.h"
 
+#include "core/util/random_draws.h"
+
 #include <cmath>
 #include <random>
 
@@ -38,7 +40,7 @@ TEST(ConstantVelocityKalman, RecoversConstantVelocityFromNoisyFixes) {
   kf.Init(Eigen::Vector2d(-300, 1500), r, 8.0);
   for (int i = 1; i <= 600; ++i) {
     kf.Predict(0.1, 0.01);
-    kf.Update(Eigen::Vector2d(-300 + 0.7 * i + noise(rng), 1500 + noise(rng)), r);
+    kf.Update(Eigen::Vector2d(-300 + 0.7 * i, 1500) + DrawVector2(noise, rng), r);
   }
   EXPECT_NEAR(kf.velocity().x(), 7.0, 0.15);
   EXPECT_NEAR(kf.velocity().y(), 0.0, 0.15);
