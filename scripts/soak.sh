@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # A long watch on two live cameras with recording on (issue 25, soak):
 #   scripts/soak.sh [--rtsp] [SECONDS] [WORK_DIR] [LOOKOUT]
-# Renders the demo once into WORK_DIR/demo (default build/soak, build/soak-rtsp), then runs `lookout watch` with
-# recording on for SECONDS (default 3600) and a health row every 10 s (`watch --health`), on
-# the demo's two videos as live file: cameras (read at their frame rate, looping) or, with
-# --rtsp, on two H.264 network cameras of the loopback RTSP server playing its first 30 s
-# (lookout_rtsp_camera_pair, built with the tests). Prints memory, descriptors and threads after
-# a minute's warm-up and at the end, with their slopes, the latency percentiles and the drops,
-# each against its goal; fails when a goal is missed.
+# Renders the demo once into WORK_DIR/demo (default build/soak, with --rtsp build/soak-rtsp),
+# then runs `lookout watch` with recording on for SECONDS (default 3600) and a health row every
+# 10 s (`watch --health`), on the demo's two videos as live file: cameras (read at their frame
+# rate, looping) or, with --rtsp, on two H.264 network cameras of the loopback RTSP server
+# playing its first 30 s (lookout_rtsp_camera_pair, built with the tests). Prints memory,
+# descriptors and threads after a minute's warm-up and at the end, with their slopes, the
+# latency percentiles and the drops, each against its goal; fails when a goal is missed.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 rtsp=0

@@ -8,7 +8,10 @@
 #   3. the Debian package of that tree, checked with lintian and run (scripts/check-package.sh);
 #      as root (as .ci/run runs, on a throwaway machine) also installed and run from /usr;
 #   4. every parser fuzzed for a short while (scripts/fuzz.sh, LOOKOUT_FUZZ_SECONDS each, 30 by
-#      default; 0 skips it): clang, libFuzzer, ASan and UBSan.
+#      default; 0 skips it): clang, libFuzzer, ASan and UBSan;
+#   5. the tests of the threaded parts below the pipeline (thread hand-over, playback, recorder,
+#      live cameras and pairing, navigation input, NMEA output) under ThreadSanitizer
+#      (scripts/test-sanitizers.sh tsan-core; LOOKOUT_TSAN_TESTS=0 skips it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -42,3 +45,5 @@ fuzz_seconds="${LOOKOUT_FUZZ_SECONDS:-30}"
 if [ "$fuzz_seconds" -gt 0 ]; then
   bash scripts/fuzz.sh "$fuzz_seconds" build-fuzz
 fi
+
+[ "${LOOKOUT_TSAN_TESTS:-1}" = 0 ] || bash scripts/test-sanitizers.sh tsan-core
