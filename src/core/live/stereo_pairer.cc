@@ -43,11 +43,19 @@ void StereoPairer::Push(Side side, TimedImage image) {
 
 double StereoPairer::Tolerance() const {
   if (tolerance_s_ > 0.0) return tolerance_s_;
-  if (recent_periods_[0].size() < 3 || recent_periods_[1].size() < 3) return kDefaultTolerance_s;
+  if (!PeriodsMeasured()) return kDefaultTolerance_s;
   return 0.5 * std::min(Median(recent_periods_[0]), Median(recent_periods_[1]));
 }
 
+bool StereoPairer::PeriodsMeasured() const {
+  return recent_periods_[0].size() >= 3 && recent_periods_[1].size() >= 3;
+}
+
 void StereoPairer::Match() {
+  // Until both frame periods are measured a pair could be a frame apart (the 50 ms default is
+  // a whole period at 20 fps, as when one camera opened late and missed its first image): the
+  // images wait, and are paired once half the period is known.
+  if (tolerance_s_ <= 0.0 && !PeriodsMeasured()) return;
   const double tolerance = Tolerance();
   auto& left = queued_[0];
   auto& right = queued_[1];

@@ -26,8 +26,8 @@ struct PairingStats {
 // the right one.
 class StereoPairer {
  public:
-  // `tolerance_s` <= 0: half the shorter measured frame period (50 ms until there are three
-  // periods of each stream to measure).
+  // `tolerance_s` <= 0: half the shorter measured frame period; no pair is made until there
+  // are three periods of each stream to measure (the images wait; stats show 50 ms).
   explicit StereoPairer(double tolerance_s = 0.0, size_t max_queued = 8);
 
   void Push(Side side, TimedImage image);
@@ -39,6 +39,7 @@ class StereoPairer {
 
  private:
   void Match();
+  bool PeriodsMeasured() const;
   double Tolerance() const;
 
   double tolerance_s_;

@@ -74,6 +74,25 @@ TEST(StereoPairer, DifferentRatesPairWhereTheyMeet) {
   EXPECT_GE(pairs, 14);  // every 0.2 s both have an image at the same time
 }
 
+// Two 20 fps cameras, the right 15 ms behind, and the left one opened late and missed its
+// first image: its image 1 is 35 ms after the right's image 0, within the 50 ms a pairer would
+// allow before it knows the period, yet a frame apart. No pair is made until the period is
+// measured, and then every pair is of one instant.
+TEST(StereoPairer, WaitsForTheFramePeriodBeforeTheFirstPair) {
+  StereoPairer pairer;
+  int pairs = 0;
+  for (int k = 0; k < 20; ++k) {
+    if (k > 0) pairer.Push(Side::kLeft, At(0.05 * k, k));
+    pairer.Push(Side::kRight, At(0.05 * k + 0.015, k));
+    while (auto pair = pairer.Pop()) {
+      EXPECT_EQ(pair->first.sequence, pair->second.sequence);
+      ++pairs;
+    }
+  }
+  EXPECT_EQ(pairs, 19);
+  EXPECT_EQ(pairer.stats().unpaired[1], 1);  // the right's image 0, which had no partner
+}
+
 // A silent camera: the other one's queue stays bounded.
 TEST(StereoPairer, QueueOfOneSideIsBounded) {
   StereoPairer pairer(0.05, 4);
