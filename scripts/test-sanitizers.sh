@@ -37,26 +37,28 @@ threaded_core='LatestSlot|PacedPlayback|Recording|LiveRecorder|CameraStream|Live
 
 if [ "$which" = asan ] || [ "$which" = all ]; then
   command -v clang++ > /dev/null || { echo "asan: clang++ not found (scripts/install-deps.sh)" >&2; exit 1; }
-  [ -f "$root/build-fuzz/CMakeCache.txt" ] ||
-    CC=clang CXX=clang++ configure "$root/build-fuzz" -DLOOKOUT_FUZZ=ON
+  CC=clang CXX=clang++ configure "$root/build-fuzz" -DLOOKOUT_FUZZ=ON
   cmake --build "$root/build-fuzz" -j"$jobs"
   ctest --test-dir "$root/build-fuzz" --output-on-failure -j"$jobs" --timeout 1800
 fi
 
+# TSan in build DIR: builds TARGETS, runs the tests matching REGEX with JOBS at a time.
+run_tsan() {  # DIR JOBS REGEX TARGETS...
+  local dir="$1" tests_jobs="$2" regex="$3"
+  shift 3
+  configure "$dir" -DLOOKOUT_TSAN=ON
+  cmake --build "$dir" -j"$jobs" --target "$@"
+  ctest --test-dir "$dir" --output-on-failure -j"$tests_jobs" --timeout 1800 -R "$regex"
+}
+
 if [ "$which" = tsan ] || [ "$which" = all ]; then
-  configure "$root/build-tsan" -DLOOKOUT_TSAN=ON
-  threaded=(core_util_test core_io_test core_live_test core_bridge_test core_pipeline_test
-            live_cameras_test live_rtsp_server_test lookout)
-  cmake --build "$root/build-tsan" -j"$jobs" --target "${threaded[@]}"
-  ctest --test-dir "$root/build-tsan" --output-on-failure -j1 --timeout 1800 \
-    -R "$threaded_core|AnalysisLoop|RtspTestServer|Record|Live"
+  run_tsan "$root/build-tsan" 1 "$threaded_core|AnalysisLoop|RtspTestServer|Record|Live" \
+    core_util_test core_io_test core_live_test core_bridge_test core_pipeline_test \
+    live_cameras_test live_rtsp_server_test lookout
 fi
 
 # Its own build tree, which holds only these four binaries (ccache shares build-tsan's objects).
 if [ "$which" = tsan-core ]; then
-  configure "$root/build-tsan-core" -DLOOKOUT_TSAN=ON
-  cmake --build "$root/build-tsan-core" -j"$jobs" \
-    --target core_util_test core_io_test core_live_test core_bridge_test
-  ctest --test-dir "$root/build-tsan-core" --output-on-failure -j"$jobs" --timeout 1800 \
-    -R "$threaded_core"
+  run_tsan "$root/build-tsan-core" "$jobs" "$threaded_core" \
+    core_util_test core_io_test core_live_test core_bridge_test
 fi
